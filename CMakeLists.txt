@@ -1,0 +1,50 @@
+cmake_minimum_required(VERSION 3.25)
+project(foa VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Focus of attention: assigning sensor pairs to targets")
+
+# Tests and benchmarks default ON only when foa is the top-level project, so
+# a parent project that add_subdirectory()s foa builds just the libraries.
+set(FOA_IS_TOP_LEVEL ${PROJECT_IS_TOP_LEVEL})
+option(FOA_BUILD_TESTS "Build the foa test suite" ${FOA_IS_TOP_LEVEL})
+option(FOA_BUILD_BENCHMARKS "Build the foa benchmarks" ${FOA_IS_TOP_LEVEL})
+option(FOA_BUILD_APPS "Build the foa command line" ${FOA_IS_TOP_LEVEL})
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
+
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+include(GNUInstallDirs)
+include(FoaWarnings)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(spdlog REQUIRED)
+find_package(Threads REQUIRED)
+find_package(nlohmann_json 3.11 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CBC REQUIRED IMPORTED_TARGET cbc)
+
+add_subdirectory(libfoa)
+add_subdirectory(plugins)
+if(FOA_BUILD_APPS AND EXISTS ${PROJECT_SOURCE_DIR}/apps/CMakeLists.txt)
+  find_package(CLI11 REQUIRED)
+  add_subdirectory(apps)
+endif()
+if(FOA_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  enable_testing()
+  include(FoaAddTest)
+  add_subdirectory(tests)
+endif()
+if(FOA_BUILD_BENCHMARKS AND EXISTS ${PROJECT_SOURCE_DIR}/bench/CMakeLists.txt)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()
+
+include(FoaInstall)

@@ -1,0 +1,161 @@
+// foa: the command line — `foa solve`, `foa assigners`, `foa metrics`
+// (docs/cli.md). This file only wires arguments to foa::io's commands.
+//
+// Exit status: 0 on success; 2 on bad input or options, with one line on
+// stderr ("file: /json/pointer: what is wrong") and no output file written;
+// 1 on an internal error (a broken invariant), also one line.
+#include <CLI/CLI.hpp>
+#include <exception>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "builtins.h"
+#include "foa/input_error.h"
+#include "foa/io/commands.h"
+#include "foa/io/text_file.h"
+#include "foa/logger.h"
+
+namespace {
+
+constexpr int kExitBadInput = 2;
+constexpr int kExitInternalError = 1;
+
+std::string Join(const std::vector<std::string>& names) {
+  std::string joined;
+  for (const std::string& name : names) joined += (joined.empty() ? "" : ", ") + name;
+  return joined;
+}
+
+int Run(int argc, char** argv) {
+  foa::MetricRegistry metrics;
+  foa::AssignerRegistry assigners;
+  foa::plugins::RegisterBuiltins(metrics, assigners);
+
+  CLI::App app(
+      "foa: focus of attention. Assigns disjoint pairs of sensors to targets so that\n"
+      "as many targets as possible are tracked with small estimation error.",
+      "foa");
+  app.require_subcommand(1);
+  app.fallthrough();  // --log-level may follow the subcommand
+  app.footer(
+      "Exit status: 0 on success; 2 on bad input or options, with one line on stderr\n"
+      "(FILE: /json/pointer: what is wrong) and no output file written; 1 on an internal\n"
+      "error. File formats: docs/formats.md. Commands and flags: docs/cli.md.");
+  std::string log_level = "warn";
+  app.add_option("--log-level", log_level,
+                 "Log level of the library on stderr: trace, debug, info, warn, error, critical "
+                 "or off (default warn)")
+      ->type_name("LEVEL");
+
+  foa::io::SolveOptions options;
+  std::string threshold, time_limit, threads, metric, out;
+  CLI::App* solve = app.add_subcommand(
+      "solve", "Solve one instance and print the assignment JSON (or write it with --out)");
+  solve->footer(
+      "INSTANCE is a JSON object in one of two forms (docs/formats.md):\n"
+      "  explicit: {\"num_sensors\": S, \"num_targets\": T, \"tracks\": [[a, b, k, error], ...]}\n"
+      "  scene:    {\"sensors\": [...], \"targets\": [...], \"occluders\": [...],\n"
+      "             \"metric\": NAME, \"threshold\": X}\n"
+      "The output lists assigner, objective, tracks ({\"sensors\": [a, b], \"target\": k,\n"
+      "\"error\": e}), num_tracks, total_error, max_error, untracked_targets, seconds (inside\n"
+      "the assigner) and stats; it is accepted by --initial.");
+  solve->add_option("INSTANCE", options.instance_path, "Instance JSON file")->required();
+  solve
+      ->add_option("--assigner", options.assigner,
+                   "Assignment algorithm: " + Join(assigners.names()) +
+                       " (default 2-local; see `foa assigners`)")
+      ->type_name("NAME");
+  solve
+      ->add_option("--objective", options.objective,
+                   "max-tracks: most disjoint tracks; min-error: every target if possible, "
+                   "least total error (default max-tracks)")
+      ->type_name("OBJECTIVE");
+  solve
+      ->add_option("--initial", options.initial_path,
+                   "Warm start: an assignment JSON, e.g. a previous output; every track must be "
+                   "a candidate, no two sharing a sensor or target")
+      ->type_name("ASSIGNMENT.json");
+  CLI::Option* threshold_option = solve->add_option(
+      "--threshold", threshold,
+      "Largest error of a candidate track, >= 0 (default inf). Scene form: the smaller of this "
+      "and the file's threshold; explicit form: drops listed tracks above it");
+  threshold_option->type_name("X");
+  CLI::Option* time_limit_option = solve->add_option(
+      "--time-limit", time_limit,
+      "Wall-clock budget of the assigner in seconds, > 0 (default inf); searches that stop "
+      "early say so in stats");
+  time_limit_option->type_name("S");
+  CLI::Option* threads_option = solve->add_option(
+      "--threads", threads,
+      "Threads building a scene's candidates, 1 to " + std::to_string(foa::io::kMaxThreads) +
+          " (default 1); the answer does not depend on it");
+  threads_option->type_name("N");
+  CLI::Option* metric_option = solve->add_option(
+      "--metric", metric,
+      "Error metric for a scene, overriding the file's: " + Join(metrics.names()) +
+          " (default: the file's, else posterior-det)");
+  metric_option->type_name("NAME");
+  CLI::Option* out_option = solve->add_option(
+      "--out", out, "Write the JSON to FILE (atomically: complete or not at all)");
+  out_option->type_name("FILE");
+
+  CLI::App* list_assigners = app.add_subcommand(
+      "assigners", "List the assigners with their objectives, guarantees and running times");
+  CLI::App* list_metrics = app.add_subcommand("metrics", "List the error metrics");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::Success& help) {
+    return app.exit(help);
+  } catch (const CLI::ParseError& error) {
+    std::cerr << "command line: " << foa::io::OneLine(error.what()) << "\n";
+    return kExitBadInput;
+  }
+
+  foa::logger()->set_level(foa::io::ParseLogLevel("--log-level", log_level));
+  std::string output;
+  if (solve->parsed()) {
+    if (threshold_option->count() > 0) {
+      options.threshold = foa::io::ParseNumberOption("--threshold", threshold);
+    }
+    if (time_limit_option->count() > 0) {
+      options.time_limit_seconds = foa::io::ParseNumberOption("--time-limit", time_limit);
+    }
+    if (threads_option->count() > 0) {
+      options.num_threads = foa::io::ParseIntegerOption("--threads", threads);
+    }
+    if (metric_option->count() > 0) options.metric = metric;
+    if (out_option->count() > 0 && out.empty()) {
+      throw foa::InputError("command line", "--out", "needs a file name");
+    }
+    output = foa::io::Solve(options, metrics, assigners).json;
+    if (!out.empty()) {
+      foa::io::WriteTextFileAtomically(out, output);
+      return 0;
+    }
+  } else if (list_assigners->parsed()) {
+    output = foa::io::ListAssigners(assigners);
+  } else if (list_metrics->parsed()) {
+    output = foa::io::ListMetrics(metrics);
+  }
+  if (!(std::cout << output << std::flush)) throw foa::InputError("stdout", "", "cannot write");
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return Run(argc, argv);
+  } catch (const foa::InputError& error) {
+    std::cerr << foa::io::OneLine(error.what()) << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& error) {
+    std::cerr << "foa: internal error: " << foa::io::OneLine(error.what()) << "\n";
+    return kExitInternalError;
+  } catch (...) {
+    std::cerr << "foa: internal error: unknown exception\n";
+    return kExitInternalError;
+  }
+}

@@ -1,0 +1,138 @@
+// Assigner: chooses disjoint candidate tracks — which sensor pair tracks
+// which target this step.
+//
+// Three objects, as OMPL's SpaceInformation / ProblemDefinition / Planner:
+// the Scene (sensors, occluders), the AssignmentProblem (this step's
+// candidates, the objective, a warm start) and the Assigner. Every assigner
+// declares what it can do in AssignerTraits; outcomes (time limit reached,
+// precondition not met, objective not supported) come back in the
+// AssignmentResult's status and message, never as exceptions.
+//
+//   foa::AssignmentProblem problem{.candidates = candidates};
+//   std::unique_ptr<foa::Assigner> assigner = registry.Create("2-local");
+//   foa::AssignmentResult result = assigner->Solve(problem);
+//   std::cout << result.BriefReport() << "\n";
+//
+// The objectives:
+//  * kMaxTracks (paper 3.5): as many disjoint tracks as possible; among
+//    equal counts, lower total error where the algorithm can.
+//  * kMinError (paper 3.1, FOA proper): track every target if possible with
+//    the least total error; if not all can be tracked, as many as possible,
+//    then the least total error.
+// Both rank solutions (count first, then total error); they differ in what
+// an algorithm promises: a max-tracks ratio bounds OPT count / our count, a
+// min-error ratio bounds our total error / OPT total error.
+//
+// Warnings:
+//  1. An assigner object is immutable once made: Solve() is const and may
+//     run concurrently on different problems.
+//  2. `seconds` is the wall time inside Solve(), including any greedy start.
+#pragma once
+
+#include <limits>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "foa/candidate_set.h"
+#include "foa/scene.h"
+#include "foa/target_belief.h"
+
+namespace foa {
+
+enum class Objective { kMaxTracks, kMinError };
+
+// "max-tracks" or "min-error".
+const char* ObjectiveName(Objective objective);
+std::optional<Objective> ParseObjective(std::string_view name);
+
+struct AssignerTraits {
+  bool supports_max_tracks = false;
+  bool supports_min_error = false;
+  // The answer is a proven optimum whenever Solve() reports proven_optimal.
+  bool exact = false;
+  // Proven worst-case ratio OPT count / our count for kMaxTracks (>= 1).
+  std::optional<double> max_tracks_ratio;
+  // Proven worst-case ratio our total error / OPT total error for kMinError.
+  std::optional<double> min_error_ratio;
+  // The assigner needs the scene (problem.scene not null).
+  bool needs_scene = false;
+  // One line for `foa assigners`: source, guarantee, running time.
+  std::string summary;
+
+  bool Supports(Objective objective) const {
+    return objective == Objective::kMaxTracks ? supports_max_tracks : supports_min_error;
+  }
+};
+
+struct AssignmentProblem {
+  const CandidateSet& candidates;
+  Objective objective = Objective::kMaxTracks;
+  // Present when the instance came from a scene (geometric assigners need it).
+  const Scene* scene = nullptr;
+  std::span<const TargetBelief> beliefs = {};
+  // Warm start: ids of a disjoint set of candidates, for assigners that
+  // improve a given solution; empty for none.
+  std::vector<int> initial = {};
+  // Wall-clock budget, s, > 0, for assigners that search; +inf for none.
+  double time_limit_seconds = std::numeric_limits<double>::infinity();
+};
+
+enum class SolveStatus {
+  kSolved,               // the algorithm ran to its end
+  kTimeLimitReached,     // stopped by the time limit; best answer found so far
+  kPreconditionFailed,   // the instance lacks what the assigner needs
+  kUnsupportedObjective  // traits().Supports(objective) is false
+};
+
+const char* SolveStatusName(SolveStatus status);
+
+struct AssignerStats {
+  std::optional<long long> improving_swaps;  // local search: swaps applied
+  std::optional<long long> passes;           // local search: passes over the candidates
+  std::optional<bool> proven_optimal;        // exact search: optimality proven
+  std::optional<long long> nodes;            // exact search: branch-and-bound nodes
+};
+
+struct AssignmentResult {
+  SolveStatus status = SolveStatus::kSolved;
+  std::string message;  // why it stopped, for any status but kSolved
+
+  // The chosen candidate ids, ordered by target.
+  std::vector<int> track_ids;
+  int num_tracks = 0;
+  double total_error = 0.0;
+  double max_error = 0.0;  // 0 when there is no track
+  std::vector<int> untracked_targets;  // ascending
+  double seconds = 0.0;                // wall time inside Solve()
+  AssignerStats stats;
+
+  // One line: status, tracks, errors, time, stats.
+  std::string BriefReport() const;
+};
+
+// True when `ids` are distinct candidate ids whose tracks share no sensor
+// and no target; otherwise the first offence in *why.
+bool IsPacking(const CandidateSet& candidates, std::span<const int> ids, std::string* why);
+
+class Assigner {
+ public:
+  virtual ~Assigner() = default;
+
+  virtual AssignerTraits traits() const = 0;
+
+  // Checks the problem against the traits and the warm start, runs Assign(),
+  // checks the answer is a packing (FOA_CHECK), and fills the figures.
+  AssignmentResult Solve(const AssignmentProblem& problem) const;
+
+ protected:
+  // The algorithm: returns the chosen candidate ids (a packing), and may set
+  // result->status, message and stats. Called only with a supported
+  // objective, a valid warm start, and a scene when traits().needs_scene.
+  virtual std::vector<int> Assign(const AssignmentProblem& problem,
+                                  AssignmentResult* result) const = 0;
+};
+
+}  // namespace foa

@@ -1,0 +1,63 @@
+// CandidateSet: the valid tracks of one time step, as a flat array plus
+// compressed indices from each sensor and each target to the candidates that
+// use it (STYLE.md §4). Never a dense sensors^2 x targets table.
+//
+// Built once per step (by ValidTrackBuilder, or from an explicit instance),
+// then read by the assigners. Candidate ids are positions in tracks().
+//
+//   std::vector<foa::CandidateTrack> tracks = {{0, 1, 0, 0.5}, {1, 2, 0, 0.7}};
+//   foa::CandidateSet candidates(/*num_sensors=*/3, /*num_targets=*/1, std::move(tracks));
+//   for (int id : candidates.of_sensor(1)) { ... }   // both candidates
+//
+// Warnings:
+//  1. The constructor checks (FOA_CHECK) that every track is well formed:
+//     0 <= a < b < num_sensors, 0 <= target < num_targets, finite error >= 0,
+//     no (a, b, target) twice. Input readers validate first and report
+//     InputErrors; these checks catch programming errors.
+//  2. Memory: 24 bytes per candidate plus 12 bytes of indices, plus 8 bytes
+//     per sensor and per target.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "foa/candidate_track.h"
+
+namespace foa {
+
+class CandidateSet {
+ public:
+  CandidateSet() = default;
+  CandidateSet(int num_sensors, int num_targets, std::vector<CandidateTrack> tracks);
+
+  int num_sensors() const { return num_sensors_; }
+  int num_targets() const { return num_targets_; }
+  int size() const { return static_cast<int>(tracks_.size()); }
+  bool empty() const { return tracks_.empty(); }
+
+  std::span<const CandidateTrack> tracks() const { return tracks_; }
+  const CandidateTrack& operator[](int id) const { return tracks_[id]; }
+
+  // Ids of the candidates that use `sensor` (as a or b), ascending.
+  std::span<const std::int32_t> of_sensor(int sensor) const;
+  // Ids of the candidates that track `target`, ascending.
+  std::span<const std::int32_t> of_target(int target) const;
+
+  // The id of the candidate (a, b, target), with a and b in either order,
+  // or -1. O(candidates of the target).
+  int Find(int sensor_a, int sensor_b, int target) const;
+
+ private:
+  int num_sensors_ = 0;
+  int num_targets_ = 0;
+  std::vector<CandidateTrack> tracks_;
+  // CSR indices: the candidates of sensor s are sensor_ids_[sensor_begin_[s]
+  // .. sensor_begin_[s + 1]), likewise for targets.
+  std::vector<std::int64_t> sensor_begin_;
+  std::vector<std::int32_t> sensor_ids_;
+  std::vector<std::int64_t> target_begin_;
+  std::vector<std::int32_t> target_ids_;
+};
+
+}  // namespace foa

@@ -1,0 +1,53 @@
+// Assignment JSON: the answer of `foa solve` as a file, and reading such a
+// file back as a warm start (`foa solve --initial`). docs/formats.md lists
+// every field.
+//
+//   {
+//     "assigner": "2-local",
+//     "objective": "max-tracks",
+//     "tracks": [
+//       {"sensors": [0, 1], "target": 0, "error": 0.5}
+//     ],
+//     "num_tracks": 1, "total_error": 0.5, "max_error": 0.5,
+//     "untracked_targets": [1], "seconds": 1.5e-05,
+//     "stats": {"status": "solved", "num_candidates": 3, "improving_swaps": 0, "passes": 1}
+//   }
+//
+//   std::string text = foa::io::FormatAssignment(result, candidates, "2-local",
+//                                                foa::Objective::kMaxTracks);
+//   std::vector<int> initial = foa::io::ReadAssignment("previous.json", candidates);
+//
+// Warnings:
+//  1. Reading uses only each track's "sensors" and "target": the other
+//     members are figures derived from them and are ignored, so the output
+//     of any foa version (or a hand-written {"tracks": [...]}) is accepted.
+//  2. Every listed track must be a candidate of the instance being solved,
+//     and no two may share a sensor or a target; otherwise InputError names
+//     "/tracks/<i>".
+//  3. A figure that is not finite (a total error overflowing a double) is
+//     written as null: JSON has no infinity.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "foa/assigner.h"
+#include "foa/candidate_set.h"
+
+namespace foa::io {
+
+// The assignment JSON of `result`, solved by `assigner` over `candidates`
+// for `objective`; one track per line, ends with a newline.
+std::string FormatAssignment(const AssignmentResult& result, const CandidateSet& candidates,
+                             std::string_view assigner, Objective objective);
+
+// The candidate ids of the tracks an assignment file lists, in file order:
+// a packing of `candidates`. `source` names the text in error messages.
+std::vector<int> ParseAssignment(std::string_view text, const std::string& source,
+                                 const CandidateSet& candidates);
+
+// ParseAssignment() of the file at `path`.
+std::vector<int> ReadAssignment(const std::string& path, const CandidateSet& candidates);
+
+}  // namespace foa::io

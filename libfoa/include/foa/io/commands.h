@@ -1,0 +1,86 @@
+// The `foa` command line's commands as library functions: apps/foa only
+// wires command-line arguments to these (docs/cli.md).
+//
+//   foa::MetricRegistry metrics;
+//   foa::AssignerRegistry assigners;
+//   foa::plugins::RegisterBuiltins(metrics, assigners);
+//   foa::io::SolveOptions options;
+//   options.instance_path = "scene.json";
+//   options.threshold = foa::io::ParseNumberOption("--threshold", "2.5");
+//   foa::io::SolveOutcome outcome = foa::io::Solve(options, metrics, assigners);
+//   std::cout << outcome.json;
+//
+// Warnings:
+//  1. Bad input — the instance, the warm start, an option value, an unknown
+//     name — throws foa::InputError whose location is the JSON pointer or the
+//     option ("--threshold"); the application prints what() as one line
+//     (OneLine) and exits with status 2. A broken invariant
+//     (foa::InvariantError) is a bug: exit status 1.
+//  2. Solve() writes no file: the caller decides where the JSON goes
+//     (stdout, or WriteTextFileAtomically()).
+#pragma once
+
+#include <spdlog/common.h>
+
+#include <limits>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "foa/assigner.h"
+#include "foa/registry.h"
+
+namespace foa::io {
+
+// The most worker threads --threads accepts.
+inline constexpr int kMaxThreads = 1024;
+
+// What `foa solve` was asked; the defaults are the command line's.
+struct SolveOptions {
+  std::string instance_path;
+  std::string assigner = "2-local";
+  std::string objective = "max-tracks";
+  // An assignment JSON file to start from; empty for none.
+  std::string initial_path;
+  // Overrides the scene's metric; scene-form instances only.
+  std::optional<std::string> metric;
+  // delta_0, >= 0: the largest error of a candidate. For a scene the
+  // smaller of this and the file's "threshold" applies; an explicit
+  // instance's tracks above it are dropped.
+  double threshold = std::numeric_limits<double>::infinity();
+  // Wall-clock budget of the assigner, s, > 0.
+  double time_limit_seconds = std::numeric_limits<double>::infinity();
+  // Threads of the valid-track builder, in [1, kMaxThreads].
+  int num_threads = 1;
+};
+
+struct SolveOutcome {
+  AssignmentResult result;
+  int num_candidates = 0;
+  std::string json;  // FormatAssignment() of the result
+};
+
+// Reads the instance (and warm start), builds or prunes the candidates,
+// runs the assigner. Throws InputError for anything wrong with the options
+// or the files, before any solving starts.
+SolveOutcome Solve(const SolveOptions& options, const MetricRegistry& metrics,
+                   const AssignerRegistry& assigners);
+
+// Text for `foa assigners`: every registered assigner with its description
+// and traits (objectives, exact, proven ratios, needs a scene, summary).
+std::string ListAssigners(const AssignerRegistry& assigners);
+// Text for `foa metrics`: every registered metric with its description.
+std::string ListMetrics(const MetricRegistry& metrics);
+
+// The value of a numeric option: a decimal number, "inf" allowed; anything
+// else is InputError("command line", option, ...). Ranges are Solve()'s.
+double ParseNumberOption(std::string_view option, std::string_view text);
+// The value of an integer option (an int).
+int ParseIntegerOption(std::string_view option, std::string_view text);
+// trace, debug, info, warn, error, critical or off.
+spdlog::level::level_enum ParseLogLevel(std::string_view option, std::string_view text);
+
+// `message` with control characters (newlines) escaped: one line of stderr.
+std::string OneLine(std::string_view message);
+
+}  // namespace foa::io

@@ -1,0 +1,79 @@
+// Instance JSON: reading a focus-of-attention instance from a file, in
+// either of its two forms (docs/formats.md has every field, unit and limit).
+//
+//  * Explicit form — any cost function, the paper's section 3.1 reduction
+//    from 3D-assignment: the candidate tracks are listed directly.
+//      {"num_sensors": 4, "num_targets": 2,
+//       "tracks": [[0, 1, 0, 0.5], [2, 3, 1, 1.25]]}
+//  * Scene form — sensors, targets and occluders; the candidates are built
+//    from it with an error metric and a threshold (paper 3.5's valid tracks).
+//      {"sensors": [{"kind": "bearing", "position": [0, 0]}, ...],
+//       "targets": [{"position": [3, 4]}], "metric": "posterior-det"}
+//
+// The form is decided by the top-level member "tracks" (explicit) or
+// "sensors" (scene); both or neither is an error.
+//
+//   foa::io::Instance instance = foa::io::ReadInstance("scene.json");
+//   if (const auto* scene = std::get_if<foa::io::SceneInstance>(&instance.form)) { ... }
+//
+// Warnings:
+//  1. Every problem with the input throws foa::InputError(source, JSON
+//     pointer, message), e.g. "in.json: /tracks/3/0: sensor index 7 out of
+//     range [0, 5)". Nothing else is thrown for bad input.
+//  2. Strict: unknown member names are errors (a typo such as "sigmaa" must
+//     not silently fall back to a default), and so are duplicate keys.
+//  3. Sizes are limited before anything is allocated: at most kMaxCount
+//     sensors and targets, nesting at most 64 deep. Memory for the explicit
+//     form is about 90 bytes per track while parsing (the text, plus the
+//     tracks, read one at a time without a JSON tree of them).
+#pragma once
+
+#include <limits>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+#include "foa/candidate_track.h"
+#include "foa/scene.h"
+#include "foa/target_belief.h"
+
+namespace foa::io {
+
+// The most sensors, and the most targets, an instance may have.
+inline constexpr int kMaxCount = 10'000'000;
+// The metric of a scene that names none.
+inline constexpr const char* kDefaultMetric = "posterior-det";
+
+struct ExplicitInstance {
+  int num_sensors = 0;
+  int num_targets = 0;
+  // In file order, each with sensor_a < sensor_b (a file may list either
+  // order), all distinct and in range.
+  std::vector<CandidateTrack> tracks;
+};
+
+struct SceneInstance {
+  Scene scene;
+  std::vector<TargetBelief> beliefs;  // one per target, in file order
+  // "metric", when the file names one; kDefaultMetric applies otherwise.
+  // Not checked against a registry here.
+  std::optional<std::string> metric;
+  // "threshold", delta_0 >= 0; +inf when absent.
+  double threshold = std::numeric_limits<double>::infinity();
+};
+
+struct Instance {
+  std::string source;  // the file name as given, for later messages
+  std::variant<ExplicitInstance, SceneInstance> form;
+};
+
+// Parses instance JSON text; `source` names it in error messages.
+Instance ParseInstance(std::string_view text, const std::string& source);
+
+// Reads and parses the file at `path` (source = path as given); an
+// unreadable file is an InputError too.
+Instance ReadInstance(const std::string& path);
+
+}  // namespace foa::io

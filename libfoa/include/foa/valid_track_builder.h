@@ -1,0 +1,60 @@
+// ValidTrackBuilder: the candidate tracks of one time step — every (a, b, k)
+// whose sensors both see target k and whose error is at most the threshold
+// delta_0 (paper 3.5's valid tracks).
+//
+// Visibility (range, field of view, occlusion) is decided per (sensor,
+// target) before any pair is formed — the paper's "delete all triples that
+// contain both c_i and t_j" — so each target costs one visibility test per
+// sensor and one ErrorMetric::EvaluatePairs call over the m (m - 1) / 2
+// pairs of the m sensors that see it: O(targets x sensors x occluder
+// vertices) for visibility, plus the metric's cost.
+//
+//   foa::ValidTrackBuilder::Options options;
+//   options.threshold = 2.0;
+//   options.num_threads = 4;
+//   foa::CandidateSet candidates =
+//       foa::ValidTrackBuilder(options).Build(scene, beliefs, metric);
+//
+// Warnings:
+//  1. The output is deterministic: ordered by target, then by (a, b), the
+//     same for any thread count.
+//  2. Pairs with an infinite error are never candidates, whatever the
+//     threshold.
+//  3. A metric that returns NaN or a negative error breaks its contract:
+//     Build throws foa::InvariantError (FOA_CHECK), from any thread count.
+#pragma once
+
+#include <limits>
+#include <span>
+#include <string>
+
+#include "foa/candidate_set.h"
+#include "foa/error_metric.h"
+#include "foa/scene.h"
+#include "foa/target_belief.h"
+
+namespace foa {
+
+class ValidTrackBuilder {
+ public:
+  struct Options {
+    // delta_0: the largest error of a valid track, >= 0; +inf keeps every
+    // finite-error pair of sensors that both see the target.
+    double threshold = std::numeric_limits<double>::infinity();
+    // Worker threads over targets, >= 1.
+    int num_threads = 1;
+
+    bool IsValid(std::string* why) const;
+  };
+
+  ValidTrackBuilder() = default;
+  explicit ValidTrackBuilder(Options options);
+
+  CandidateSet Build(const Scene& scene, std::span<const TargetBelief> beliefs,
+                     const ErrorMetric& metric) const;
+
+ private:
+  Options options_;
+};
+
+}  // namespace foa

@@ -1,0 +1,158 @@
+#include "foa/io/assignment_json.h"
+
+#include <climits>
+
+#include "foa/io/text_file.h"
+#include "json_reader.h"
+
+namespace foa::io {
+namespace {
+
+using internal::ChildPointer;
+using internal::Describe;
+using internal::Json;
+using internal::JsonReader;
+
+// JSON text of a scalar: numbers round-trip exactly, strings are escaped,
+// non-finite numbers become null.
+template <typename T>
+std::string Scalar(const T& value) {
+  return Json(value).dump();
+}
+
+void AppendMember(std::string* out, std::string_view indent, std::string_view key,
+                  const std::string& value, bool last = false) {
+  *out += indent;
+  *out += Scalar(key);
+  *out += ": ";
+  *out += value;
+  *out += last ? "\n" : ",\n";
+}
+
+std::string Stats(const AssignmentResult& result, const CandidateSet& candidates) {
+  std::vector<std::pair<std::string_view, std::string>> members;
+  members.emplace_back("status", Scalar(SolveStatusName(result.status)));
+  if (!result.message.empty()) members.emplace_back("message", Scalar(result.message));
+  members.emplace_back("num_candidates", Scalar(candidates.size()));
+  const AssignerStats& stats = result.stats;
+  if (stats.improving_swaps)
+    members.emplace_back("improving_swaps", Scalar(*stats.improving_swaps));
+  if (stats.passes) members.emplace_back("passes", Scalar(*stats.passes));
+  if (stats.proven_optimal) members.emplace_back("proven_optimal", Scalar(*stats.proven_optimal));
+  if (stats.nodes) members.emplace_back("nodes", Scalar(*stats.nodes));
+  std::string text = "{\n";
+  for (std::size_t i = 0; i < members.size(); ++i) {
+    AppendMember(&text, "    ", members[i].first, members[i].second, i + 1 == members.size());
+  }
+  return text + "  }";
+}
+
+// /tracks/<index>: {"sensors": [a, b], "target": k, ...}.
+struct ListedTrack {
+  double sensor_a;
+  double sensor_b;
+  double target;
+};
+
+ListedTrack ReadListedTrack(const JsonReader& reader, const Json& element,
+                            const std::string& pointer) {
+  if (!element.is_object()) {
+    reader.Fail(pointer,
+                "must be a track {\"sensors\": [a, b], \"target\": k}, got " + Describe(element));
+  }
+  const std::string sensors_pointer = ChildPointer(pointer, "sensors");
+  const Json& sensors = reader.Require(element, pointer, "sensors");
+  if (!sensors.is_array() || sensors.size() != 2) {
+    reader.Fail(sensors_pointer,
+                "must be a sensor pair [a, b], got " + Describe(sensors) +
+                    (sensors.is_array() ? " of " + std::to_string(sensors.size()) : std::string()));
+  }
+  return {reader.NonNegativeInteger(sensors[0], ChildPointer(sensors_pointer, std::size_t{0})),
+          reader.NonNegativeInteger(sensors[1], ChildPointer(sensors_pointer, std::size_t{1})),
+          reader.NonNegativeInteger(reader.Require(element, pointer, "target"),
+                                    ChildPointer(pointer, "target"))};
+}
+
+}  // namespace
+
+std::string FormatAssignment(const AssignmentResult& result, const CandidateSet& candidates,
+                             std::string_view assigner, Objective objective) {
+  std::string tracks = "[";
+  for (std::size_t i = 0; i < result.track_ids.size(); ++i) {
+    const CandidateTrack& track = candidates[result.track_ids[i]];
+    tracks += i == 0 ? "\n" : ",\n";
+    tracks += "    {\"sensors\": [" + std::to_string(track.sensor_a) + ", " +
+              std::to_string(track.sensor_b) + "], \"target\": " + std::to_string(track.target) +
+              ", \"error\": " + Scalar(track.error) + "}";
+  }
+  tracks += result.track_ids.empty() ? "]" : "\n  ]";
+
+  std::string untracked = "[";
+  for (std::size_t i = 0; i < result.untracked_targets.size(); ++i) {
+    if (i > 0) untracked += ", ";
+    untracked += std::to_string(result.untracked_targets[i]);
+  }
+  untracked += "]";
+
+  std::string text = "{\n";
+  AppendMember(&text, "  ", "assigner", Scalar(assigner));
+  AppendMember(&text, "  ", "objective", Scalar(ObjectiveName(objective)));
+  AppendMember(&text, "  ", "tracks", tracks);
+  AppendMember(&text, "  ", "num_tracks", Scalar(result.num_tracks));
+  AppendMember(&text, "  ", "total_error", Scalar(result.total_error));
+  AppendMember(&text, "  ", "max_error", Scalar(result.max_error));
+  AppendMember(&text, "  ", "untracked_targets", untracked);
+  AppendMember(&text, "  ", "seconds", Scalar(result.seconds));
+  AppendMember(&text, "  ", "stats", Stats(result, candidates), /*last=*/true);
+  return text + "}\n";
+}
+
+std::vector<int> ParseAssignment(std::string_view text, const std::string& source,
+                                 const CandidateSet& candidates) {
+  const JsonReader reader(source);
+  std::vector<int> ids;
+  // Which listed track (its index in the file) holds each sensor and target.
+  std::vector<int> sensor_owner(candidates.num_sensors(), -1);
+  std::vector<int> target_owner(candidates.num_targets(), -1);
+  const internal::StreamedArray streamed{
+      "tracks", [&](const Json& element, std::size_t index) {
+        const std::string pointer = ChildPointer("/tracks", index);
+        const ListedTrack track = ReadListedTrack(reader, element, pointer);
+        const bool representable =
+            track.sensor_a <= INT_MAX && track.sensor_b <= INT_MAX && track.target <= INT_MAX;
+        const int id = representable ? candidates.Find(static_cast<int>(track.sensor_a),
+                                                       static_cast<int>(track.sensor_b),
+                                                       static_cast<int>(track.target))
+                                     : -1;
+        if (id < 0) {
+          reader.Fail(pointer, "sensors " + internal::FormatInteger(track.sensor_a) + " and " +
+                                   internal::FormatInteger(track.sensor_b) + " with target " +
+                                   internal::FormatInteger(track.target) +
+                                   " is not a candidate track of this instance");
+        }
+        const CandidateTrack& candidate = candidates[id];
+        auto claim = [&](std::vector<int>& owner, int key, const char* what) {
+          if (owner[key] >= 0) {
+            reader.Fail(pointer, std::string("uses ") + what + " " + std::to_string(key) +
+                                     ", as /tracks/" + std::to_string(owner[key]) + " does");
+          }
+          owner[key] = static_cast<int>(index);
+        };
+        claim(sensor_owner, candidate.sensor_a, "sensor");
+        claim(sensor_owner, candidate.sensor_b, "sensor");
+        claim(target_owner, candidate.target, "target");
+        ids.push_back(id);
+      }};
+  const Json root = internal::ParseDocument(text, source, &streamed);
+  if (!root.is_object()) {
+    reader.Fail("", "an assignment must be a JSON object, got " + Describe(root));
+  }
+  reader.ExpectArray(reader.Require(root, "", "tracks"), "/tracks", "tracks", INT_MAX);
+  return ids;
+}
+
+std::vector<int> ReadAssignment(const std::string& path, const CandidateSet& candidates) {
+  return ParseAssignment(ReadTextFile(path), path, candidates);
+}
+
+}  // namespace foa::io

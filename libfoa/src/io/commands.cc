@@ -1,0 +1,226 @@
+#include "foa/io/commands.h"
+
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <memory>
+#include <span>
+#include <sstream>
+#include <variant>
+#include <vector>
+
+#include "foa/error_metric.h"
+#include "foa/input_error.h"
+#include "foa/io/assignment_json.h"
+#include "foa/io/instance_json.h"
+#include "foa/logger.h"
+#include "foa/valid_track_builder.h"
+#include "json_reader.h"
+
+namespace foa::io {
+namespace {
+
+const char* const kCommandLine = "command line";
+
+[[noreturn]] void FailOption(std::string_view option, const std::string& message) {
+  throw InputError(kCommandLine, std::string(option), message);
+}
+
+std::string Format(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
+void CheckRanges(const SolveOptions& options) {
+  if (!(options.threshold >= 0)) {
+    FailOption("--threshold", "must be a number >= 0, got " + Format(options.threshold));
+  }
+  if (!(options.time_limit_seconds > 0)) {
+    FailOption("--time-limit",
+               "must be a number of seconds > 0, got " + Format(options.time_limit_seconds));
+  }
+  if (options.num_threads < 1 || options.num_threads > kMaxThreads) {
+    FailOption("--threads", "must be an integer in [1, " + std::to_string(kMaxThreads) + "], got " +
+                                std::to_string(options.num_threads));
+  }
+}
+
+Objective CheckObjective(const SolveOptions& options, const Assigner& assigner,
+                         const AssignerRegistry& assigners) {
+  const std::optional<Objective> objective = ParseObjective(options.objective);
+  if (!objective) {
+    FailOption("--objective",
+               "unknown objective '" + options.objective + "' (known: max-tracks, min-error)");
+  }
+  if (!assigner.traits().Supports(*objective)) {
+    std::string able;
+    for (const std::string& name : assigners.names()) {
+      if (assigners.Create(name)->traits().Supports(*objective)) {
+        able += (able.empty() ? "" : ", ") + name;
+      }
+    }
+    FailOption("--objective", "assigner '" + options.assigner + "' does not support objective " +
+                                  options.objective +
+                                  " (assigners that do: " + (able.empty() ? "none" : able) + ")");
+  }
+  return *objective;
+}
+
+// The candidates of an explicit instance: its tracks up to the threshold.
+CandidateSet PruneTracks(ExplicitInstance& instance, double threshold) {
+  std::erase_if(instance.tracks,
+                [threshold](const CandidateTrack& track) { return track.error > threshold; });
+  return CandidateSet(instance.num_sensors, instance.num_targets, std::move(instance.tracks));
+}
+
+// The candidates of a scene: its valid tracks (paper 3.5).
+CandidateSet BuildTracks(const SceneInstance& instance, const std::string& source,
+                         const ErrorMetric* override_metric, const SolveOptions& options,
+                         const MetricRegistry& metrics) {
+  std::unique_ptr<ErrorMetric> file_metric;
+  if (override_metric == nullptr) {
+    file_metric = metrics.Create(instance.metric.value_or(kDefaultMetric), source, "/metric");
+  }
+  ValidTrackBuilder::Options builder_options;
+  builder_options.threshold = std::min(instance.threshold, options.threshold);
+  builder_options.num_threads = options.num_threads;
+  return ValidTrackBuilder(builder_options)
+      .Build(instance.scene, instance.beliefs,
+             override_metric != nullptr ? *override_metric : *file_metric);
+}
+
+std::string Objectives(const AssignerTraits& traits) {
+  std::string names;
+  for (Objective objective : {Objective::kMaxTracks, Objective::kMinError}) {
+    if (traits.Supports(objective))
+      names += (names.empty() ? "" : ", ") + std::string(ObjectiveName(objective));
+  }
+  return names.empty() ? "none" : names;
+}
+
+std::string Ratios(const AssignerTraits& traits) {
+  std::string ratios;
+  if (traits.max_tracks_ratio) {
+    ratios += "max-tracks: OPT count / ours <= " + Format(*traits.max_tracks_ratio);
+  }
+  if (traits.min_error_ratio) {
+    ratios += (ratios.empty() ? "" : "; ") + std::string("min-error: ours / OPT error <= ") +
+              Format(*traits.min_error_ratio);
+  }
+  return ratios.empty() ? "none" : ratios;
+}
+
+}  // namespace
+
+SolveOutcome Solve(const SolveOptions& options, const MetricRegistry& metrics,
+                   const AssignerRegistry& assigners) {
+  // Options first: a typo fails at once, not after reading a large file.
+  CheckRanges(options);
+  const std::unique_ptr<Assigner> assigner =
+      assigners.Create(options.assigner, kCommandLine, "--assigner");
+  const Objective objective = CheckObjective(options, *assigner, assigners);
+  std::unique_ptr<ErrorMetric> override_metric;
+  if (options.metric) override_metric = metrics.Create(*options.metric, kCommandLine, "--metric");
+
+  Instance instance = ReadInstance(options.instance_path);
+  CandidateSet candidates;
+  const Scene* scene = nullptr;
+  std::span<const TargetBelief> beliefs;
+  if (auto* explicit_form = std::get_if<ExplicitInstance>(&instance.form)) {
+    if (options.metric) {
+      FailOption("--metric", "applies to scene-form instances only, and " + instance.source +
+                                 " is in explicit form");
+    }
+    candidates = PruneTracks(*explicit_form, options.threshold);
+  } else {
+    const SceneInstance& scene_form = std::get<SceneInstance>(instance.form);
+    candidates = BuildTracks(scene_form, instance.source, override_metric.get(), options, metrics);
+    scene = &scene_form.scene;
+    beliefs = scene_form.beliefs;
+  }
+  logger()->info("{}: {} candidate tracks", instance.source, candidates.size());
+  if (assigner->traits().needs_scene && scene == nullptr) {
+    FailOption("--assigner", "assigner '" + options.assigner +
+                                 "' needs a scene-form instance, and " + instance.source +
+                                 " is in explicit form");
+  }
+
+  AssignmentProblem problem{.candidates = candidates,
+                            .objective = objective,
+                            .scene = scene,
+                            .beliefs = beliefs,
+                            .initial = {},
+                            .time_limit_seconds = options.time_limit_seconds};
+  if (!options.initial_path.empty()) {
+    problem.initial = ReadAssignment(options.initial_path, candidates);
+  }
+
+  SolveOutcome outcome;
+  outcome.result = assigner->Solve(problem);
+  outcome.num_candidates = candidates.size();
+  logger()->info("{}: {}", options.assigner, outcome.result.BriefReport());
+  outcome.json = FormatAssignment(outcome.result, candidates, options.assigner, objective);
+  return outcome;
+}
+
+std::string ListAssigners(const AssignerRegistry& assigners) {
+  std::string text;
+  for (const std::string& name : assigners.names()) {
+    const AssignerTraits traits = assigners.Create(name)->traits();
+    text += name + "\n";
+    text += "    " + assigners.description(name) + "\n";
+    text += "    objectives: " + Objectives(traits) + "\n";
+    text += "    exact: " + std::string(traits.exact ? "yes" : "no") + "\n";
+    text += "    proven ratio: " + Ratios(traits) + "\n";
+    text += "    needs a scene: " + std::string(traits.needs_scene ? "yes" : "no") + "\n";
+    if (!traits.summary.empty()) text += "    " + traits.summary + "\n";
+  }
+  return text;
+}
+
+std::string ListMetrics(const MetricRegistry& metrics) {
+  std::string text;
+  for (const std::string& name : metrics.names()) {
+    text += name + "\n    " + metrics.description(name) + "\n";
+  }
+  return text;
+}
+
+double ParseNumberOption(std::string_view option, std::string_view text) {
+  double value = 0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (error != std::errc() || end != text.data() + text.size()) {
+    FailOption(option, "must be a number, got '" + internal::Printable(text) + "'");
+  }
+  return value;
+}
+
+int ParseIntegerOption(std::string_view option, std::string_view text) {
+  int value = 0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (error == std::errc::result_out_of_range) {
+    FailOption(option, "'" + internal::Printable(text) + "' is too large");
+  }
+  if (error != std::errc() || end != text.data() + text.size()) {
+    FailOption(option, "must be an integer, got '" + internal::Printable(text) + "'");
+  }
+  return value;
+}
+
+spdlog::level::level_enum ParseLogLevel(std::string_view option, std::string_view text) {
+  // In spdlog's order: level_enum(i) is kLevels[i].
+  static constexpr std::array<std::string_view, 7> kLevels = {"trace", "debug",    "info", "warn",
+                                                              "error", "critical", "off"};
+  for (std::size_t i = 0; i < kLevels.size(); ++i) {
+    if (text == kLevels[i]) return static_cast<spdlog::level::level_enum>(i);
+  }
+  FailOption(option, "unknown level '" + internal::Printable(text) +
+                         "' (known: trace, debug, info, warn, error, critical, off)");
+}
+
+std::string OneLine(std::string_view message) {
+  return internal::Printable(message, std::string_view::npos);
+}
+
+}  // namespace foa::io

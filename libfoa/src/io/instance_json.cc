@@ -1,0 +1,331 @@
+#include "foa/io/instance_json.h"
+
+#include <algorithm>
+#include <cstdint>
+#include <numeric>
+#include <tuple>
+
+#include "foa/io/text_file.h"
+#include "json_reader.h"
+
+namespace foa::io {
+namespace {
+
+using internal::ChildPointer;
+using internal::Describe;
+using internal::Json;
+using internal::JsonReader;
+
+// Candidate ids are int32 (CandidateSet).
+constexpr std::size_t kMaxTracks = INT32_MAX - 1;
+
+// A track as read, before the counts are known (the members may come in
+// any order): integral, non-negative indices, exact up to 2^53.
+struct RawTrack {
+  double sensor_a;
+  double sensor_b;
+  double target;
+  double error;
+};
+
+// /tracks/<index>: [a, b, k, error].
+RawTrack ReadRawTrack(const JsonReader& reader, const Json& element, std::size_t index) {
+  // The common case, checked without building any pointer text: three
+  // non-negative integer literals (nlohmann reads them as unsigned) and a
+  // number >= 0. Anything else goes through the checks below, which name
+  // the problem.
+  auto is_index = [](const Json& value) { return value.is_number_unsigned(); };
+  if (element.is_array() && element.size() == 4 && is_index(element[0]) && is_index(element[1]) &&
+      is_index(element[2]) && element[3].is_number() && element[3].get<double>() >= 0) {
+    return {element[0].get<double>(), element[1].get<double>(), element[2].get<double>(),
+            element[3].get<double>()};
+  }
+  const std::string pointer = ChildPointer("/tracks", index);
+  if (!element.is_array() || element.size() != 4) {
+    reader.Fail(pointer, "must be a track [a, b, k, error], got " +
+                             (element.is_array()
+                                  ? "an array of " + std::to_string(element.size()) + " elements"
+                                  : Describe(element)));
+  }
+  auto field = [&pointer](std::size_t i) { return ChildPointer(pointer, i); };
+  RawTrack track{reader.NonNegativeInteger(element[0], field(0)),
+                 reader.NonNegativeInteger(element[1], field(1)),
+                 reader.NonNegativeInteger(element[2], field(2)),
+                 reader.Number(element[3], field(3))};
+  if (track.error < 0) reader.Fail(field(3), "error must be >= 0, got " + element[3].dump());
+  return track;
+}
+
+std::string Range(int count) { return "[0, " + std::to_string(count) + ")"; }
+
+// The raw tracks, range-checked, as candidates with sensor_a < sensor_b.
+std::vector<CandidateTrack> ToCandidates(const JsonReader& reader, const std::vector<RawTrack>& raw,
+                                         int num_sensors, int num_targets) {
+  std::vector<CandidateTrack> tracks;
+  tracks.reserve(raw.size());
+  for (std::size_t i = 0; i < raw.size(); ++i) {
+    const RawTrack& track = raw[i];
+    auto check = [&](double index, int count, std::size_t field, const char* what) {
+      if (index >= count) {
+        reader.Fail(ChildPointer(ChildPointer("/tracks", i), field),
+                    std::string(what) + " index " + internal::FormatInteger(index) +
+                        " out of range " + Range(count));
+      }
+    };
+    check(track.sensor_a, num_sensors, 0, "sensor");
+    check(track.sensor_b, num_sensors, 1, "sensor");
+    check(track.target, num_targets, 2, "target");
+    const auto a = static_cast<std::int32_t>(track.sensor_a);
+    const auto b = static_cast<std::int32_t>(track.sensor_b);
+    if (a == b) {
+      reader.Fail(ChildPointer("/tracks", i), "both sensors are " + std::to_string(a) +
+                                                  "; a track needs two different sensors");
+    }
+    tracks.push_back(
+        {std::min(a, b), std::max(a, b), static_cast<std::int32_t>(track.target), track.error});
+  }
+  return tracks;
+}
+
+// Fails on the first repeated (a, b, k) — (b, a, k) counts as the same —
+// naming the later copy and the earlier one.
+void CheckDistinct(const JsonReader& reader, const std::vector<CandidateTrack>& tracks) {
+  std::vector<std::int32_t> order(tracks.size());
+  std::iota(order.begin(), order.end(), 0);
+  auto key = [&tracks](std::int32_t id) {
+    const CandidateTrack& track = tracks[id];
+    return std::tuple(track.target, track.sensor_a, track.sensor_b, id);
+  };
+  std::sort(order.begin(), order.end(),
+            [&key](std::int32_t x, std::int32_t y) { return key(x) < key(y); });
+  std::int32_t earlier = -1;
+  std::int32_t later = -1;
+  for (std::size_t i = 1; i < order.size(); ++i) {
+    const CandidateTrack& previous = tracks[order[i - 1]];
+    const CandidateTrack& current = tracks[order[i]];
+    const bool same = previous.target == current.target && previous.sensor_a == current.sensor_a &&
+                      previous.sensor_b == current.sensor_b;
+    if (same && (later < 0 || order[i] < later)) {
+      earlier = order[i - 1];
+      later = order[i];
+    }
+  }
+  if (later >= 0) {
+    const CandidateTrack& track = tracks[later];
+    reader.Fail(ChildPointer("/tracks", static_cast<std::size_t>(later)),
+                "duplicates /tracks/" + std::to_string(earlier) + " (sensors " +
+                    std::to_string(track.sensor_a) + " and " + std::to_string(track.sensor_b) +
+                    ", target " + std::to_string(track.target) + ")");
+  }
+}
+
+void ReadDescription(const JsonReader& reader, const Json& root) {
+  if (const Json* description = JsonReader::Find(root, "description")) {
+    reader.String(*description, "/description");
+  }
+}
+
+ExplicitInstance ReadExplicit(const JsonReader& reader, const Json& root,
+                              const std::vector<RawTrack>& raw) {
+  reader.ExpectObject(root, "", "an explicit instance",
+                      {"num_sensors", "num_targets", "tracks", "description"});
+  ExplicitInstance instance;
+  instance.num_sensors =
+      reader.Count(reader.Require(root, "", "num_sensors"), "/num_sensors", kMaxCount);
+  instance.num_targets =
+      reader.Count(reader.Require(root, "", "num_targets"), "/num_targets", kMaxCount);
+  // Its elements were streamed into `raw`; what is left is the placeholder.
+  reader.ExpectArray(root["tracks"], "/tracks", "tracks [a, b, k, error]", kMaxTracks);
+  ReadDescription(reader, root);
+  instance.tracks = ToCandidates(reader, raw, instance.num_sensors, instance.num_targets);
+  CheckDistinct(reader, instance.tracks);
+  return instance;
+}
+
+Sensor ReadSensor(const JsonReader& reader, const Json& value, const std::string& pointer) {
+  reader.ExpectObject(value, pointer, "a sensor",
+                      {"kind", "position", "heading", "fov", "max_range", "sigma"});
+  const std::string kind_pointer = ChildPointer(pointer, "kind");
+  const std::string kind = reader.String(reader.Require(value, pointer, "kind"), kind_pointer);
+  if (kind != "bearing" && kind != "range") {
+    reader.Fail(kind_pointer,
+                "unknown sensor kind '" + internal::Printable(kind) + "' (known: bearing, range)");
+  }
+  const Vec2 position =
+      reader.Point(reader.Require(value, pointer, "position"), ChildPointer(pointer, "position"));
+  Sensor sensor = kind == "bearing" ? Sensor::Bearing(position) : Sensor::Range(position);
+
+  // Absent fields keep the kind's defaults (sensor.h).
+  auto read = [&](const char* key, double* field, bool bearing_only) {
+    if (const Json* member = JsonReader::Find(value, key)) {
+      if (bearing_only && sensor.kind != SensorKind::kBearing) {
+        reader.Fail(ChildPointer(pointer, key), "applies to bearing sensors only");
+      }
+      *field = reader.Number(*member, ChildPointer(pointer, key));
+    }
+  };
+  read("heading", &sensor.heading, /*bearing_only=*/true);
+  read("fov", &sensor.field_of_view, /*bearing_only=*/true);
+  read("max_range", &sensor.max_range, /*bearing_only=*/false);
+  read("sigma", &sensor.sigma, /*bearing_only=*/false);
+
+  std::string why;
+  if (!sensor.IsValid(&why)) reader.FailWithField(pointer, why, {{"field_of_view", "fov"}});
+  return sensor;
+}
+
+Mat2 ReadMatrix(const JsonReader& reader, const Json& value, const std::string& pointer) {
+  const char* shape = "must be a 2 x 2 matrix [[xx, xy], [yx, yy]], got ";
+  if (!value.is_array() || value.size() != 2) reader.Fail(pointer, shape + Describe(value));
+  Mat2 matrix;
+  for (std::size_t row = 0; row < 2; ++row) {
+    const std::string row_pointer = ChildPointer(pointer, row);
+    if (!value[row].is_array() || value[row].size() != 2) {
+      reader.Fail(row_pointer, "must be a matrix row [a, b], got " + Describe(value[row]));
+    }
+    for (std::size_t column = 0; column < 2; ++column) {
+      matrix(static_cast<int>(row), static_cast<int>(column)) =
+          reader.Number(value[row][column], ChildPointer(row_pointer, column));
+    }
+  }
+  return matrix;
+}
+
+TargetBelief ReadTarget(const JsonReader& reader, const Json& value, const std::string& pointer) {
+  reader.ExpectObject(value, pointer, "a target", {"position", "covariance"});
+  TargetBelief belief;
+  belief.mean =
+      reader.Point(reader.Require(value, pointer, "position"), ChildPointer(pointer, "position"));
+  if (const Json* covariance = JsonReader::Find(value, "covariance")) {
+    belief.covariance = ReadMatrix(reader, *covariance, ChildPointer(pointer, "covariance"));
+  }
+  std::string why;
+  if (!belief.IsValid(&why)) reader.FailWithField(pointer, why);
+  return belief;
+}
+
+std::vector<Vec2> ReadPoints(const JsonReader& reader, const Json& value,
+                             const std::string& pointer, std::string_view what) {
+  reader.ExpectArray(value, pointer, what, kMaxCount);
+  std::vector<Vec2> points;
+  points.reserve(value.size());
+  for (std::size_t i = 0; i < value.size(); ++i) {
+    points.push_back(reader.Point(value[i], ChildPointer(pointer, i)));
+  }
+  return points;
+}
+
+Occluder ReadOccluder(const JsonReader& reader, const Json& value, const std::string& pointer) {
+  reader.ExpectObject(value, pointer, "an occluder", {"segment", "polygon", "disc"});
+  if (value.size() != 1) {
+    reader.Fail(pointer, value.empty() ? "needs a shape: segment, polygon or disc"
+                                       : "has more than one shape; an occluder is one segment, "
+                                         "polygon or disc");
+  }
+  Occluder occluder;
+  if (const Json* segment = JsonReader::Find(value, "segment")) {
+    const std::string shape_pointer = ChildPointer(pointer, "segment");
+    const std::vector<Vec2> ends = ReadPoints(reader, *segment, shape_pointer, "two points");
+    if (ends.size() != 2) {
+      reader.Fail(shape_pointer, "must be a segment [[x, y], [x, y]], got " +
+                                     std::to_string(ends.size()) + " points");
+    }
+    occluder = Segment{ends[0], ends[1]};
+  } else if (const Json* polygon = JsonReader::Find(value, "polygon")) {
+    occluder = Polygon{
+        ReadPoints(reader, *polygon, ChildPointer(pointer, "polygon"), "the polygon's vertices")};
+  } else {
+    const std::string shape_pointer = ChildPointer(pointer, "disc");
+    const Json& disc = value["disc"];
+    reader.ExpectObject(disc, shape_pointer, "a disc", {"center", "radius"});
+    const std::string radius_pointer = ChildPointer(shape_pointer, "radius");
+    const Json& radius_value = reader.Require(disc, shape_pointer, "radius");
+    const double radius = reader.Number(radius_value, radius_pointer);
+    if (radius < 0) reader.Fail(radius_pointer, "must be >= 0, got " + radius_value.dump());
+    occluder = Disc{reader.Point(reader.Require(disc, shape_pointer, "center"),
+                                 ChildPointer(shape_pointer, "center")),
+                    radius};
+  }
+  std::string why;
+  if (!IsValid(occluder, &why)) reader.FailWithField(pointer, why);
+  return occluder;
+}
+
+// Reads the array member `key` of the scene, element by element.
+template <typename Element, typename ReadElement>
+std::vector<Element> ReadList(const JsonReader& reader, const Json& array,
+                              const std::string& pointer, std::string_view what,
+                              ReadElement read_element) {
+  reader.ExpectArray(array, pointer, what, kMaxCount);
+  std::vector<Element> elements;
+  elements.reserve(array.size());
+  for (std::size_t i = 0; i < array.size(); ++i) {
+    elements.push_back(read_element(reader, array[i], ChildPointer(pointer, i)));
+  }
+  return elements;
+}
+
+SceneInstance ReadScene(const JsonReader& reader, const Json& root) {
+  reader.ExpectObject(root, "", "a scene instance",
+                      {"sensors", "targets", "occluders", "metric", "threshold", "description"});
+  SceneInstance instance;
+  instance.scene.sensors = ReadList<Sensor>(reader, reader.Require(root, "", "sensors"), "/sensors",
+                                            "sensors", ReadSensor);
+  instance.beliefs = ReadList<TargetBelief>(reader, reader.Require(root, "", "targets"), "/targets",
+                                            "targets", ReadTarget);
+  if (const Json* occluders = JsonReader::Find(root, "occluders")) {
+    instance.scene.occluders =
+        ReadList<Occluder>(reader, *occluders, "/occluders", "occluders", ReadOccluder);
+  }
+  if (const Json* metric = JsonReader::Find(root, "metric")) {
+    instance.metric = reader.String(*metric, "/metric");
+  }
+  if (const Json* threshold = JsonReader::Find(root, "threshold")) {
+    instance.threshold = reader.Number(*threshold, "/threshold");
+    if (instance.threshold < 0) {
+      reader.Fail("/threshold", "must be >= 0, got " + threshold->dump());
+    }
+  }
+  ReadDescription(reader, root);
+  return instance;
+}
+
+}  // namespace
+
+Instance ParseInstance(std::string_view text, const std::string& source) {
+  const JsonReader reader(source);
+  std::vector<RawTrack> raw;
+  const internal::StreamedArray streamed{
+      "tracks", [&reader, &raw](const Json& element, std::size_t index) {
+        if (index >= kMaxTracks) {
+          reader.Fail("/tracks", "more than " + std::to_string(kMaxTracks) + " tracks");
+        }
+        raw.push_back(ReadRawTrack(reader, element, index));
+      }};
+  const Json root = internal::ParseDocument(text, source, &streamed);
+
+  if (!root.is_object()) {
+    reader.Fail("", "an instance must be a JSON object, got " + Describe(root));
+  }
+  const bool has_tracks = root.contains("tracks");
+  const bool has_sensors = root.contains("sensors");
+  if (has_tracks && has_sensors) {
+    reader.Fail("",
+                "has both \"tracks\" (explicit form) and \"sensors\" (scene form); "
+                "an instance is one or the other");
+  }
+  if (!has_tracks && !has_sensors) {
+    reader.Fail("", "has neither \"tracks\" (explicit form) nor \"sensors\" (scene form)");
+  }
+  Instance instance{source, {}};
+  if (has_tracks) {
+    instance.form = ReadExplicit(reader, root, raw);
+  } else {
+    instance.form = ReadScene(reader, root);
+  }
+  return instance;
+}
+
+Instance ReadInstance(const std::string& path) { return ParseInstance(ReadTextFile(path), path); }
+
+}  // namespace foa::io

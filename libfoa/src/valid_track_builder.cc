@@ -1,0 +1,98 @@
+#include "foa/valid_track_builder.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <exception>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "foa/check.h"
+
+namespace foa {
+
+bool ValidTrackBuilder::Options::IsValid(std::string* why) const {
+  if (!(threshold >= 0)) {
+    if (why != nullptr) *why = "threshold: must be >= 0";
+    return false;
+  }
+  if (num_threads < 1) {
+    if (why != nullptr) *why = "num_threads: must be >= 1";
+    return false;
+  }
+  return true;
+}
+
+ValidTrackBuilder::ValidTrackBuilder(Options options) : options_(options) {
+  std::string why;
+  FOA_CHECK(options_.IsValid(&why)) << why;
+}
+
+CandidateSet ValidTrackBuilder::Build(const Scene& scene, std::span<const TargetBelief> beliefs,
+                                      const ErrorMetric& metric) const {
+  const int num_targets = static_cast<int>(beliefs.size());
+  std::vector<std::vector<CandidateTrack>> per_target(num_targets);
+
+  // One target: its visible sensors, then all their pairs in one call.
+  auto build_target = [&](int target, std::vector<int>& visible, std::vector<double>& errors) {
+    const TargetBelief& belief = beliefs[target];
+    visible.clear();
+    for (int sensor = 0; sensor < scene.num_sensors(); ++sensor) {
+      if (scene.Sees(sensor, belief.mean)) visible.push_back(sensor);
+    }
+    errors.assign(static_cast<std::size_t>(NumPairs(visible.size())), 0.0);
+    metric.EvaluatePairs(scene, belief, visible, errors);
+    std::vector<CandidateTrack>& out = per_target[target];
+    std::size_t next = 0;
+    for (std::size_t i = 0; i < visible.size(); ++i) {
+      for (std::size_t j = i + 1; j < visible.size(); ++j) {
+        const double error = errors[next++];
+        FOA_CHECK(!std::isnan(error) && error >= 0)
+            << "the metric rated sensors (" << visible[i] << ", " << visible[j] << ") on target "
+            << target << " at " << error << "; a metric returns a value >= 0 or +inf";
+        if (std::isfinite(error) && error <= options_.threshold) {
+          out.push_back({visible[i], visible[j], target, error});
+        }
+      }
+    }
+  };
+
+  // Targets are handed out one at a time from a shared counter; each writes
+  // only its own slot, so the result does not depend on the thread count.
+  std::atomic<int> next_target{0};
+  std::exception_ptr failure;
+  std::mutex failure_mutex;
+  auto worker = [&] {
+    std::vector<int> visible;
+    std::vector<double> errors;
+    try {
+      for (int target = next_target++; target < num_targets; target = next_target++) {
+        build_target(target, visible, errors);
+      }
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(failure_mutex);
+      if (!failure) failure = std::current_exception();
+      next_target = num_targets;
+    }
+  };
+  const int num_threads = std::max(1, std::min(options_.num_threads, num_targets));
+  if (num_threads == 1) {
+    worker();
+  } else {
+    std::vector<std::jthread> threads;
+    for (int t = 0; t < num_threads; ++t) threads.emplace_back(worker);
+  }
+  if (failure) std::rethrow_exception(failure);
+
+  std::size_t total = 0;
+  for (const auto& tracks : per_target) total += tracks.size();
+  std::vector<CandidateTrack> tracks;
+  tracks.reserve(total);
+  for (const auto& target_tracks : per_target) {
+    tracks.insert(tracks.end(), target_tracks.begin(), target_tracks.end());
+  }
+  return CandidateSet(scene.num_sensors(), num_targets, std::move(tracks));
+}
+
+}  // namespace foa

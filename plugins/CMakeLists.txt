@@ -1,0 +1,28 @@
+# foa::plugins — the built-in metrics and assigners, one folder each, and
+# RegisterBuiltins(), the one place that lists them.
+#
+# Each folder is its own small library (foa_plugin_<folder>), so a test of
+# one algorithm links only that algorithm.
+function(foa_add_plugin name)
+  add_library(foa_plugin_${name} STATIC ${ARGN})
+  target_include_directories(foa_plugin_${name} PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/plugins>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/foa/plugins>)
+  target_link_libraries(foa_plugin_${name} PUBLIC foa::core)
+  foa_set_warnings(foa_plugin_${name})
+endfunction()
+
+add_subdirectory(metrics)
+add_subdirectory(greedy)
+add_subdirectory(two_local)
+add_subdirectory(exact)
+
+add_library(foa_plugins builtins.cc)
+add_library(foa::plugins ALIAS foa_plugins)
+set_target_properties(foa_plugins PROPERTIES EXPORT_NAME plugins)
+target_include_directories(foa_plugins PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/plugins>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/foa/plugins>)
+target_link_libraries(foa_plugins PUBLIC foa::core
+  foa_plugin_metrics foa_plugin_greedy foa_plugin_two_local foa_plugin_exact)
+foa_set_warnings(foa_plugins)

@@ -1,0 +1,1 @@
+foa_add_plugin(greedy greedy_assigner.cc)

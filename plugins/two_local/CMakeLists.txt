@@ -1,0 +1,2 @@
+foa_add_plugin(two_local two_local_assigner.cc)
+target_link_libraries(foa_plugin_two_local PUBLIC foa_plugin_greedy)

@@ -1,0 +1,8 @@
+#!/usr/bin/env bash
+# Installs the dependencies (scripts/install-deps.sh), then configures and
+# builds foa in build/ (Release). Re-running rebuilds only what changed.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/install-deps.sh
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release > /dev/null
+cmake --build build -j"$(nproc)"

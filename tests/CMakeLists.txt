@@ -1,0 +1,9 @@
+# The test suite mirrors the components: core/, plugins/, io/, apps/.
+add_subdirectory(core)
+add_subdirectory(plugins)
+add_subdirectory(io)
+add_subdirectory(apps)
+
+# The installed package works for a consumer project (STYLE.md §8).
+add_test(NAME cmake_consumer
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/cmake_consumer/run.sh ${PROJECT_BINARY_DIR})

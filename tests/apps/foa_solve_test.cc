@@ -1,0 +1,360 @@
+// End-to-end tests of the `foa` command line: exit codes, the one-line
+// error contract, the output JSON, atomic --out and the --initial round trip.
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <spawn.h>
+#include <stdlib.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "builtins.h"
+
+extern char** environ;
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kData = FOA_TEST_DATA_DIR;
+const std::string kExplicit = kData + "/explicit_small.json";
+const std::string kScene = kData + "/scene_small.json";
+
+std::string ReadAll(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+struct Outcome {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+
+  nlohmann::json Json() const { return nlohmann::json::parse(out); }
+  // stderr is exactly one line ending in a newline.
+  bool OneErrorLine() const {
+    return !err.empty() && err.back() == '\n' && std::count(err.begin(), err.end(), '\n') == 1;
+  }
+};
+
+// A scratch directory per test; runs the binary with stdout and stderr
+// captured in files there.
+class FoaTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::string pattern = (fs::temp_directory_path() / "foa_cli_XXXXXX").string();
+    ASSERT_NE(::mkdtemp(pattern.data()), nullptr);
+    directory_ = pattern;
+  }
+  void TearDown() override { fs::remove_all(directory_); }
+
+  std::string PathOf(const std::string& name) const { return (directory_ / name).string(); }
+
+  std::string Write(const std::string& name, const std::string& text) const {
+    std::ofstream(PathOf(name), std::ios::binary) << text;
+    return PathOf(name);
+  }
+
+  std::vector<std::string> Entries() const {
+    std::vector<std::string> names;
+    for (const auto& entry : fs::directory_iterator(directory_)) {
+      names.push_back(entry.path().filename().string());
+    }
+    std::sort(names.begin(), names.end());
+    return names;
+  }
+
+  Outcome Run(const std::vector<std::string>& arguments) const {
+    const fs::path out = directory_ / ".stdout";
+    const fs::path err = directory_ / ".stderr";
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_addopen(&actions, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    std::vector<std::string> words = {FOA_BINARY};
+    words.insert(words.end(), arguments.begin(), arguments.end());
+    std::vector<char*> argv;
+    for (std::string& word : words) argv.push_back(word.data());
+    argv.push_back(nullptr);
+
+    Outcome outcome;
+    pid_t pid = 0;
+    const int spawned = posix_spawn(&pid, FOA_BINARY, &actions, nullptr, argv.data(), environ);
+    posix_spawn_file_actions_destroy(&actions);
+    EXPECT_EQ(spawned, 0) << "cannot run " << FOA_BINARY;
+    if (spawned != 0) return outcome;
+    int status = 0;
+    EXPECT_EQ(waitpid(pid, &status, 0), pid);
+    EXPECT_TRUE(WIFEXITED(status)) << "foa died, status " << status;
+    outcome.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    outcome.out = ReadAll(out);
+    outcome.err = ReadAll(err);
+    fs::remove(out);
+    fs::remove(err);
+    return outcome;
+  }
+
+  // Expects exit 2 with one line on stderr that starts with `source` and
+  // holds `location` and `fragment`; nothing on stdout.
+  void ExpectBadInput(const std::vector<std::string>& arguments, const std::string& source,
+                      const std::string& location, const std::string& fragment) const {
+    const Outcome outcome = Run(arguments);
+    EXPECT_EQ(outcome.exit_code, 2) << outcome.err;
+    EXPECT_TRUE(outcome.OneErrorLine()) << outcome.err;
+    EXPECT_EQ(outcome.err.rfind(source + ": " + location, 0), 0u) << outcome.err;
+    EXPECT_NE(outcome.err.find(fragment), std::string::npos) << outcome.err;
+    EXPECT_TRUE(outcome.out.empty()) << outcome.out;
+  }
+
+  fs::path directory_;
+};
+
+std::vector<std::string> Registered(bool assigners) {
+  foa::MetricRegistry metrics;
+  foa::AssignerRegistry assigner_registry;
+  foa::plugins::RegisterBuiltins(metrics, assigner_registry);
+  return assigners ? assigner_registry.names() : metrics.names();
+}
+
+void ExpectContract(const nlohmann::json& json) {
+  for (const char* field : {"assigner", "objective", "tracks", "num_tracks", "total_error",
+                            "max_error", "untracked_targets", "seconds", "stats"}) {
+    EXPECT_TRUE(json.contains(field)) << field;
+  }
+  EXPECT_TRUE(json["stats"].contains("status"));
+  EXPECT_TRUE(json["stats"].contains("num_candidates"));
+  EXPECT_EQ(json["num_tracks"], json["tracks"].size());
+}
+
+TEST_F(FoaTest, HelpDocumentsEveryCommandAndFlag) {
+  const Outcome top = Run({"--help"});
+  EXPECT_EQ(top.exit_code, 0);
+  for (const char* text : {"solve", "assigners", "metrics", "--log-level", "Exit status"}) {
+    EXPECT_NE(top.out.find(text), std::string::npos) << text;
+  }
+  const Outcome solve = Run({"solve", "--help"});
+  EXPECT_EQ(solve.exit_code, 0);
+  for (const char* text :
+       {"INSTANCE", "--assigner", "--objective", "--initial", "--threshold", "--time-limit",
+        "--threads", "--out", "--metric", "max-tracks", "min-error", "num_sensors", "sensors"}) {
+    EXPECT_NE(solve.out.find(text), std::string::npos) << text;
+  }
+  for (const std::string& name : Registered(/*assigners=*/true)) {
+    EXPECT_NE(solve.out.find(name), std::string::npos) << name;
+  }
+}
+
+TEST_F(FoaTest, NoCommandIsAnError) {
+  const Outcome outcome = Run({});
+  EXPECT_EQ(outcome.exit_code, 2);
+  EXPECT_TRUE(outcome.OneErrorLine()) << outcome.err;
+}
+
+TEST_F(FoaTest, AssignersListsEveryRegisteredNameWithTraits) {
+  const Outcome outcome = Run({"assigners"});
+  EXPECT_EQ(outcome.exit_code, 0);
+  for (const std::string& name : Registered(/*assigners=*/true)) {
+    EXPECT_NE(outcome.out.find(name + "\n"), std::string::npos) << name;
+  }
+  for (const char* text : {"objectives: ", "exact: yes", "exact: no", "proven ratio: "}) {
+    EXPECT_NE(outcome.out.find(text), std::string::npos) << text;
+  }
+}
+
+TEST_F(FoaTest, MetricsListsEveryRegisteredName) {
+  const Outcome outcome = Run({"metrics"});
+  EXPECT_EQ(outcome.exit_code, 0);
+  for (const std::string& name : Registered(/*assigners=*/false)) {
+    EXPECT_NE(outcome.out.find(name + "\n"), std::string::npos) << name;
+  }
+}
+
+// explicit_small.json: greedy by ascending error takes (1, 2) -> 2 at 0.25,
+// which meets every other track; the unique 2-track packing is
+// (0, 1) -> 0 at 1.0 and (2, 3) -> 1 at 1.5, so total 2.5, max 1.5.
+TEST_F(FoaTest, SolvesTheExplicitFixtureWithEveryAssigner) {
+  const Outcome greedy = Run({"solve", kExplicit, "--assigner", "greedy"});
+  ASSERT_EQ(greedy.exit_code, 0) << greedy.err;
+  EXPECT_TRUE(greedy.err.empty()) << greedy.err;
+  ExpectContract(greedy.Json());
+  EXPECT_EQ(greedy.Json()["num_tracks"], 1);
+  EXPECT_EQ(greedy.Json()["untracked_targets"], nlohmann::json({0, 1}));
+
+  for (const char* assigner : {"2-local", "exact"}) {
+    const Outcome outcome = Run({"solve", kExplicit, "--assigner", assigner});
+    ASSERT_EQ(outcome.exit_code, 0) << outcome.err;
+    const nlohmann::json json = outcome.Json();
+    ExpectContract(json);
+    EXPECT_EQ(json["assigner"], assigner);
+    EXPECT_EQ(json["objective"], "max-tracks");
+    EXPECT_EQ(json["num_tracks"], 2);
+    EXPECT_EQ(json["total_error"], 2.5);
+    EXPECT_EQ(json["max_error"], 1.5);
+    EXPECT_EQ(json["untracked_targets"], nlohmann::json({2}));
+    EXPECT_EQ(json["tracks"][0]["sensors"], nlohmann::json({0, 1}));
+    EXPECT_EQ(json["tracks"][1]["sensors"], nlohmann::json({2, 3}));
+    EXPECT_EQ(json["stats"]["num_candidates"], 5);
+  }
+}
+
+TEST_F(FoaTest, DefaultsAre2LocalAndMaxTracks) {
+  const nlohmann::json json = Run({"solve", kExplicit}).Json();
+  EXPECT_EQ(json["assigner"], "2-local");
+  EXPECT_EQ(json["objective"], "max-tracks");
+}
+
+TEST_F(FoaTest, MinErrorWithExact) {
+  const Outcome outcome = Run({"solve", kExplicit, "--assigner", "exact", "--objective",
+                               "min-error", "--time-limit", "30"});
+  ASSERT_EQ(outcome.exit_code, 0) << outcome.err;
+  EXPECT_EQ(outcome.Json()["objective"], "min-error");
+  EXPECT_EQ(outcome.Json()["total_error"], 2.5);
+  EXPECT_EQ(outcome.Json()["stats"]["proven_optimal"], true);
+}
+
+TEST_F(FoaTest, ThresholdPrunesExplicitTracks) {
+  // Tracks at 1.5 and 2.0 go; of the rest, (0, 1) -> 0 meets both others.
+  const Outcome outcome = Run({"solve", kExplicit, "--threshold", "1.2"});
+  ASSERT_EQ(outcome.exit_code, 0) << outcome.err;
+  EXPECT_EQ(outcome.Json()["stats"]["num_candidates"], 3);
+  EXPECT_EQ(outcome.Json()["num_tracks"], 1);
+}
+
+TEST_F(FoaTest, SolvesTheSceneFixture) {
+  const Outcome outcome = Run({"solve", kScene, "--threads", "2"});
+  ASSERT_EQ(outcome.exit_code, 0) << outcome.err;
+  const nlohmann::json json = outcome.Json();
+  ExpectContract(json);
+  EXPECT_EQ(json["stats"]["num_candidates"], 4);
+  EXPECT_EQ(json["num_tracks"], 2);
+  EXPECT_TRUE(json["untracked_targets"].empty());
+  // Target 1 is seen by cameras 2 and 3 only.
+  EXPECT_EQ(json["tracks"][1]["sensors"], nlohmann::json({2, 3}));
+}
+
+TEST_F(FoaTest, BadFixturesNameFileAndPointer) {
+  ExpectBadInput({"solve", kData + "/bad_track_index.json"}, kData + "/bad_track_index.json",
+                 "/tracks/1/1", "sensor index 3 out of range [0, 3)");
+  ExpectBadInput({"solve", kData + "/bad_scene_sigma.json"}, kData + "/bad_scene_sigma.json",
+                 "/sensors/1/sigma", "> 0");
+  ExpectBadInput({"solve", kData + "/bad_truncated.json"}, kData + "/bad_truncated.json",
+                 "/tracks/1/2", "truncated JSON at byte");
+}
+
+TEST_F(FoaTest, HostileInputsFailCleanly) {
+  ExpectBadInput({"solve", Write("deep.json", std::string(1'000'000, '['))}, PathOf("deep.json"),
+                 "/0/0/0", "nesting deeper than 64 levels");
+  ExpectBadInput({"solve", Write("huge.json", R"({"num_sensors": 1000000000000000, "num_targets": 1,
+                                        "tracks": []})")},
+                 PathOf("huge.json"), "/num_sensors", "exceeds the limit");
+  ExpectBadInput({"solve", Write("array.json", "[1, 2]")}, PathOf("array.json"), "",
+                 "must be a JSON object");
+  ExpectBadInput({"solve", Write("binary.json", std::string("\x00\xff\n{", 4))},
+                 PathOf("binary.json"), "", "not valid JSON at byte 0: a NUL character");
+}
+
+TEST_F(FoaTest, UnreadablePath) {
+  ExpectBadInput({"solve", PathOf("absent.json")}, PathOf("absent.json"), "", "cannot open");
+}
+
+TEST_F(FoaTest, UnknownNamesListTheKnownOnes) {
+  ExpectBadInput({"solve", kExplicit, "--assigner", "best"}, "command line", "--assigner",
+                 "unknown assigner 'best' (known: 2-local, exact, greedy)");
+  ExpectBadInput({"solve", kExplicit, "--objective", "fast"}, "command line", "--objective",
+                 "known: max-tracks, min-error");
+  ExpectBadInput({"solve", kScene, "--metric", "nope"}, "command line", "--metric",
+                 "known: bearing-gdop");
+  ExpectBadInput({"solve", kExplicit, "--objective", "min-error"}, "command line", "--objective",
+                 "assigners that do: exact, greedy");
+  ExpectBadInput({"solve", kExplicit, "--metric", "posterior-det"}, "command line", "--metric",
+                 "scene-form instances only");
+}
+
+TEST_F(FoaTest, BadNumericOptionsNameTheOption) {
+  ExpectBadInput({"solve", kExplicit, "--threshold", "-1"}, "command line", "--threshold", ">= 0");
+  ExpectBadInput({"solve", kExplicit, "--threshold", "nan"}, "command line", "--threshold", ">= 0");
+  ExpectBadInput({"solve", kExplicit, "--threshold", "abc"}, "command line", "--threshold",
+                 "must be a number");
+  ExpectBadInput({"solve", kExplicit, "--time-limit", "0"}, "command line", "--time-limit", "> 0");
+  ExpectBadInput({"solve", kExplicit, "--time-limit", "-5"}, "command line", "--time-limit", "> 0");
+  ExpectBadInput({"solve", kExplicit, "--threads", "0"}, "command line", "--threads", "[1, 1024]");
+  ExpectBadInput({"solve", kExplicit, "--threads", "two"}, "command line", "--threads",
+                 "must be an integer");
+  ExpectBadInput({"solve", kExplicit, "--log-level", "loud"}, "command line", "--log-level",
+                 "unknown level");
+  ExpectBadInput({"solve", kExplicit, "--frobnicate"}, "command line", "", "--frobnicate");
+}
+
+TEST_F(FoaTest, LogLevelGoesToStderrOnly) {
+  const Outcome outcome = Run({"--log-level", "info", "solve", kExplicit});
+  ASSERT_EQ(outcome.exit_code, 0);
+  EXPECT_NE(outcome.err.find("candidate tracks"), std::string::npos) << outcome.err;
+  EXPECT_NO_THROW(outcome.Json());
+}
+
+TEST_F(FoaTest, OutWritesTheFileAndNothingElse) {
+  const Outcome outcome = Run({"solve", kExplicit, "--out", PathOf("result.json")});
+  ASSERT_EQ(outcome.exit_code, 0) << outcome.err;
+  EXPECT_TRUE(outcome.out.empty());
+  EXPECT_EQ(Entries(), std::vector<std::string>({"result.json"}));
+  EXPECT_EQ(nlohmann::json::parse(ReadAll(PathOf("result.json")))["num_tracks"], 2);
+}
+
+TEST_F(FoaTest, OutIsUntouchedOnFailure) {
+  const std::string previous = Write("result.json", "previous contents\n");
+  for (const std::vector<std::string>& arguments :
+       {std::vector<std::string>{"solve", kData + "/bad_track_index.json", "--out", previous},
+        std::vector<std::string>{"solve", kExplicit, "--threshold", "-1", "--out", previous},
+        std::vector<std::string>{"solve", kExplicit, "--initial", kData + "/bad_truncated.json",
+                                 "--out", previous}}) {
+    const Outcome outcome = Run(arguments);
+    EXPECT_EQ(outcome.exit_code, 2);
+    EXPECT_TRUE(outcome.OneErrorLine()) << outcome.err;
+  }
+  EXPECT_EQ(ReadAll(previous), "previous contents\n");
+  EXPECT_EQ(Entries(), std::vector<std::string>({"result.json"}));  // no temporary left
+}
+
+TEST_F(FoaTest, OutIntoAMissingDirectoryNamesThePath) {
+  const std::string path = PathOf("missing/result.json");
+  ExpectBadInput({"solve", kExplicit, "--out", path}, path, "", "cannot create a temporary file");
+  EXPECT_TRUE(Entries().empty());
+}
+
+TEST_F(FoaTest, OutputIsAcceptedAsInitial) {
+  // Greedy's one track, then 2-local from it: the 1-out-2-in swap reaches 2.
+  ASSERT_EQ(
+      Run({"solve", kExplicit, "--assigner", "greedy", "--out", PathOf("greedy.json")}).exit_code,
+      0);
+  const Outcome outcome = Run({"solve", kExplicit, "--initial", PathOf("greedy.json")});
+  ASSERT_EQ(outcome.exit_code, 0) << outcome.err;
+  EXPECT_EQ(outcome.Json()["num_tracks"], 2);
+  EXPECT_EQ(outcome.Json()["stats"]["improving_swaps"], 1);
+  // And that answer again, now already 2-locally optimal.
+  const std::string second = Write("second.json", outcome.out);
+  const Outcome again = Run({"solve", kExplicit, "--initial", second});
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_EQ(again.Json()["tracks"], outcome.Json()["tracks"]);
+  EXPECT_EQ(again.Json()["stats"]["improving_swaps"], 0);
+}
+
+TEST_F(FoaTest, BadInitialAssignments) {
+  const std::string conflicting = Write("conflicting.json", R"({"tracks": [
+      {"sensors": [0, 1], "target": 0}, {"sensors": [1, 2], "target": 2}]})");
+  ExpectBadInput({"solve", kExplicit, "--initial", conflicting}, conflicting, "/tracks/1",
+                 "uses sensor 1, as /tracks/0 does");
+  const std::string stranger = Write("stranger.json", R"({"tracks": [
+      {"sensors": [0, 2], "target": 0}]})");
+  ExpectBadInput({"solve", kExplicit, "--initial", stranger}, stranger, "/tracks/0",
+                 "not a candidate");
+}
+
+}  // namespace

@@ -1,0 +1,17 @@
+// Solves a three-candidate instance through the installed foa: the chain
+// (0,1 | t0), (1,2 | t1), (2,3 | t2) packs (0,1 | t0) and (2,3 | t2).
+#include <cstdio>
+
+#include "builtins.h"
+#include "foa/assigner.h"
+
+int main() {
+  foa::MetricRegistry metrics;
+  foa::AssignerRegistry assigners;
+  foa::plugins::RegisterBuiltins(metrics, assigners);
+  const foa::CandidateSet candidates(4, 3, {{0, 1, 0, 1.0}, {1, 2, 1, 0.5}, {2, 3, 2, 1.0}});
+  const foa::AssignmentResult result =
+      assigners.Create("2-local")->Solve({.candidates = candidates});
+  std::printf("%s\n", result.BriefReport().c_str());
+  return result.num_tracks == 2 ? 0 : 1;
+}

@@ -1,0 +1,114 @@
+// The Assigner base class: what Solve() checks and computes around every
+// algorithm, shown with a scripted assigner that returns a fixed answer.
+#include "foa/assigner.h"
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "foa/check.h"
+
+namespace foa {
+namespace {
+
+class ScriptedAssigner : public Assigner {
+ public:
+  explicit ScriptedAssigner(std::vector<int> answer, bool needs_scene = false)
+      : answer_(std::move(answer)), needs_scene_(needs_scene) {}
+
+  AssignerTraits traits() const override {
+    AssignerTraits traits;
+    traits.supports_max_tracks = true;
+    traits.needs_scene = needs_scene_;
+    return traits;
+  }
+
+ protected:
+  std::vector<int> Assign(const AssignmentProblem&, AssignmentResult*) const override {
+    return answer_;
+  }
+
+ private:
+  std::vector<int> answer_;
+  bool needs_scene_;
+};
+
+// Sensors 0..5, targets 0..3.
+CandidateSet Candidates() {
+  return CandidateSet(6, 4, {{0, 1, 2, 0.5}, {2, 3, 0, 1.5}, {0, 2, 1, 0.25}, {4, 5, 1, 2.0}});
+}
+
+TEST(AssignerTest, FillsTheFiguresOrderedByTarget) {
+  const CandidateSet candidates = Candidates();
+  const AssignmentResult result = ScriptedAssigner({0, 3, 1}).Solve({.candidates = candidates});
+  EXPECT_EQ(result.status, SolveStatus::kSolved);
+  // Targets of ids 0, 3, 1 are 2, 1, 0: ordered by target the ids are 1, 3, 0.
+  EXPECT_EQ(result.track_ids, (std::vector<int>{1, 3, 0}));
+  EXPECT_EQ(result.num_tracks, 3);
+  EXPECT_DOUBLE_EQ(result.total_error, 0.5 + 2.0 + 1.5);
+  EXPECT_DOUBLE_EQ(result.max_error, 2.0);
+  EXPECT_EQ(result.untracked_targets, (std::vector<int>{3}));
+  EXPECT_GE(result.seconds, 0.0);
+}
+
+TEST(AssignerTest, AnEmptyAnswerHasZeroErrorsAndEveryTargetUntracked) {
+  const CandidateSet candidates = Candidates();
+  const AssignmentResult result = ScriptedAssigner({}).Solve({.candidates = candidates});
+  EXPECT_EQ(result.num_tracks, 0);
+  EXPECT_EQ(result.total_error, 0.0);
+  EXPECT_EQ(result.max_error, 0.0);
+  EXPECT_EQ(result.untracked_targets, (std::vector<int>{0, 1, 2, 3}));
+}
+
+TEST(AssignerTest, ReportsAnUnsupportedObjectiveWithoutRunning) {
+  const CandidateSet candidates = Candidates();
+  const AssignmentResult result = ScriptedAssigner({0}).Solve(
+      {.candidates = candidates, .objective = Objective::kMinError});
+  EXPECT_EQ(result.status, SolveStatus::kUnsupportedObjective);
+  EXPECT_NE(result.message.find("min-error"), std::string::npos);
+  EXPECT_TRUE(result.track_ids.empty());
+}
+
+TEST(AssignerTest, ReportsAMissingSceneAsAFailedPrecondition) {
+  const CandidateSet candidates = Candidates();
+  const AssignmentResult result =
+      ScriptedAssigner({0}, /*needs_scene=*/true).Solve({.candidates = candidates});
+  EXPECT_EQ(result.status, SolveStatus::kPreconditionFailed);
+  EXPECT_TRUE(result.track_ids.empty());
+}
+
+TEST(AssignerTest, RefusesAWarmStartThatIsNotAPacking) {
+  const CandidateSet candidates = Candidates();
+  // Candidates 0 and 2 share sensor 0.
+  const AssignmentResult result =
+      ScriptedAssigner({0}).Solve({.candidates = candidates, .initial = {0, 2}});
+  EXPECT_EQ(result.status, SolveStatus::kPreconditionFailed);
+  EXPECT_NE(result.message.find("conflicts"), std::string::npos);
+}
+
+TEST(AssignerTest, AnAnswerThatIsNotAPackingIsABrokenInvariant) {
+  const CandidateSet candidates = Candidates();
+  EXPECT_THROW(ScriptedAssigner({0, 2}).Solve({.candidates = candidates}), InvariantError);
+  EXPECT_THROW(ScriptedAssigner({7}).Solve({.candidates = candidates}), InvariantError);
+}
+
+TEST(IsPackingTest, NamesTheFirstOffence) {
+  const CandidateSet candidates = Candidates();
+  std::string why;
+  EXPECT_TRUE(IsPacking(candidates, std::vector<int>{0, 1, 3}, &why));
+  EXPECT_FALSE(IsPacking(candidates, std::vector<int>{1, 2}, &why));  // share sensor 2
+  EXPECT_EQ(why, "entry 1 conflicts with entry 0");
+  EXPECT_FALSE(IsPacking(candidates, std::vector<int>{0, 0}, &why));
+  EXPECT_FALSE(IsPacking(candidates, std::vector<int>{-1}, &why));
+  EXPECT_EQ(why, "entry 0 is not a candidate");
+}
+
+TEST(ObjectiveTest, NamesRoundTrip) {
+  for (Objective objective : {Objective::kMaxTracks, Objective::kMinError}) {
+    EXPECT_EQ(ParseObjective(ObjectiveName(objective)), objective);
+  }
+  EXPECT_FALSE(ParseObjective("max_tracks").has_value());
+}
+
+}  // namespace
+}  // namespace foa

@@ -1,0 +1,82 @@
+#include "foa/candidate_set.h"
+
+#include <gtest/gtest.h>
+
+#include <limits>
+#include <vector>
+
+#include "foa/check.h"
+#include "foa/testing/random_instances.h"
+
+namespace foa {
+namespace {
+
+TEST(CandidateSetTest, IndexesEveryCandidateUnderItsSensorsAndTarget) {
+  // Sensors 0..3, targets 0..1.
+  CandidateSet set(4, 2, {{0, 1, 0, 0.5}, {1, 2, 0, 0.25}, {0, 3, 1, 1.0}, {2, 3, 1, 2.0}});
+  EXPECT_EQ(set.size(), 4);
+  EXPECT_EQ(std::vector<int>(set.of_sensor(0).begin(), set.of_sensor(0).end()),
+            (std::vector<int>{0, 2}));
+  EXPECT_EQ(std::vector<int>(set.of_sensor(1).begin(), set.of_sensor(1).end()),
+            (std::vector<int>{0, 1}));
+  EXPECT_EQ(std::vector<int>(set.of_sensor(2).begin(), set.of_sensor(2).end()),
+            (std::vector<int>{1, 3}));
+  EXPECT_EQ(std::vector<int>(set.of_sensor(3).begin(), set.of_sensor(3).end()),
+            (std::vector<int>{2, 3}));
+  EXPECT_EQ(std::vector<int>(set.of_target(0).begin(), set.of_target(0).end()),
+            (std::vector<int>{0, 1}));
+  EXPECT_EQ(std::vector<int>(set.of_target(1).begin(), set.of_target(1).end()),
+            (std::vector<int>{2, 3}));
+}
+
+TEST(CandidateSetTest, FindsPairsInEitherOrder) {
+  CandidateSet set(4, 2, {{0, 1, 0, 0.5}, {1, 2, 0, 0.25}, {0, 3, 1, 1.0}});
+  EXPECT_EQ(set.Find(1, 2, 0), 1);
+  EXPECT_EQ(set.Find(2, 1, 0), 1);
+  EXPECT_EQ(set.Find(3, 0, 1), 2);
+  EXPECT_EQ(set.Find(0, 3, 0), -1);  // right pair, wrong target
+  EXPECT_EQ(set.Find(0, 1, 5), -1);  // no such target
+}
+
+TEST(CandidateSetTest, IndexSizesMatchAFreshCountOnRandomInstances) {
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    CandidateSet set = testing::RandomCandidates(9, 5, 0.3, seed);
+    std::vector<int> sensor_count(9, 0), target_count(5, 0);
+    for (const CandidateTrack& track : set.tracks()) {
+      ++sensor_count[track.sensor_a];
+      ++sensor_count[track.sensor_b];
+      ++target_count[track.target];
+    }
+    for (int s = 0; s < 9; ++s) {
+      EXPECT_EQ(static_cast<int>(set.of_sensor(s).size()), sensor_count[s]);
+      for (int id : set.of_sensor(s)) {
+        EXPECT_TRUE(set[id].sensor_a == s || set[id].sensor_b == s);
+      }
+    }
+    for (int t = 0; t < 5; ++t) {
+      EXPECT_EQ(static_cast<int>(set.of_target(t).size()), target_count[t]);
+      for (int id : set.of_target(t)) EXPECT_EQ(set[id].target, t);
+    }
+  }
+}
+
+TEST(CandidateSetTest, RejectsMalformedTracksAsBrokenInvariants) {
+  EXPECT_THROW(CandidateSet(3, 1, {{1, 0, 0, 0.5}}), InvariantError);   // a > b
+  EXPECT_THROW(CandidateSet(3, 1, {{1, 1, 0, 0.5}}), InvariantError);   // a == b
+  EXPECT_THROW(CandidateSet(3, 1, {{0, 3, 0, 0.5}}), InvariantError);   // b out of range
+  EXPECT_THROW(CandidateSet(3, 1, {{0, 1, 1, 0.5}}), InvariantError);   // target out of range
+  EXPECT_THROW(CandidateSet(3, 1, {{0, 1, 0, -1.0}}), InvariantError);  // negative error
+  EXPECT_THROW(CandidateSet(3, 1, {{0, 1, 0, std::numeric_limits<double>::infinity()}}), InvariantError);
+  EXPECT_THROW(CandidateSet(3, 1, {{0, 1, 0, 0.5}, {0, 1, 0, 0.7}}), InvariantError);  // twice
+}
+
+TEST(CandidateTrackTest, ConflictsWhenSharingASensorOrTheTarget) {
+  const CandidateTrack track{1, 2, 0, 0.0};
+  EXPECT_TRUE(track.ConflictsWith({0, 1, 1, 0.0}));  // shares sensor 1
+  EXPECT_TRUE(track.ConflictsWith({2, 3, 1, 0.0}));  // shares sensor 2
+  EXPECT_TRUE(track.ConflictsWith({3, 4, 0, 0.0}));  // shares the target
+  EXPECT_FALSE(track.ConflictsWith({0, 3, 1, 0.0}));
+}
+
+}  // namespace
+}  // namespace foa

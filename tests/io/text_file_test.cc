@@ -1,0 +1,96 @@
+#include "foa/io/text_file.h"
+
+#include <gtest/gtest.h>
+#include <stdlib.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "foa/input_error.h"
+
+namespace foa::io {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A fresh empty directory, removed with everything in it at the end.
+class TextFileTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::string pattern = (fs::temp_directory_path() / "foa_text_file_XXXXXX").string();
+    ASSERT_NE(::mkdtemp(pattern.data()), nullptr);
+    directory_ = pattern;
+  }
+  void TearDown() override { fs::remove_all(directory_); }
+
+  std::string PathOf(const std::string& name) const { return (directory_ / name).string(); }
+
+  std::vector<std::string> Entries() const {
+    std::vector<std::string> names;
+    for (const auto& entry : fs::directory_iterator(directory_)) {
+      names.push_back(entry.path().filename().string());
+    }
+    std::sort(names.begin(), names.end());
+    return names;
+  }
+
+  fs::path directory_;
+};
+
+void ExpectInputErrorNaming(const std::string& path, const std::string& fragment,
+                            const std::function<void()>& action) {
+  try {
+    action();
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& error) {
+    EXPECT_EQ(error.source(), path);
+    EXPECT_NE(error.message().find(fragment), std::string::npos) << error.message();
+  }
+}
+
+TEST_F(TextFileTest, WriteThenRead) {
+  const std::string path = PathOf("out.json");
+  const std::string contents = std::string("{\"a\": 1}\n") + std::string(200'000, 'x');
+  WriteTextFileAtomically(path, contents);
+  EXPECT_EQ(ReadTextFile(path), contents);
+  EXPECT_EQ(Entries(), std::vector<std::string>({"out.json"}));
+}
+
+TEST_F(TextFileTest, ReplacesAnExistingFileAndLeavesNoTemporary) {
+  const std::string path = PathOf("out.json");
+  WriteTextFileAtomically(path, "old contents, longer than the new ones");
+  WriteTextFileAtomically(path, "new");
+  EXPECT_EQ(ReadTextFile(path), "new");
+  EXPECT_EQ(Entries(), std::vector<std::string>({"out.json"}));
+}
+
+TEST_F(TextFileTest, MissingDirectoryFailsAndCreatesNothing) {
+  const std::string path = PathOf("missing/out.json");
+  ExpectInputErrorNaming(path, "cannot create a temporary file",
+                         [&] { WriteTextFileAtomically(path, "x"); });
+  EXPECT_TRUE(Entries().empty());
+}
+
+TEST_F(TextFileTest, DestinationIsADirectory) {
+  // The rename fails: the temporary must go, the directory must stay.
+  const std::string path = PathOf("taken");
+  fs::create_directory(path);
+  std::ofstream(PathOf("taken/inside")) << "kept";
+  ExpectInputErrorNaming(path, "cannot write", [&] { WriteTextFileAtomically(path, "x"); });
+  EXPECT_EQ(Entries(), std::vector<std::string>({"taken"}));
+  EXPECT_EQ(ReadTextFile(PathOf("taken/inside")), "kept");
+}
+
+TEST_F(TextFileTest, ReadErrorsNameThePath) {
+  ExpectInputErrorNaming(PathOf("absent.json"), "cannot open: No such file",
+                         [&] { ReadTextFile(PathOf("absent.json")); });
+  ExpectInputErrorNaming(directory_.string(), "Is a directory",
+                         [&] { ReadTextFile(directory_.string()); });
+}
+
+}  // namespace
+}  // namespace foa::io

@@ -1,0 +1,110 @@
+// The conformance kit (foa/testing/assigner_conformance.h) over every
+// built-in assigner, one case per registered name: AssignerConformance.*/greedy,
+// AssignerConformance.*/2_local, ...
+#include "foa/testing/assigner_conformance.h"
+
+#include <gtest/gtest.h>
+
+#include <cctype>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "builtins.h"
+#include "foa/assigner.h"
+#include "foa/registry.h"
+#include "foa/testing/random_instances.h"
+
+namespace foa {
+namespace {
+
+const AssignerRegistry& Builtins() {
+  static const AssignerRegistry registry = [] {
+    AssignerRegistry filled;
+    plugins::RegisterBuiltinAssigners(filled);
+    return filled;
+  }();
+  return registry;
+}
+
+// GoogleTest names allow letters, digits and '_': "2-local" -> "2_local".
+std::string CaseName(const ::testing::TestParamInfo<std::string>& info) {
+  std::string name = info.param;
+  for (char& c : name) {
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  }
+  return name;
+}
+
+class AssignerConformance : public ::testing::TestWithParam<std::string> {
+ protected:
+  std::unique_ptr<Assigner> assigner_ = Builtins().Create(GetParam());
+};
+
+constexpr Objective kObjectives[] = {Objective::kMaxTracks, Objective::kMinError};
+
+TEST_P(AssignerConformance, SmallRandomInstances) {
+  // Both objectives, supported or not: the kit checks the refusal too.
+  for (std::uint64_t seed = 0; seed < 30; ++seed) {
+    const int num_sensors = 5 + static_cast<int>(seed % 4);  // 5..8
+    const int num_targets = 2 + static_cast<int>(seed % 3);  // 2..4
+    const double density = 0.15 + 0.1 * static_cast<double>(seed % 3);
+    const CandidateSet candidates =
+        testing::RandomCandidates(num_sensors, num_targets, density, seed);
+    for (Objective objective : kObjectives) {
+      SCOPED_TRACE("seed " + std::to_string(seed));
+      testing::ExpectAssignerConformance(*assigner_,
+                                         {.candidates = candidates, .objective = objective});
+    }
+  }
+}
+
+TEST_P(AssignerConformance, DenseInstancesWhereEveryTargetCanBeTracked) {
+  // 8 sensors, 3 targets, most pairs valid: the optimum tracks all three.
+  for (std::uint64_t seed = 100; seed < 110; ++seed) {
+    const CandidateSet candidates = testing::RandomCandidates(8, 3, 0.6, seed);
+    for (Objective objective : kObjectives) {
+      SCOPED_TRACE("seed " + std::to_string(seed));
+      testing::ExpectAssignerConformance(*assigner_,
+                                         {.candidates = candidates, .objective = objective});
+    }
+  }
+}
+
+TEST_P(AssignerConformance, EmptyInstances) {
+  const CandidateSet none(4, 2, {});
+  const CandidateSet nothing;
+  for (Objective objective : kObjectives) {
+    testing::ExpectAssignerConformance(*assigner_, {.candidates = none, .objective = objective});
+    testing::ExpectAssignerConformance(*assigner_, {.candidates = nothing, .objective = objective});
+  }
+}
+
+TEST_P(AssignerConformance, RejectsAWarmStartThatIsNotAPacking) {
+  // Candidates 0 and 1 share sensor 1.
+  const CandidateSet candidates(3, 2, {{0, 1, 0, 0.5}, {1, 2, 1, 0.5}});
+  const AssignmentResult result = assigner_->Solve({.candidates = candidates, .initial = {0, 1}});
+  EXPECT_NE(result.status, SolveStatus::kSolved);
+  EXPECT_FALSE(result.message.empty());
+  EXPECT_TRUE(result.track_ids.empty());
+}
+
+TEST_P(AssignerConformance, TraitsAreCoherent) {
+  const AssignerTraits traits = assigner_->traits();
+  EXPECT_TRUE(traits.supports_max_tracks || traits.supports_min_error);
+  EXPECT_FALSE(traits.summary.empty());
+  if (traits.max_tracks_ratio) {
+    EXPECT_TRUE(traits.supports_max_tracks);
+    EXPECT_GE(*traits.max_tracks_ratio, 1.0);
+  }
+  if (traits.min_error_ratio) {
+    EXPECT_TRUE(traits.supports_min_error);
+    EXPECT_GE(*traits.min_error_ratio, 1.0);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(, AssignerConformance, ::testing::ValuesIn(Builtins().names()), CaseName);
+
+}  // namespace
+}  // namespace foa

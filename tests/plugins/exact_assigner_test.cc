@@ -1,0 +1,236 @@
+// ExactAssigner against the brute-force oracle, on hand-made instances, and
+// under a time limit.
+#include "exact/exact_assigner.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <numeric>
+#include <string>
+#include <vector>
+
+#include "foa/testing/brute_force.h"
+#include "foa/testing/random_instances.h"
+
+namespace foa::plugins {
+namespace {
+
+AssignmentResult SolveExactly(const CandidateSet& candidates,
+                              Objective objective = Objective::kMaxTracks) {
+  return ExactAssigner().Solve({.candidates = candidates, .objective = objective});
+}
+
+void ExpectPacking(const CandidateSet& candidates, const AssignmentResult& result) {
+  std::string why;
+  EXPECT_TRUE(IsPacking(candidates, result.track_ids, &why)) << why;
+}
+
+void ExpectSolvedOptimally(const AssignmentResult& result) {
+  EXPECT_EQ(result.status, SolveStatus::kSolved) << result.message;
+  ASSERT_TRUE(result.stats.proven_optimal.has_value());
+  EXPECT_TRUE(*result.stats.proven_optimal);
+  EXPECT_TRUE(result.stats.nodes.has_value());
+}
+
+TEST(ExactAssignerTest, TraitsClaimExactnessForBothObjectives) {
+  const AssignerTraits traits = ExactAssigner().traits();
+  EXPECT_TRUE(traits.Supports(Objective::kMaxTracks));
+  EXPECT_TRUE(traits.Supports(Objective::kMinError));
+  EXPECT_TRUE(traits.exact);
+  EXPECT_EQ(traits.max_tracks_ratio, 1.0);
+  EXPECT_EQ(traits.min_error_ratio, 1.0);
+  EXPECT_FALSE(traits.needs_scene);
+  EXPECT_NE(traits.summary.find("integer program (CBC)"), std::string::npos);
+}
+
+struct RandomFamily {
+  int num_sensors;
+  int num_targets;
+  double density;
+};
+
+// Sparse to dense, few to many candidates per target, all small enough for
+// the brute force (at most about 25 candidates per target, 6 targets).
+constexpr RandomFamily kFamilies[] = {
+    {4, 2, 0.5}, {6, 3, 0.4}, {8, 4, 0.3}, {9, 4, 0.6}, {10, 5, 0.15}, {12, 6, 0.08}, {7, 5, 0.3},
+};
+
+TEST(ExactAssignerTest, MatchesBruteForceOnRandomInstances) {
+  int instances = 0;
+  for (const RandomFamily& family : kFamilies) {
+    for (std::uint64_t seed = 1; seed <= 30; ++seed) {
+      const CandidateSet candidates =
+          testing::RandomCandidates(family.num_sensors, family.num_targets, family.density, seed);
+      const testing::BruteForceOptimum optimum = testing::SolveByBruteForce(candidates);
+      for (Objective objective : {Objective::kMaxTracks, Objective::kMinError}) {
+        SCOPED_TRACE(::testing::Message()
+                     << family.num_sensors << " sensors, " << family.num_targets << " targets, "
+                     << "density " << family.density << ", seed " << seed << ", "
+                     << ObjectiveName(objective));
+        const AssignmentResult result = SolveExactly(candidates, objective);
+        ExpectSolvedOptimally(result);
+        ExpectPacking(candidates, result);
+        EXPECT_EQ(result.num_tracks, optimum.num_tracks);
+        EXPECT_NEAR(result.total_error, optimum.total_error, 1e-9 * optimum.total_error);
+      }
+      ++instances;
+    }
+  }
+  EXPECT_EQ(instances, 7 * 30);
+}
+
+TEST(ExactAssignerTest, BeatsTheCheapestFirstChoiceOnCount) {
+  // Greedy by error takes id 0 (error 0.1, sensors 1 and 2, target 0), which
+  // conflicts with both others: 1 track. Ids 1 and 2 share nothing: sensors
+  // {0, 1} and {2, 3}, targets 1 and 0, so the optimum is 2 tracks of total
+  // error 0.5 + 0.6 = 1.1.
+  const CandidateSet candidates(4, 2, {{1, 2, 0, 0.1}, {0, 1, 1, 0.5}, {2, 3, 0, 0.6}});
+  for (Objective objective : {Objective::kMaxTracks, Objective::kMinError}) {
+    const AssignmentResult result = SolveExactly(candidates, objective);
+    ExpectSolvedOptimally(result);
+    EXPECT_EQ(result.track_ids, (std::vector<int>{2, 1}));  // ordered by target
+    EXPECT_DOUBLE_EQ(result.total_error, 1.1);
+    EXPECT_TRUE(result.untracked_targets.empty());
+  }
+}
+
+TEST(ExactAssignerTest, AmongEqualCountsTheErrorDecides) {
+  // Two packings of 2 tracks: {(0, 1, 0), (2, 3, 1)} with 0.2 + 0.3 = 0.5 and
+  // {(0, 2, 0), (1, 3, 1)} with 0.1 + 0.1 = 0.2. (0, 1, 1) alone (0.05) is
+  // cheaper but tracks one target: it conflicts with all four others (sensor
+  // 0 or 1, or target 1). Given in both orders, so that the answer cannot
+  // come from the order of the candidates.
+  const std::vector<CandidateTrack> dearer_first = {
+      {0, 1, 0, 0.2}, {2, 3, 1, 0.3}, {0, 2, 0, 0.1}, {1, 3, 1, 0.1}, {0, 1, 1, 0.05}};
+  const std::vector<CandidateTrack> cheaper_first = {
+      {0, 2, 0, 0.1}, {1, 3, 1, 0.1}, {0, 1, 0, 0.2}, {2, 3, 1, 0.3}, {0, 1, 1, 0.05}};
+  for (const std::vector<CandidateTrack>& tracks : {dearer_first, cheaper_first}) {
+    const CandidateSet candidates(4, 2, tracks);
+    for (Objective objective : {Objective::kMaxTracks, Objective::kMinError}) {
+      const AssignmentResult result = SolveExactly(candidates, objective);
+      ExpectSolvedOptimally(result);
+      ASSERT_EQ(result.num_tracks, 2);
+      for (int id : result.track_ids) EXPECT_EQ(candidates[id].error, 0.1);
+      EXPECT_DOUBLE_EQ(result.total_error, 0.2);
+    }
+  }
+}
+
+TEST(ExactAssignerTest, AllConflictingCandidatesGiveTheCheapestSingleTrack) {
+  // All share sensor 0: one row holds them all.
+  const CandidateSet star(4, 3, {{0, 1, 0, 0.3}, {0, 2, 1, 0.2}, {0, 3, 2, 0.4}});
+  // Pairwise conflicting with no common sensor or target: {0, 1}, {1, 2} and
+  // {0, 2} form a triangle, which no single row of the program sees.
+  const CandidateSet triangle(3, 3, {{0, 1, 0, 0.3}, {1, 2, 1, 0.2}, {0, 2, 2, 0.4}});
+  for (const CandidateSet* candidates : {&star, &triangle}) {
+    const AssignmentResult result = SolveExactly(*candidates, Objective::kMinError);
+    ExpectSolvedOptimally(result);
+    EXPECT_EQ(result.track_ids, (std::vector<int>{1}));
+    EXPECT_DOUBLE_EQ(result.total_error, 0.2);
+    EXPECT_EQ(result.untracked_targets, (std::vector<int>{0, 2}));
+  }
+}
+
+TEST(ExactAssignerTest, ConflictFreeCandidatesAreAllTaken) {
+  // No two candidates share a sensor or a target, so the program has no row
+  // at all; every candidate is a track.
+  const CandidateSet candidates(6, 3, {{0, 1, 0, 0.5}, {2, 3, 1, 0.25}, {4, 5, 2, 0.0}});
+  const AssignmentResult result = SolveExactly(candidates);
+  ExpectSolvedOptimally(result);
+  EXPECT_EQ(result.track_ids, (std::vector<int>{0, 1, 2}));
+  EXPECT_DOUBLE_EQ(result.total_error, 0.75);
+}
+
+TEST(ExactAssignerTest, ZeroErrorsStillGiveTheMostTracks) {
+  // Every error 0: phase 2 has nothing to rank. Ids 1 and 2 (sensors {0, 1},
+  // {2, 3}) beat id 0 (sensors {1, 2}), which blocks both.
+  const CandidateSet candidates(4, 2, {{1, 2, 0, 0.0}, {0, 1, 1, 0.0}, {2, 3, 0, 0.0}});
+  const AssignmentResult result = SolveExactly(candidates);
+  ExpectSolvedOptimally(result);
+  EXPECT_EQ(result.num_tracks, 2);
+  EXPECT_EQ(result.total_error, 0.0);
+}
+
+TEST(ExactAssignerTest, EmptyCandidateSetGivesAnEmptyAnswer) {
+  const CandidateSet candidates(4, 2, {});
+  const AssignmentResult result = SolveExactly(candidates);
+  ExpectSolvedOptimally(result);
+  EXPECT_TRUE(result.track_ids.empty());
+  EXPECT_EQ(result.untracked_targets, (std::vector<int>{0, 1}));
+  EXPECT_EQ(*result.stats.nodes, 0);
+}
+
+TEST(ExactAssignerTest, AWarmStartDoesNotChangeTheOptimum) {
+  // The warm start {0} (1 track) is a poor seed; the optimum is {1, 2}.
+  const CandidateSet candidates(4, 2, {{1, 2, 0, 0.1}, {0, 1, 1, 0.5}, {2, 3, 0, 0.6}});
+  const AssignmentResult result = ExactAssigner().Solve({.candidates = candidates, .initial = {0}});
+  ExpectSolvedOptimally(result);
+  EXPECT_EQ(result.track_ids, (std::vector<int>{2, 1}));
+}
+
+// The size of the greedy packing of paper Table 3, scanning the candidates
+// by ascending error: what the assigner seeds CBC with when given no warm
+// start, hence a floor on its count even when the time limit stops it.
+int CheapestFirstCount(const CandidateSet& candidates) {
+  std::vector<int> order(candidates.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int x, int y) { return candidates[x].error < candidates[y].error; });
+  std::vector<int> packing;
+  for (int id : order) {
+    packing.push_back(id);
+    if (!IsPacking(candidates, packing, nullptr)) packing.pop_back();
+  }
+  return static_cast<int>(packing.size());
+}
+
+TEST(ExactAssignerTest, TinyTimeLimitStillGivesAConsistentPacking) {
+  // 300 targets, 600 sensors, every pair of each target's 6 nearest sensors:
+  // 4,500 candidates, far more than CBC settles in a millisecond; and a small
+  // instance it may well settle. Whichever way each race goes, the answer is
+  // a packing no smaller than the greedy seed, and the status, message and
+  // proven_optimal agree; a proven answer is the optimum.
+  const CandidateSet large = testing::NearestSensorCandidates(300, 6, /*seed=*/3);
+  const CandidateSet small = testing::RandomCandidates(8, 4, 0.3, /*seed=*/5);
+  for (const CandidateSet* candidates : {&large, &small}) {
+    const AssignmentResult result =
+        ExactAssigner().Solve({.candidates = *candidates, .time_limit_seconds = 1e-3});
+    ExpectPacking(*candidates, result);
+    EXPECT_GE(result.num_tracks, CheapestFirstCount(*candidates));
+    ASSERT_TRUE(result.stats.proven_optimal.has_value());
+    EXPECT_TRUE(result.stats.nodes.has_value());
+    if (*result.stats.proven_optimal) {
+      EXPECT_EQ(result.status, SolveStatus::kSolved);
+      EXPECT_TRUE(result.message.empty());
+    } else {
+      EXPECT_EQ(result.status, SolveStatus::kTimeLimitReached);
+      EXPECT_NE(result.message.find("time limit reached"), std::string::npos);
+    }
+    if (candidates == &small && *result.stats.proven_optimal) {
+      const testing::BruteForceOptimum optimum = testing::SolveByBruteForce(small);
+      EXPECT_EQ(result.num_tracks, optimum.num_tracks);
+      EXPECT_NEAR(result.total_error, optimum.total_error, 1e-9 * optimum.total_error);
+    }
+  }
+}
+
+TEST(ExactAssignerTest, PrintsNothing) {
+  // The command line writes JSON on stdout: CBC must not add a line, neither
+  // when it proves the optimum nor when the time limit stops it.
+  const CandidateSet small = testing::RandomCandidates(9, 4, 0.6, /*seed=*/11);
+  const CandidateSet large = testing::NearestSensorCandidates(200, 6, /*seed=*/2);
+  ::testing::internal::CaptureStdout();
+  ::testing::internal::CaptureStderr();
+  const AssignmentResult proven = SolveExactly(small, Objective::kMinError);
+  const AssignmentResult limited =
+      ExactAssigner().Solve({.candidates = large, .time_limit_seconds = 1e-3});
+  const std::string out = ::testing::internal::GetCapturedStdout();
+  const std::string err = ::testing::internal::GetCapturedStderr();
+  EXPECT_EQ(out, "");
+  EXPECT_EQ(err, "");
+  EXPECT_GT(proven.num_tracks, 0);
+  EXPECT_GT(limited.num_tracks, 0);
+}
+
+}  // namespace
+}  // namespace foa::plugins
