@@ -1,63 +1,70 @@
 #include "greedy/greedy_assigner.h"
 
+#include <algorithm>
+#include <array>
 #include <bit>
 #include <cstdint>
 #include <numeric>
 
 namespace foa::plugins {
-namespace {
-
-// LSD radix sort over the 64 bits of the error: for finite doubles >= +0 the
-// IEEE bit patterns, read as unsigned integers, are ordered like the values.
-// Each pass is a stable counting sort on one digit, and the records start in
-// id order, so equal errors stay in id order.
-constexpr int kDigitBits = 11;  // 2048 counters per pass stay in L1 cache
-constexpr int kDigits = 1 << kDigitBits;
-constexpr int kPasses = (64 + kDigitBits - 1) / kDigitBits;
-
-struct SortRecord {
-  std::uint64_t key;
-  std::int32_t id;
-};
-
-int Digit(std::uint64_t key, int pass) {
-  return static_cast<int>((key >> (pass * kDigitBits)) & (kDigits - 1));
-}
-
-}  // namespace
-
-std::vector<int> AscendingErrorOrder(const CandidateSet& candidates) {
-  const int n = candidates.size();
-  std::vector<SortRecord> records(n);
-  std::vector<SortRecord> scratch(n);
-  // counts[pass][digit], all passes counted in one read of the records.
-  std::vector<std::array<std::uint32_t, kDigits>> counts(kPasses);
-  for (auto& row : counts) row.fill(0);
-  for (int id = 0; id < n; ++id) {
-    // "+ 0.0" turns a -0.0 error (allowed: it is >= 0) into +0.0, whose bits
-    // are all zero; -0.0's sign bit would sort it last.
-    const std::uint64_t key = std::bit_cast<std::uint64_t>(candidates[id].error + 0.0);
-    records[id] = {key, id};
-    for (int pass = 0; pass < kPasses; ++pass) ++counts[pass][Digit(key, pass)];
-  }
-  for (int pass = 0; pass < kPasses; ++pass) {
-    std::array<std::uint32_t, kDigits>& next = counts[pass];
-    // A digit shared by every record leaves the order as it is.
-    if (n == 0 || next[Digit(records[0].key, pass)] == static_cast<std::uint32_t>(n)) continue;
-    std::exclusive_scan(next.begin(), next.end(), next.begin(), std::uint32_t{0});
-    for (const SortRecord& record : records) scratch[next[Digit(record.key, pass)]++] = record;
-    records.swap(scratch);
-  }
-  std::vector<int> order(n);
-  for (int i = 0; i < n; ++i) order[i] = records[i].id;
-  return order;
-}
 
 void ExtendGreedily(std::span<const int> order, PackingOwners& owners, std::vector<int>* packing) {
   for (int id : order) {
     if (owners.IsFree(id)) {
       owners.Take(id);
       packing->push_back(id);
+    }
+  }
+}
+
+void ExtendGreedilyByError(const CandidateSet& candidates, PackingOwners& owners,
+                           std::vector<int>* packing) {
+  // The top 16 bits of an error >= +0 (sign 0, 11 exponent bits, 4 mantissa
+  // bits) number its bucket; buckets ascend with the error.
+  constexpr int kShift = 48;
+  constexpr int kBuckets = 1 << 15;
+  auto bucket_of = [](double error) {
+    return static_cast<int>(std::bit_cast<std::uint64_t>(error + 0.0) >> kShift);
+  };
+  struct Entry {
+    std::int32_t sensor_a, sensor_b, target, id;
+  };
+  struct Survivor {
+    double error;
+    std::int32_t id;
+  };
+  std::vector<std::uint32_t> begin(kBuckets + 1, 0);
+  for (const CandidateTrack& track : candidates.tracks()) ++begin[bucket_of(track.error) + 1];
+  std::partial_sum(begin.begin(), begin.end(), begin.begin());
+  std::vector<Entry> entries(candidates.size());
+  {
+    std::vector<std::uint32_t> next(begin.begin(), begin.end() - 1);
+    for (int id = 0; id < candidates.size(); ++id) {
+      const CandidateTrack& t = candidates[id];
+      entries[next[bucket_of(t.error)]++] = {t.sensor_a, t.sensor_b, t.target, id};
+    }
+  }
+  const int target_base = candidates.num_sensors();
+  auto is_free = [&owners, target_base](const Entry& entry) {
+    return owners.owner(entry.sensor_a) == PackingOwners::kFree &&
+           owners.owner(entry.sensor_b) == PackingOwners::kFree &&
+           owners.owner(target_base + entry.target) == PackingOwners::kFree;
+  };
+  std::vector<Survivor> survivors;
+  for (int bucket = 0; bucket < kBuckets; ++bucket) {
+    survivors.clear();
+    for (std::uint32_t i = begin[bucket]; i < begin[bucket + 1]; ++i) {
+      const Entry& entry = entries[i];
+      if (is_free(entry)) survivors.push_back({candidates[entry.id].error + 0.0, entry.id});
+    }
+    std::sort(survivors.begin(), survivors.end(), [](const Survivor& x, const Survivor& y) {
+      return x.error < y.error || (x.error == y.error && x.id < y.id);
+    });
+    for (const Survivor& survivor : survivors) {
+      if (owners.IsFree(survivor.id)) {
+        owners.Take(survivor.id);
+        packing->push_back(survivor.id);
+      }
     }
   }
 }
@@ -80,14 +87,13 @@ std::vector<int> GreedyAssigner::Assign(const AssignmentProblem& problem,
   PackingOwners owners(candidates);
   std::vector<int> packing = problem.initial;
   for (int id : packing) owners.Take(id);
-  std::vector<int> order;
   if (options_.order == Options::Order::kAscendingError) {
-    order = AscendingErrorOrder(candidates);
+    ExtendGreedilyByError(candidates, owners, &packing);
   } else {
-    order.resize(candidates.size());
+    std::vector<int> order(candidates.size());
     std::iota(order.begin(), order.end(), 0);
+    ExtendGreedily(order, owners, &packing);
   }
-  ExtendGreedily(order, owners, &packing);
   return packing;
 }
 

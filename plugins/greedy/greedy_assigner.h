@@ -16,13 +16,15 @@
 // is attained. For kMinError there is no ratio: FOA with arbitrary costs is
 // inapproximable (paper 3.1).
 //
-// Running time: O(N) for N candidates — the ascending order is an LSD radix
-// sort on the bits of the errors, then one scan with O(1) work per candidate
-// against owner arrays over sensors and targets.
+// Running time: O(N) for N candidates plus small sorts — the candidates are
+// bucketed by error, and in each bucket, in ascending order, those already
+// in conflict are dropped before the rest are sorted and scanned
+// (ExtendGreedilyByError()); O(1) work per candidate against owner arrays
+// over sensors and targets. The paper's input order is O(N) outright.
 //
 // The pieces are public because local searches need them too:
-// AscendingErrorOrder() is the scan order, PackingOwners the owner index of a
-// packing, ExtendGreedily() the scan itself ("make the packing maximal").
+// PackingOwners is the owner index of a packing, ExtendGreedily() and
+// ExtendGreedilyByError() the scan ("make the packing maximal").
 //
 // Warnings:
 //  1. A warm start (problem.initial) is kept and completed greedily, so the
@@ -40,9 +42,6 @@
 #include "foa/check.h"
 
 namespace foa::plugins {
-
-// Candidate ids in ascending (error, id) order. O(N).
-std::vector<int> AscendingErrorOrder(const CandidateSet& candidates);
 
 // The owner index of a packing: for each element — sensor s is element s,
 // target k is element num_sensors + k — the id of the packed candidate that
@@ -97,6 +96,15 @@ class PackingOwners {
 // appending to *packing) every one that is free at its turn. Afterwards no
 // candidate of `order` can be added. O(|order|).
 void ExtendGreedily(std::span<const int> order, PackingOwners& owners, std::vector<int>* packing);
+
+// ExtendGreedily(AscendingErrorOrder(candidates), ...) with the same result,
+// faster: the candidates are bucketed by error (a sixteenth of a binade per
+// bucket), and a bucket's candidates that already conflict with the packing
+// when its turn comes are dropped before the exact (error, id) sort of the
+// rest. Reads the candidates twice in order and writes one copy; O(N) plus
+// the sorts of the surviving candidates, small buckets in practice.
+void ExtendGreedilyByError(const CandidateSet& candidates, PackingOwners& owners,
+                           std::vector<int>* packing);
 
 class GreedyAssigner final : public Assigner {
  public:

@@ -87,7 +87,6 @@ class LocalSearch {
  public:
   LocalSearch(const CandidateSet& candidates, std::vector<int> packing)
       : candidates_(candidates),
-        order_(AscendingErrorOrder(candidates)),
         owners_(candidates),
         packing_(std::move(packing)),
         elements_(owners_.num_elements()),
@@ -97,7 +96,7 @@ class LocalSearch {
 
   const std::vector<int>& packing() const { return packing_; }
 
-  void MakeMaximal() { ExtendGreedily(order_, owners_, &packing_); }
+  void MakeMaximal() { ExtendGreedilyByError(candidates_, owners_, &packing_); }
 
   // One pass (steps 1-3 of the header); returns the number of swaps made.
   int Pass() {
@@ -148,22 +147,32 @@ class LocalSearch {
 
   // Step 2: members_[bucket_begin_[slot] .. bucket_begin_[slot + 1]) are the
   // candidates whose only packed neighbour is packing_[slot], ascending in
-  // (error, id). A counting sort by slot over the ascending order.
+  // (error, id): a counting sort by slot in id order (one sequential read of
+  // the candidates), then a sort of each bucket.
   void FillBuckets() {
     const int num_slots = static_cast<int>(packing_.size());
     for (int slot = 0; slot < num_slots; ++slot) slot_of_[packing_[slot]] = slot;
-    home_.resize(order_.size());
+    home_.resize(candidates_.size());
     bucket_begin_.assign(num_slots + 1, 0);
-    for (std::size_t i = 0; i < order_.size(); ++i) {
-      const int owner = SoleOwner(order_[i]);
-      home_[i] = owner < 0 ? -1 : slot_of_[owner];
-      if (home_[i] >= 0) ++bucket_begin_[home_[i] + 1];
+    for (int id = 0; id < candidates_.size(); ++id) {
+      const int owner = SoleOwner(id);
+      home_[id] = owner < 0 ? -1 : slot_of_[owner];
+      if (home_[id] >= 0) ++bucket_begin_[home_[id] + 1];
     }
     for (int slot = 0; slot < num_slots; ++slot) bucket_begin_[slot + 1] += bucket_begin_[slot];
     members_.resize(bucket_begin_[num_slots]);
     cursor_.assign(bucket_begin_.begin(), bucket_begin_.end() - 1);
-    for (std::size_t i = 0; i < order_.size(); ++i) {
-      if (home_[i] >= 0) members_[cursor_[home_[i]]++] = order_[i];
+    for (int id = 0; id < candidates_.size(); ++id) {
+      if (home_[id] >= 0) members_[cursor_[home_[id]]++] = id;
+    }
+    auto by_error_then_id = [this](int x, int y) {
+      const double ex = candidates_[x].error + 0.0;  // -0.0 ties with +0.0
+      const double ey = candidates_[y].error + 0.0;
+      return ex < ey || (ex == ey && x < y);
+    };
+    for (int slot = 0; slot < num_slots; ++slot) {
+      std::sort(members_.begin() + bucket_begin_[slot], members_.begin() + bucket_begin_[slot + 1],
+                by_error_then_id);
     }
   }
 
@@ -203,14 +212,13 @@ class LocalSearch {
   }
 
   const CandidateSet& candidates_;
-  const std::vector<int> order_;  // ascending (error, id)
   PackingOwners owners_;
   std::vector<int> packing_;
   ElementCounter elements_;
   PairCounter pairs_;
   // Scratch of a pass, kept to reuse the memory.
   std::vector<int> slot_of_;       // packed candidate -> its slot in packing_
-  std::vector<int> home_;          // order_[i] -> its bucket's slot, or -1
+  std::vector<int> home_;          // candidate -> its bucket's slot, or -1
   std::vector<int> bucket_begin_;  // CSR offsets of the buckets in members_
   std::vector<int> cursor_;
   std::vector<int> members_;

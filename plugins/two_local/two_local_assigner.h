@@ -28,9 +28,10 @@
 // (t5, 2, 4) — but other packings of 3 of the 5 are, so 5/3 is attained
 // there all the same (both shown in the test).
 //
-// Running time: O(N) expected per pass for N candidates (the paper quotes
-// O(N^2) for Table 4 written directly), plus one O(N) sort. A pass
-//  1. makes the packing maximal: ExtendGreedily() in ascending error order;
+// Running time: O(N) expected per pass for N candidates, plus the sorts of
+// the (small) buckets (the paper quotes O(N^2) for Table 4 written
+// directly). A pass
+//  1. makes the packing maximal: ExtendGreedilyByError(), least error first;
 //  2. buckets every other candidate whose held elements (sensors, target)
 //     all belong to ONE packed track s into bucket[s] — the only candidates
 //     that can come in when s goes out; candidates meeting two or three

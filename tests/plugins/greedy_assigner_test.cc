@@ -43,7 +43,7 @@ bool IsMaximal(const CandidateSet& candidates, const std::vector<int>& packing) 
 }
 
 // The rank of each candidate in ascending (error, id) order, by std::sort:
-// an oracle independent of the radix sort.
+// an oracle independent of the bucketed scan.
 std::vector<int> AscendingRanks(const CandidateSet& candidates) {
   std::vector<int> order(candidates.size());
   std::iota(order.begin(), order.end(), 0);
@@ -120,28 +120,30 @@ TEST(GreedyAssignerTest, EqualErrorsGoToTheLowerId) {
   EXPECT_EQ(Solve(GreedyAssigner(), tie), (std::vector<int>{0}));
 }
 
-TEST(GreedyAssignerTest, AscendingErrorOrderMatchesAComparisonSort) {
-  // Errors over the whole double range with many ties, so that every radix
-  // digit varies and equal keys must keep id order.
+TEST(GreedyAssignerTest, BucketedScanIsTheGreedyPackingOverTheWholeDoubleRange) {
+  // Errors over the whole double range with many ties, so that the error
+  // buckets range from the first to the last and equal errors must keep id
+  // order; 40 sensors leave room for up to 20 tracks.
   const double special[] = {0.0, -0.0,  std::numeric_limits<double>::denorm_min(), 1e-300, 0.5,
                             1.0, 1e300, std::numeric_limits<double>::max()};
-  std::mt19937_64 rng(3);
-  std::vector<CandidateTrack> tracks;
-  for (int target = 0; target < 200; ++target) {
-    for (int a = 0; a < 6; ++a) {
-      for (int b = a + 1; b < 6; ++b) {
-        const double u = testing::Uniform01(rng);
-        const double error =
-            u < 0.3 ? special[rng() % 8] : std::ldexp(u, static_cast<int>(rng() % 600) - 300);
-        tracks.push_back({a, b, target, error});
+  for (std::uint64_t seed = 0; seed < 20; ++seed) {
+    std::mt19937_64 rng(seed);
+    std::vector<CandidateTrack> tracks;
+    for (int target = 0; target < 60; ++target) {
+      for (int a = 0; a < 40; ++a) {
+        for (int b = a + 1; b < 40; ++b) {
+          if (testing::Uniform01(rng) > 0.05) continue;
+          const double u = testing::Uniform01(rng);
+          const double error =
+              u < 0.3 ? special[rng() % 8] : std::ldexp(u, static_cast<int>(rng() % 600) - 300);
+          tracks.push_back({a, b, target, error});
+        }
       }
     }
+    const CandidateSet candidates(40, 60, std::move(tracks));
+    ExpectGreedyPackingOf(candidates, AscendingRanks(candidates),
+                          Solve(GreedyAssigner(), candidates));
   }
-  const CandidateSet candidates(6, 200, std::move(tracks));
-  const std::vector<int> order = AscendingErrorOrder(candidates);
-  const std::vector<int> rank = AscendingRanks(candidates);
-  ASSERT_EQ(static_cast<int>(order.size()), candidates.size());
-  for (int i = 0; i < candidates.size(); ++i) EXPECT_EQ(rank[order[i]], i);
 }
 
 TEST(GreedyAssignerTest, AnswerIsTheGreedyPackingOfItsOrder) {
