@@ -5,6 +5,8 @@
 # one algorithm links only that algorithm.
 function(foa_add_plugin name)
   add_library(foa_plugin_${name} STATIC ${ARGN})
+  add_library(foa::plugin_${name} ALIAS foa_plugin_${name})
+  set_target_properties(foa_plugin_${name} PROPERTIES EXPORT_NAME plugin_${name})
   target_include_directories(foa_plugin_${name} PUBLIC
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/plugins>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/foa/plugins>)

@@ -5,11 +5,11 @@
 set -euo pipefail
 
 packages=(
-  build-essential cmake
+  build-essential cmake pkg-config
   libeigen3-dev libceres-dev libspdlog-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   nlohmann-json3-dev libcli11-dev
-  coinor-libcbc-dev
+  coinor-libcbc-dev liblemon-dev
 )
 
 missing=()

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <array>
-#include <cmath>
 
 #include "foa/check.h"
 
@@ -32,13 +31,14 @@ CandidateSet::CandidateSet(int num_sensors, int num_targets, std::vector<Candida
     : num_sensors_(num_sensors), num_targets_(num_targets), tracks_(std::move(tracks)) {
   FOA_CHECK(num_sensors >= 0 && num_targets >= 0) << "negative counts";
   FOA_CHECK(tracks_.size() < static_cast<std::size_t>(INT32_MAX)) << "too many candidates";
-  for (const CandidateTrack& track : tracks_) {
+  for (CandidateTrack& track : tracks_) {
+    track.error += 0.0;  // -0.0 becomes +0.0
     FOA_CHECK(0 <= track.sensor_a && track.sensor_a < track.sensor_b &&
               track.sensor_b < num_sensors)
         << "sensors (" << track.sensor_a << ", " << track.sensor_b << ") of " << num_sensors;
     FOA_CHECK(0 <= track.target && track.target < num_targets)
         << "target " << track.target << " of " << num_targets;
-    FOA_CHECK(std::isfinite(track.error) && track.error >= 0) << "error " << track.error;
+    FOA_CHECK(track.error >= 0 && track.error <= kMaxTrackError) << "error " << track.error;
   }
   const int n = size();
   BuildIndex(

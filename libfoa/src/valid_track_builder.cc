@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "foa/check.h"
+#include "foa/input_error.h"
 
 namespace foa {
 
@@ -19,6 +20,10 @@ bool ValidTrackBuilder::Options::IsValid(std::string* why) const {
   }
   if (num_threads < 1) {
     if (why != nullptr) *why = "num_threads: must be >= 1";
+    return false;
+  }
+  if (max_pairs_per_target < 1 || max_candidates < 1) {
+    if (why != nullptr) *why = "max_pairs_per_target and max_candidates: must be >= 1";
     return false;
   }
   return true;
@@ -33,6 +38,11 @@ CandidateSet ValidTrackBuilder::Build(const Scene& scene, std::span<const Target
                                       const ErrorMetric& metric) const {
   const int num_targets = static_cast<int>(beliefs.size());
   std::vector<std::vector<CandidateTrack>> per_target(num_targets);
+  const double keep_up_to = std::min(options_.threshold, kMaxTrackError);
+  std::atomic<long long> kept{0};
+  auto too_big = [](int target, const std::string& what) {
+    return InputError("scene", "/targets/" + std::to_string(target), what);
+  };
 
   // One target: its visible sensors, then all their pairs in one call.
   auto build_target = [&](int target, std::vector<int>& visible, std::vector<double>& errors) {
@@ -41,7 +51,14 @@ CandidateSet ValidTrackBuilder::Build(const Scene& scene, std::span<const Target
     for (int sensor = 0; sensor < scene.num_sensors(); ++sensor) {
       if (scene.Sees(sensor, belief.mean)) visible.push_back(sensor);
     }
-    errors.assign(static_cast<std::size_t>(NumPairs(visible.size())), 0.0);
+    const long long pairs = NumPairs(visible.size());
+    if (pairs > options_.max_pairs_per_target) {
+      throw too_big(target, "seen by " + std::to_string(visible.size()) + " sensors, whose " +
+                                std::to_string(pairs) + " pairs exceed the limit of " +
+                                std::to_string(options_.max_pairs_per_target) +
+                                " (ValidTrackBuilder::Options::max_pairs_per_target)");
+    }
+    errors.assign(static_cast<std::size_t>(pairs), 0.0);
     metric.EvaluatePairs(scene, belief, visible, errors);
     std::vector<CandidateTrack>& out = per_target[target];
     std::size_t next = 0;
@@ -51,10 +68,12 @@ CandidateSet ValidTrackBuilder::Build(const Scene& scene, std::span<const Target
         FOA_CHECK(!std::isnan(error) && error >= 0)
             << "the metric rated sensors (" << visible[i] << ", " << visible[j] << ") on target "
             << target << " at " << error << "; a metric returns a value >= 0 or +inf";
-        if (std::isfinite(error) && error <= options_.threshold) {
-          out.push_back({visible[i], visible[j], target, error});
-        }
+        if (error <= keep_up_to) out.push_back({visible[i], visible[j], target, error});
       }
+    }
+    if ((kept += static_cast<long long>(out.size())) > options_.max_candidates) {
+      throw too_big(target, "more than " + std::to_string(options_.max_candidates) +
+                                " candidates in all (ValidTrackBuilder::Options::max_candidates)");
     }
   };
 

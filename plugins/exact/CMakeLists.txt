@@ -1,2 +1,2 @@
 foa_add_plugin(exact exact_assigner.cc)
-target_link_libraries(foa_plugin_exact PRIVATE PkgConfig::CBC)
+target_link_libraries(foa_plugin_exact PUBLIC foa_plugin_greedy PRIVATE PkgConfig::FOA_CBC)

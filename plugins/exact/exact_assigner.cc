@@ -13,6 +13,7 @@
 #include "CoinPackedMatrix.hpp"
 #include "CoinPackedVector.hpp"
 #include "OsiClpSolverInterface.hpp"
+#include "greedy/greedy_assigner.h"
 
 namespace foa::plugins {
 namespace {
@@ -38,17 +39,9 @@ std::vector<int> MaximalPackingByPreference(const CandidateSet& candidates,
     const double error_y = candidates[y].error;
     return error_x != error_y ? error_x < error_y : x < y;
   });
-  std::vector<char> sensor_busy(candidates.num_sensors(), 0);
-  std::vector<char> target_busy(candidates.num_targets(), 0);
+  PackingOwners owners(candidates);
   std::vector<int> packing;
-  for (int id : order) {
-    const CandidateTrack& track = candidates[id];
-    if (sensor_busy[track.sensor_a] || sensor_busy[track.sensor_b] || target_busy[track.target]) {
-      continue;
-    }
-    sensor_busy[track.sensor_a] = sensor_busy[track.sensor_b] = target_busy[track.target] = 1;
-    packing.push_back(id);
-  }
+  ExtendGreedily(order, owners, &packing);
   return packing;
 }
 
@@ -113,8 +106,8 @@ PhaseOutcome MinimiseByBranchAndBound(const OsiClpSolverInterface& solver,
   // clique, flow cover, mixed-integer rounding), a rounding heuristic, strong
   // branching. Clique cuts suit set packing: three candidates that pairwise
   // share a sensor or a target hold at most one track even when no single row
-  // contains all three, which the plain LP relaxation misses. Bare branch and
-  // bound is over 10 times slower on 50 targets with 6 nearest sensors each.
+  // contains all three, which the plain LP relaxation misses; bare branch
+  // and bound is much slower on nearest-sensor instances.
   CbcStrategyDefault strategy(/*cutsOnlyAtRoot=*/1, /*numberStrong=*/5,
                               /*numberBeforeTrust=*/5);
   model.setStrategy(strategy);  // cloned

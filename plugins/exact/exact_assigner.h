@@ -30,9 +30,9 @@
 // stats.proven_optimal is true. Maximum 3-set packing is NP-hard (paper 3.5;
 // Garey and Johnson: set packing stays NP-complete with sets of size 3), so
 // the worst case is exponential in the number of candidates; each
-// branch-and-bound node costs an LP solve. In practice: 50 targets with 6
-// nearest sensors each (750 candidates) take a fraction of a second, while
-// some instances of 100 targets stay unproven after a minute.
+// branch-and-bound node costs an LP solve. Meant for instances of tens of
+// targets and as the tests' oracle; on larger ones give a time limit and
+// read stats.proven_optimal.
 //
 // Warnings:
 //  1. Time limit: problem.time_limit_seconds is shared by both phases (phase 2

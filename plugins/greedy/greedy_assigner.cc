@@ -20,11 +20,12 @@ void ExtendGreedily(std::span<const int> order, PackingOwners& owners, std::vect
 void ExtendGreedilyByError(const CandidateSet& candidates, PackingOwners& owners,
                            std::vector<int>* packing) {
   // The top 16 bits of an error >= +0 (sign 0, 11 exponent bits, 4 mantissa
-  // bits) number its bucket; buckets ascend with the error.
+  // bits) number its bucket; buckets ascend with the error. (CandidateSet
+  // stores -0.0 as +0.0, whose bits are all zero.)
   constexpr int kShift = 48;
   constexpr int kBuckets = 1 << 15;
   auto bucket_of = [](double error) {
-    return static_cast<int>(std::bit_cast<std::uint64_t>(error + 0.0) >> kShift);
+    return static_cast<int>(std::bit_cast<std::uint64_t>(error) >> kShift);
   };
   struct Entry {
     std::int32_t sensor_a, sensor_b, target, id;
@@ -55,11 +56,16 @@ void ExtendGreedilyByError(const CandidateSet& candidates, PackingOwners& owners
     survivors.clear();
     for (std::uint32_t i = begin[bucket]; i < begin[bucket + 1]; ++i) {
       const Entry& entry = entries[i];
-      if (is_free(entry)) survivors.push_back({candidates[entry.id].error + 0.0, entry.id});
+      if (is_free(entry)) survivors.push_back({candidates[entry.id].error, entry.id});
     }
-    std::sort(survivors.begin(), survivors.end(), [](const Survivor& x, const Survivor& y) {
+    // Survivors come in id order, so a bucket of equal errors is in order
+    // already: only buckets of distinct errors are sorted.
+    auto by_error_then_id = [](const Survivor& x, const Survivor& y) {
       return x.error < y.error || (x.error == y.error && x.id < y.id);
-    });
+    };
+    if (!std::is_sorted(survivors.begin(), survivors.end(), by_error_then_id)) {
+      std::sort(survivors.begin(), survivors.end(), by_error_then_id);
+    }
     for (const Survivor& survivor : survivors) {
       if (owners.IsFree(survivor.id)) {
         owners.Take(survivor.id);
@@ -76,7 +82,8 @@ AssignerTraits GreedyAssigner::traits() const {
   traits.max_tracks_ratio = 3.0;
   traits.summary =
       options_.order == Options::Order::kAscendingError
-          ? "Table 3: maximal packing, least error first; within 3 of the most tracks; O(N)"
+          ? "Table 3: maximal packing, least error first; within 3 of the most tracks; "
+            "O(N) typical, O(N log N) worst"
           : "Table 3: maximal packing in input order; within 3 of the most tracks; O(N)";
   return traits;
 }

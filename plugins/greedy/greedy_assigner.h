@@ -20,7 +20,10 @@
 // bucketed by error, and in each bucket, in ascending order, those already
 // in conflict are dropped before the rest are sorted and scanned
 // (ExtendGreedilyByError()); O(1) work per candidate against owner arrays
-// over sensors and targets. The paper's input order is O(N) outright.
+// over sensors and targets. The sorts are small when errors spread over more
+// than a few sixteenths of a binade, and skipped for equal errors; the worst
+// case, many distinct errors within a relative 1/16 of each other, is
+// O(N log N). The paper's input order is O(N) outright.
 //
 // The pieces are public because local searches need them too:
 // PackingOwners is the owner index of a packing, ExtendGreedily() and
@@ -97,12 +100,12 @@ class PackingOwners {
 // candidate of `order` can be added. O(|order|).
 void ExtendGreedily(std::span<const int> order, PackingOwners& owners, std::vector<int>* packing);
 
-// ExtendGreedily(AscendingErrorOrder(candidates), ...) with the same result,
-// faster: the candidates are bucketed by error (a sixteenth of a binade per
-// bucket), and a bucket's candidates that already conflict with the packing
-// when its turn comes are dropped before the exact (error, id) sort of the
-// rest. Reads the candidates twice in order and writes one copy; O(N) plus
-// the sorts of the surviving candidates, small buckets in practice.
+// ExtendGreedily() over the candidates in ascending (error, id) order, with
+// the same result, faster: the candidates are bucketed by error (a sixteenth
+// of a binade per bucket), and a bucket's candidates that already conflict
+// with the packing when its turn comes are dropped before the exact
+// (error, id) sort of the rest. Reads the candidates twice in order and
+// writes one copy; O(N) plus the sorts of the surviving candidates.
 void ExtendGreedilyByError(const CandidateSet& candidates, PackingOwners& owners,
                            std::vector<int>* packing);
 

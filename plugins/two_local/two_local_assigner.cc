@@ -166,8 +166,8 @@ class LocalSearch {
       if (home_[id] >= 0) members_[cursor_[home_[id]]++] = id;
     }
     auto by_error_then_id = [this](int x, int y) {
-      const double ex = candidates_[x].error + 0.0;  // -0.0 ties with +0.0
-      const double ey = candidates_[y].error + 0.0;
+      const double ex = candidates_[x].error;
+      const double ey = candidates_[y].error;
       return ex < ey || (ex == ey && x < y);
     };
     for (int slot = 0; slot < num_slots; ++slot) {

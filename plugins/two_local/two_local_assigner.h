@@ -4,7 +4,7 @@
 // improvement. The answer is 2-locally optimal:
 //   * maximal: no candidate conflicts with nothing in it (no 0-out-1-in), and
 //   * no 1-out-2-in swap: no track can be replaced by two candidates that
-//     conflict with each other and with nothing else in the answer.
+//     conflict neither with each other nor with anything else in the answer.
 //
 //   foa::plugins::TwoLocalAssigner two_local;
 //   foa::AssignmentResult result = two_local.Solve({.candidates = candidates});

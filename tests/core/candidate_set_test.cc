@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <limits>
 #include <vector>
 
@@ -68,6 +69,17 @@ TEST(CandidateSetTest, RejectsMalformedTracksAsBrokenInvariants) {
   EXPECT_THROW(CandidateSet(3, 1, {{0, 1, 0, -1.0}}), InvariantError);  // negative error
   EXPECT_THROW(CandidateSet(3, 1, {{0, 1, 0, std::numeric_limits<double>::infinity()}}), InvariantError);
   EXPECT_THROW(CandidateSet(3, 1, {{0, 1, 0, 0.5}, {0, 1, 0, 0.7}}), InvariantError);  // twice
+}
+
+TEST(CandidateSetTest, StoresANegativeZeroErrorAsPositiveZero) {
+  // -0.0 >= 0 is a valid error; stored as +0.0 its bits order like values.
+  CandidateSet set(2, 1, {{0, 1, 0, -0.0}});
+  EXPECT_FALSE(std::signbit(set[0].error));
+}
+
+TEST(CandidateSetTest, AcceptsErrorsUpToTheLimitOnly) {
+  EXPECT_NO_THROW(CandidateSet(2, 1, {{0, 1, 0, kMaxTrackError}}));
+  EXPECT_THROW(CandidateSet(2, 1, {{0, 1, 0, 2 * kMaxTrackError}}), InvariantError);
 }
 
 TEST(CandidateTrackTest, ConflictsWhenSharingASensorOrTheTarget) {

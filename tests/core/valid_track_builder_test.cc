@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "foa/check.h"
+#include "foa/input_error.h"
 #include "foa/testing/random_instances.h"
 
 namespace foa {
@@ -308,6 +309,40 @@ TEST(ValidTrackBuilderTest, InfiniteThresholdKeepsEveryFinitePair) {
   // A huge but finite error is kept too.
   const CandidateSet huge = Build(scene, {At({0, 0})}, ConstantMetric(1e300), kInf);
   EXPECT_EQ(huge.size(), 28);
+  // Above kMaxTrackError an error counts as infinite.
+  EXPECT_TRUE(Build(scene, {At({0, 0})}, ConstantMetric(1e301), kInf).empty());
+}
+
+TEST(ValidTrackBuilderTest, SizeLimitsAreInputErrorsNamingTheTarget) {
+  // Eight sensors on a circle all see both targets at the centre: 28 pairs
+  // and 28 candidates per target.
+  Scene scene;
+  for (int i = 0; i < 8; ++i) {
+    scene.sensors.push_back(
+        Sensor::Bearing({5 * std::cos(i * kPi / 4), 5 * std::sin(i * kPi / 4)}));
+  }
+  const std::vector<TargetBelief> beliefs = {At({0, 0}), At({0.5, 0})};
+  ValidTrackBuilder::Options options;
+  options.max_pairs_per_target = 28;
+  options.max_candidates = 56;
+  EXPECT_EQ(ValidTrackBuilder(options).Build(scene, beliefs, MidpointMetric()).size(), 56);
+
+  options.max_pairs_per_target = 27;
+  try {
+    ValidTrackBuilder(options).Build(scene, beliefs, MidpointMetric());
+    FAIL() << "expected an InputError";
+  } catch (const InputError& error) {
+    EXPECT_EQ(error.location(), "/targets/0");
+    EXPECT_NE(error.message().find("seen by 8 sensors, whose 28 pairs exceed the limit of 27"),
+              std::string::npos)
+        << error.what();
+  }
+  options.max_pairs_per_target = 28;
+  options.max_candidates = 55;
+  for (int num_threads : {1, 2}) {
+    options.num_threads = num_threads;
+    EXPECT_THROW(ValidTrackBuilder(options).Build(scene, beliefs, MidpointMetric()), InputError);
+  }
 }
 
 TEST(ValidTrackBuilderTest, InfiniteErrorsAreNeverKept) {

@@ -133,13 +133,14 @@ TEST(FormatAssignmentTest, ErrorsRoundTripExactly) {
   EXPECT_EQ(json["tracks"][0]["error"].get<double>(), 1.0 / 3.0);
 }
 
-TEST(FormatAssignmentTest, OverflowingTotalIsNull) {
-  // 1e308 + 1e308 is +inf in double arithmetic; JSON has no infinity.
-  const CandidateSet candidates(4, 2, {{0, 1, 0, 1e308}, {2, 3, 1, 1e308}});
+TEST(FormatAssignmentTest, TheLargestErrorsSumToAFiniteTotal) {
+  // Errors are at most kMaxTrackError = 1e300, so even two of them (or 10^7)
+  // sum to a finite number, which JSON can hold.
+  const CandidateSet candidates(4, 2, {{0, 1, 0, kMaxTrackError}, {2, 3, 1, kMaxTrackError}});
   const nlohmann::json json = nlohmann::json::parse(
       FormatAssignment(SolveWith(candidates, {0, 1}), candidates, "greedy", Objective::kMaxTracks));
-  EXPECT_TRUE(json["total_error"].is_null());
-  EXPECT_EQ(json["max_error"], 1e308);
+  EXPECT_EQ(json["total_error"], 2e300);
+  EXPECT_EQ(json["max_error"], 1e300);
 }
 
 TEST(ParseAssignmentTest, RoundTrip) {

@@ -157,6 +157,9 @@ TEST(InstanceErrorTest, OverflowingError) {
   ExpectError(Explicit("[[0, 1, 0, 1e999]]"), "/tracks/0/3",
               "number overflow parsing '1e999' at byte 58");
   ExpectError(Explicit("[[0, 1, 0, -1e999]]"), "/tracks/0/3", "beyond the range of a double");
+  // Finite but above kMaxTrackError: two such tracks would sum to +inf.
+  ExpectError(Explicit("[[0, 1, 0, 1.7e308]]"), "/tracks/0/3", "error must be <= 1e300");
+  EXPECT_NO_THROW(ParseInstance(Explicit("[[0, 1, 0, 1e300]]"), "in.json"));
 }
 
 TEST(InstanceErrorTest, DuplicateTrack) {

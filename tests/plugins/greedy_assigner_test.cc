@@ -125,7 +125,7 @@ TEST(GreedyAssignerTest, BucketedScanIsTheGreedyPackingOverTheWholeDoubleRange) 
   // buckets range from the first to the last and equal errors must keep id
   // order; 40 sensors leave room for up to 20 tracks.
   const double special[] = {0.0, -0.0,  std::numeric_limits<double>::denorm_min(), 1e-300, 0.5,
-                            1.0, 1e300, std::numeric_limits<double>::max()};
+                            1.0, 1e299, kMaxTrackError};
   for (std::uint64_t seed = 0; seed < 20; ++seed) {
     std::mt19937_64 rng(seed);
     std::vector<CandidateTrack> tracks;

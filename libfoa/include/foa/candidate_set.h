@@ -11,8 +11,9 @@
 //
 // Warnings:
 //  1. The constructor checks (FOA_CHECK) that every track is well formed:
-//     0 <= a < b < num_sensors, 0 <= target < num_targets, finite error >= 0,
-//     no (a, b, target) twice. Input readers validate first and report
+//     0 <= a < b < num_sensors, 0 <= target < num_targets,
+//     0 <= error <= kMaxTrackError, no (a, b, target) twice. An error of -0.0
+//     is stored as +0.0, so error bits order like error values. Input readers validate first and report
 //     InputErrors; these checks catch programming errors.
 //  2. Memory: 24 bytes per candidate plus 12 bytes of indices, plus 8 bytes
 //     per sensor and per target.

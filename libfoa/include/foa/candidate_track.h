@@ -6,11 +6,15 @@
 
 namespace foa {
 
+// The largest error a candidate may have: larger ones are treated as
+// infinite, so that sums over up to 10^7 tracks stay finite.
+inline constexpr double kMaxTrackError = 1e300;
+
 struct CandidateTrack {
   std::int32_t sensor_a = 0;  // the pair's lower sensor index
   std::int32_t sensor_b = 0;  // the pair's higher sensor index, > sensor_a
   std::int32_t target = 0;
-  double error = 0.0;  // finite, >= 0
+  double error = 0.0;  // in [+0, kMaxTrackError]
 
   // Two tracks conflict when they share a sensor or a target: they cannot
   // both be in an assignment.

@@ -18,10 +18,14 @@
 // Warnings:
 //  1. The output is deterministic: ordered by target, then by (a, b), the
 //     same for any thread count.
-//  2. Pairs with an infinite error are never candidates, whatever the
-//     threshold.
+//  2. Pairs with an infinite error, or one above kMaxTrackError, are never
+//     candidates, whatever the threshold.
 //  3. A metric that returns NaN or a negative error breaks its contract:
 //     Build throws foa::InvariantError (FOA_CHECK), from any thread count.
+//  4. Memory is bounded by the limits in Options: a target whose visible
+//     sensors make more than max_pairs_per_target pairs, or more than
+//     max_candidates kept in all, throws foa::InputError (source "scene",
+//     location "/targets/<k>") before the memory is taken.
 #pragma once
 
 #include <limits>
@@ -43,6 +47,11 @@ class ValidTrackBuilder {
     double threshold = std::numeric_limits<double>::infinity();
     // Worker threads over targets, >= 1.
     int num_threads = 1;
+    // The most sensor pairs one target's metric call may rate, >= 1: m
+    // visible sensors make m (m - 1) / 2 pairs, 8 bytes of scratch each.
+    long long max_pairs_per_target = 10'000'000;
+    // The most candidates kept over all targets, >= 1: 24 bytes each.
+    long long max_candidates = 100'000'000;
 
     bool IsValid(std::string* why) const;
   };

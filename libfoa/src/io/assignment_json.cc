@@ -13,8 +13,7 @@ using internal::Describe;
 using internal::Json;
 using internal::JsonReader;
 
-// JSON text of a scalar: numbers round-trip exactly, strings are escaped,
-// non-finite numbers become null.
+// JSON text of a scalar: numbers round-trip exactly, strings are escaped.
 template <typename T>
 std::string Scalar(const T& value) {
   return Json(value).dump();

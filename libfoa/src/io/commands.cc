@@ -85,9 +85,13 @@ CandidateSet BuildTracks(const SceneInstance& instance, const std::string& sourc
   ValidTrackBuilder::Options builder_options;
   builder_options.threshold = std::min(instance.threshold, options.threshold);
   builder_options.num_threads = options.num_threads;
-  return ValidTrackBuilder(builder_options)
-      .Build(instance.scene, instance.beliefs,
-             override_metric != nullptr ? *override_metric : *file_metric);
+  try {
+    return ValidTrackBuilder(builder_options)
+        .Build(instance.scene, instance.beliefs,
+               override_metric != nullptr ? *override_metric : *file_metric);
+  } catch (const InputError& error) {  // a size limit: name the file
+    throw InputError(source, error.location(), error.message());
+  }
 }
 
 std::string Objectives(const AssignerTraits& traits) {

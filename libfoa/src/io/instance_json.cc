@@ -32,11 +32,12 @@ struct RawTrack {
 RawTrack ReadRawTrack(const JsonReader& reader, const Json& element, std::size_t index) {
   // The common case, checked without building any pointer text: three
   // non-negative integer literals (nlohmann reads them as unsigned) and a
-  // number >= 0. Anything else goes through the checks below, which name
+  // number in [0, kMaxTrackError]. Anything else goes through the checks below, which name
   // the problem.
   auto is_index = [](const Json& value) { return value.is_number_unsigned(); };
   if (element.is_array() && element.size() == 4 && is_index(element[0]) && is_index(element[1]) &&
-      is_index(element[2]) && element[3].is_number() && element[3].get<double>() >= 0) {
+      is_index(element[2]) && element[3].is_number() && element[3].get<double>() >= 0 &&
+      element[3].get<double>() <= kMaxTrackError) {
     return {element[0].get<double>(), element[1].get<double>(), element[2].get<double>(),
             element[3].get<double>()};
   }
@@ -53,6 +54,10 @@ RawTrack ReadRawTrack(const JsonReader& reader, const Json& element, std::size_t
                  reader.NonNegativeInteger(element[2], field(2)),
                  reader.Number(element[3], field(3))};
   if (track.error < 0) reader.Fail(field(3), "error must be >= 0, got " + element[3].dump());
+  if (track.error > kMaxTrackError) {
+    reader.Fail(field(3), "error must be <= 1e300 (larger is infinite: leave the track out), got " +
+                              element[3].dump());
+  }
   return track;
 }
 

@@ -10,7 +10,7 @@
 //    (1e999 would otherwise become +inf; JSON has no infinity),
 //  * streams one array member of the top-level object, if asked: each of its
 //    elements is built alone, handed to a callback and dropped, so a file of
-//    10^6 tracks never holds a 10^6-element tree (about 100 bytes a track).
+//    10^6 tracks never holds a 10^6-element tree.
 //
 // JsonReader then reads typed fields from the tree, throwing InputError with
 // the field's pointer and a one-line message.

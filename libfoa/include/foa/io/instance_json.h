@@ -23,9 +23,9 @@
 //  2. Strict: unknown member names are errors (a typo such as "sigmaa" must
 //     not silently fall back to a default), and so are duplicate keys.
 //  3. Sizes are limited before anything is allocated: at most kMaxCount
-//     sensors and targets, nesting at most 64 deep. Memory for the explicit
-//     form is about 90 bytes per track while parsing (the text, plus the
-//     tracks, read one at a time without a JSON tree of them).
+//     sensors and targets, nesting at most 64 deep. The explicit form's
+//     tracks are read one at a time, without a JSON tree of them; a scene's
+//     candidates are bounded by ValidTrackBuilder::Options.
 #pragma once
 
 #include <limits>

@@ -57,8 +57,8 @@ inline BruteForceOptimum SolveByBruteForce(const CandidateSet& candidates) {
 }
 
 // A 1-out-2-in improvement of `packing`: remove packing[out] and insert the
-// two candidates `in`, which conflict with each other and with nothing else
-// left; or a 0-out-1-in one (out = -1, in[1] = -1): a candidate that
+// two candidates `in`, which conflict neither with each other nor with
+// anything left in the packing; or a 0-out-1-in one (out = -1, in[1] = -1): a candidate that
 // conflicts with nothing in the packing. nullopt when there is none.
 struct Improvement {
   int out = -1;
