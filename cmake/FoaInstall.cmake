@@ -4,8 +4,9 @@
 # reads the same in a consumer as in this tree.
 include(CMakePackageConfigHelpers)
 
-set(FOA_PLUGIN_FOLDERS metrics greedy two_local exact)
-set(foa_installed_targets foa_core foa_io foa_plugins)
+set(FOA_PLUGIN_FOLDERS metrics greedy two_local exact loader
+    geometric line line_greedy match_assign line_ptas circle)
+set(foa_installed_targets foa_core foa_filters foa_io foa_plugins)
 foreach(folder IN LISTS FOA_PLUGIN_FOLDERS)
   list(APPEND foa_installed_targets foa_plugin_${folder})
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/plugins/${folder}/
@@ -17,7 +18,8 @@ install(TARGETS ${foa_installed_targets} EXPORT foaTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/libfoa/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/libfoa/include/ ${PROJECT_SOURCE_DIR}/filters/include/
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(FILES ${PROJECT_SOURCE_DIR}/plugins/builtins.h
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/foa/plugins)
 if(TARGET foa_cli)

@@ -2,9 +2,16 @@
 
 #include <memory>
 
+#include "circle/circle_assigner.h"
 #include "exact/exact_assigner.h"
 #include "greedy/greedy_assigner.h"
+#include "line/line_two_approx_assigner.h"
+#include "line_greedy/line_greedy_assigner.h"
+#include "line_ptas/line_ptas_assigner.h"
+#include "match_assign/match_assign_assigner.h"
 #include "metrics/bearing_gdop_metric.h"
+#include "metrics/expected_posterior_metric.h"
+#include "metrics/particle_expected_metric.h"
 #include "metrics/posterior_metrics.h"
 #include "metrics/range_gdop_metric.h"
 #include "metrics/stereo_metric.h"
@@ -31,6 +38,35 @@ void RegisterBuiltinMetrics(MetricRegistry& registry) {
   registry.Register("posterior-trace",
                     "trace of the posterior covariance, prior fused with both measurements, m^2",
                     [] { return MakePosteriorTraceMetric(); });
+  registry.Register("expected-posterior",
+                    "det of the posterior covariance from the belief's covariance and both "
+                    "measurements' Fisher information, m^4 (paper A; the same metric as "
+                    "posterior-det)",
+                    [] { return MakeExpectedPosteriorMetric(CovarianceFunctional::kDeterminant); });
+  registry.Register("expected-posterior-trace",
+                    "trace of the expected posterior covariance, m^2 (the same metric as "
+                    "posterior-trace)",
+                    [] { return MakeExpectedPosteriorMetric(CovarianceFunctional::kTrace); });
+  registry.Register("expected-posterior-max-eig",
+                    "largest eigenvalue of the expected posterior covariance, m^2: the worst "
+                    "axis",
+                    [] {
+                      return MakeExpectedPosteriorMetric(CovarianceFunctional::kMaxEigenvalue);
+                    });
+  registry.Register("particle-expected",
+                    "det of the posterior covariance, Fisher information averaged over the "
+                    "belief's particles, m^4 (paper 3.5.1, Spletzer and Taylor)",
+                    [] { return MakeParticleExpectedMetric(CovarianceFunctional::kDeterminant); });
+  registry.Register("particle-expected-trace",
+                    "trace of the posterior covariance, information averaged over the "
+                    "particles, m^2",
+                    [] { return MakeParticleExpectedMetric(CovarianceFunctional::kTrace); });
+  registry.Register("particle-expected-max-eig",
+                    "largest eigenvalue of the posterior covariance, information averaged over "
+                    "the particles, m^2",
+                    [] {
+                      return MakeParticleExpectedMetric(CovarianceFunctional::kMaxEigenvalue);
+                    });
 }
 
 void RegisterBuiltinAssigners(AssignerRegistry& registry) {
@@ -40,6 +76,21 @@ void RegisterBuiltinAssigners(AssignerRegistry& registry) {
                     [] { return std::make_unique<TwoLocalAssigner>(); });
   registry.Register("exact", "integer program through CBC: the proven optimum",
                     [] { return std::make_unique<ExactAssigner>(); });
+  registry.Register("line-2approx",
+                    "Table 1: cameras on a line, c_i with c_(n+i), then Lemma 4 (Z / b)",
+                    [] { return std::make_unique<LineTwoApproxAssigner>(); });
+  registry.Register("line-greedy",
+                    "3.2.1 baseline: cameras on a line, farthest target takes the longest baseline",
+                    [] { return std::make_unique<LineGreedyAssigner>(); });
+  registry.Register("match-assign",
+                    "3.2.1 baseline: cameras on a line, max-total-baseline matching, then Lemma 4",
+                    [] { return std::make_unique<MatchAssignAssigner>(); });
+  registry.Register("line-ptas",
+                    "Table 2: PTAS for equidistant cameras on a line (Z / b), epsilon 0.5",
+                    [] { return std::make_unique<LinePtasAssigner>(); });
+  registry.Register("circle-1.42",
+                    "3.3: 4n range sensors equally spaced on a circle, quarter-turn pairs, swaps",
+                    [] { return std::make_unique<CircleAssigner>(); });
 }
 
 }  // namespace foa::plugins

@@ -1,5 +1,6 @@
-# The test suite mirrors the components: core/, plugins/, io/, apps/.
+# The test suite mirrors the components: core/, filters/, plugins/, io/, apps/.
 add_subdirectory(core)
+add_subdirectory(filters)
 add_subdirectory(plugins)
 add_subdirectory(io)
 add_subdirectory(apps)

@@ -1,5 +1,7 @@
-// foa: the command line — `foa solve`, `foa assigners`, `foa metrics`
-// (docs/cli.md). This file only wires arguments to foa::io's commands.
+// foa: the command line — `foa solve`, `foa assigners`, `foa metrics`,
+// `foa bench`
+// (docs/cli.md). This file only wires arguments to foa::io's commands and to
+// the plugin loader.
 //
 // Exit status: 0 on success; 2 on bad input or options, with one line on
 // stderr ("file: /json/pointer: what is wrong") and no output file written;
@@ -10,11 +12,13 @@
 #include <string>
 #include <vector>
 
+#include "bench_commands.h"
 #include "builtins.h"
 #include "foa/input_error.h"
 #include "foa/io/commands.h"
 #include "foa/io/text_file.h"
 #include "foa/logger.h"
+#include "loader/plugin_loader.h"
 
 namespace {
 
@@ -25,6 +29,17 @@ std::string Join(const std::vector<std::string>& names) {
   std::string joined;
   for (const std::string& name : names) joined += (joined.empty() ? "" : ", ") + name;
   return joined;
+}
+
+// Adds `--plugin LIB`, repeatable, to a command that takes a metric or an
+// assigner name; the paths collect in `paths`, in command-line order.
+void AddPluginOption(CLI::App* command, std::vector<std::string>* paths) {
+  command
+      ->add_option("--plugin", *paths,
+                   "Load the runtime plugin LIB (a shared library, docs/plugins.md) after the "
+                   "built-in metrics and assigners, so that its names can be used; repeatable")
+      ->type_name("LIB")
+      ->allow_extra_args(false);
 }
 
 int Run(int argc, char** argv) {
@@ -48,6 +63,7 @@ int Run(int argc, char** argv) {
                  "or off (default warn)")
       ->type_name("LEVEL");
 
+  std::vector<std::string> plugin_paths;  // of the one command that runs
   foa::io::SolveOptions options;
   std::string threshold, time_limit, threads, metric, out;
   CLI::App* solve = app.add_subcommand(
@@ -64,7 +80,7 @@ int Run(int argc, char** argv) {
   solve
       ->add_option("--assigner", options.assigner,
                    "Assignment algorithm: " + Join(assigners.names()) +
-                       " (default 2-local; see `foa assigners`)")
+                       ", or one a --plugin adds (default 2-local; see `foa assigners`)")
       ->type_name("NAME");
   solve
       ->add_option("--objective", options.objective,
@@ -94,15 +110,19 @@ int Run(int argc, char** argv) {
   CLI::Option* metric_option = solve->add_option(
       "--metric", metric,
       "Error metric for a scene, overriding the file's: " + Join(metrics.names()) +
-          " (default: the file's, else posterior-det)");
+          ", or one a --plugin adds (default: the file's, else posterior-det)");
   metric_option->type_name("NAME");
   CLI::Option* out_option = solve->add_option(
       "--out", out, "Write the JSON to FILE (atomically: complete or not at all)");
   out_option->type_name("FILE");
+  AddPluginOption(solve, &plugin_paths);
 
   CLI::App* list_assigners = app.add_subcommand(
       "assigners", "List the assigners with their objectives, guarantees and running times");
   CLI::App* list_metrics = app.add_subcommand("metrics", "List the error metrics");
+  for (CLI::App* command : {list_assigners, list_metrics}) AddPluginOption(command, &plugin_paths);
+  CLI::App* bench = nullptr;
+  const auto run_bench = AddBenchCommands(&app, &bench);
 
   try {
     app.parse(argc, argv);
@@ -114,6 +134,7 @@ int Run(int argc, char** argv) {
   }
 
   foa::logger()->set_level(foa::io::ParseLogLevel("--log-level", log_level));
+  for (const std::string& path : plugin_paths) foa::plugins::LoadPlugin(path, metrics, assigners);
   std::string output;
   if (solve->parsed()) {
     if (threshold_option->count() > 0) {
@@ -138,6 +159,8 @@ int Run(int argc, char** argv) {
     output = foa::io::ListAssigners(assigners);
   } else if (list_metrics->parsed()) {
     output = foa::io::ListMetrics(metrics);
+  } else if (bench->parsed()) {
+    output = run_bench();
   }
   if (!(std::cout << output << std::flush)) throw foa::InputError("stdout", "", "cannot write");
   return 0;

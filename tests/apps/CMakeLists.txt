@@ -1,9 +1,16 @@
 # Runs the real `foa` binary on the fixtures in tests/data/. The binary's
 # path reaches the test through FOA_BINARY; foa::plugins supplies the
-# registered names the listings must show.
+# registered names the listings must show. foa_plugin_test also gets the
+# example plugin and the test plugins of tests/plugins/ (foa_use_test_plugins).
 if(TARGET foa_cli)
   foa_add_test(NAME foa_solve_test SOURCES foa_solve_test.cc
                LIBS foa::plugins nlohmann_json::nlohmann_json)
-  target_compile_definitions(foa_solve_test PRIVATE FOA_BINARY="$<TARGET_FILE:foa_cli>")
-  add_dependencies(foa_solve_test foa_cli)
+  foa_add_test(NAME foa_plugin_test SOURCES foa_plugin_test.cc
+               LIBS foa::core nlohmann_json::nlohmann_json)
+  foa_use_test_plugins(foa_plugin_test)
+  foa_add_test(NAME foa_bench_test SOURCES foa_bench_test.cc LIBS nlohmann_json::nlohmann_json)
+  foreach(test foa_solve_test foa_plugin_test foa_bench_test)
+    target_compile_definitions(${test} PRIVATE FOA_BINARY="$<TARGET_FILE:foa_cli>")
+    add_dependencies(${test} foa_cli)
+  endforeach()
 endif()

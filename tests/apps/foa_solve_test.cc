@@ -1,121 +1,23 @@
 // End-to-end tests of the `foa` command line: exit codes, the one-line
 // error contract, the output JSON, atomic --out and the --initial round trip.
-#include <fcntl.h>
 #include <gtest/gtest.h>
-#include <spawn.h>
-#include <stdlib.h>
-#include <sys/wait.h>
 
-#include <algorithm>
-#include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "builtins.h"
-
-extern char** environ;
+#include "foa_cli_fixture.h"
 
 namespace {
 
-namespace fs = std::filesystem;
+using foa::cli_testing::FoaTest;
+using foa::cli_testing::Outcome;
+using foa::cli_testing::ReadAll;
 
 const std::string kData = FOA_TEST_DATA_DIR;
 const std::string kExplicit = kData + "/explicit_small.json";
 const std::string kScene = kData + "/scene_small.json";
-
-std::string ReadAll(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-struct Outcome {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-
-  nlohmann::json Json() const { return nlohmann::json::parse(out); }
-  // stderr is exactly one line ending in a newline.
-  bool OneErrorLine() const {
-    return !err.empty() && err.back() == '\n' && std::count(err.begin(), err.end(), '\n') == 1;
-  }
-};
-
-// A scratch directory per test; runs the binary with stdout and stderr
-// captured in files there.
-class FoaTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    std::string pattern = (fs::temp_directory_path() / "foa_cli_XXXXXX").string();
-    ASSERT_NE(::mkdtemp(pattern.data()), nullptr);
-    directory_ = pattern;
-  }
-  void TearDown() override { fs::remove_all(directory_); }
-
-  std::string PathOf(const std::string& name) const { return (directory_ / name).string(); }
-
-  std::string Write(const std::string& name, const std::string& text) const {
-    std::ofstream(PathOf(name), std::ios::binary) << text;
-    return PathOf(name);
-  }
-
-  std::vector<std::string> Entries() const {
-    std::vector<std::string> names;
-    for (const auto& entry : fs::directory_iterator(directory_)) {
-      names.push_back(entry.path().filename().string());
-    }
-    std::sort(names.begin(), names.end());
-    return names;
-  }
-
-  Outcome Run(const std::vector<std::string>& arguments) const {
-    const fs::path out = directory_ / ".stdout";
-    const fs::path err = directory_ / ".stderr";
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_addopen(&actions, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    std::vector<std::string> words = {FOA_BINARY};
-    words.insert(words.end(), arguments.begin(), arguments.end());
-    std::vector<char*> argv;
-    for (std::string& word : words) argv.push_back(word.data());
-    argv.push_back(nullptr);
-
-    Outcome outcome;
-    pid_t pid = 0;
-    const int spawned = posix_spawn(&pid, FOA_BINARY, &actions, nullptr, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&actions);
-    EXPECT_EQ(spawned, 0) << "cannot run " << FOA_BINARY;
-    if (spawned != 0) return outcome;
-    int status = 0;
-    EXPECT_EQ(waitpid(pid, &status, 0), pid);
-    EXPECT_TRUE(WIFEXITED(status)) << "foa died, status " << status;
-    outcome.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    outcome.out = ReadAll(out);
-    outcome.err = ReadAll(err);
-    fs::remove(out);
-    fs::remove(err);
-    return outcome;
-  }
-
-  // Expects exit 2 with one line on stderr that starts with `source` and
-  // holds `location` and `fragment`; nothing on stdout.
-  void ExpectBadInput(const std::vector<std::string>& arguments, const std::string& source,
-                      const std::string& location, const std::string& fragment) const {
-    const Outcome outcome = Run(arguments);
-    EXPECT_EQ(outcome.exit_code, 2) << outcome.err;
-    EXPECT_TRUE(outcome.OneErrorLine()) << outcome.err;
-    EXPECT_EQ(outcome.err.rfind(source + ": " + location, 0), 0u) << outcome.err;
-    EXPECT_NE(outcome.err.find(fragment), std::string::npos) << outcome.err;
-    EXPECT_TRUE(outcome.out.empty()) << outcome.out;
-  }
-
-  fs::path directory_;
-};
 
 std::vector<std::string> Registered(bool assigners) {
   foa::MetricRegistry metrics;
@@ -266,14 +168,23 @@ TEST_F(FoaTest, UnreadablePath) {
 }
 
 TEST_F(FoaTest, UnknownNamesListTheKnownOnes) {
+  std::string known;
+  for (const std::string& name : Registered(/*assigners=*/true)) {
+    known += (known.empty() ? "" : ", ") + name;
+  }
   ExpectBadInput({"solve", kExplicit, "--assigner", "best"}, "command line", "--assigner",
-                 "unknown assigner 'best' (known: 2-local, exact, greedy)");
+                 "unknown assigner 'best' (known: " + known + ")");
   ExpectBadInput({"solve", kExplicit, "--objective", "fast"}, "command line", "--objective",
                  "known: max-tracks, min-error");
   ExpectBadInput({"solve", kScene, "--metric", "nope"}, "command line", "--metric",
                  "known: bearing-gdop");
+  // 2-local, the default assigner, is max-tracks only; exact and greedy
+  // are among those that support min-error.
   ExpectBadInput({"solve", kExplicit, "--objective", "min-error"}, "command line", "--objective",
-                 "assigners that do: exact, greedy");
+                 "assigner '2-local' does not support objective min-error (assigners that do: ");
+  const Outcome run = Run({"solve", kExplicit, "--objective", "min-error"});
+  EXPECT_NE(run.err.find("exact"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("greedy"), std::string::npos) << run.err;
   ExpectBadInput({"solve", kExplicit, "--metric", "posterior-det"}, "command line", "--metric",
                  "scene-form instances only");
 }
@@ -358,3 +269,29 @@ TEST_F(FoaTest, BadInitialAssignments) {
 }
 
 }  // namespace
+
+namespace foa::cli_testing {
+namespace {
+
+TEST_F(FoaTest, AFailedPreconditionIsABadInputNamingIt) {
+  // Camera 3 is 0.31 m off y = 0. The line is fitted through the extreme
+  // cameras 0 and 3, from which camera 2 at (2, 0) is
+  // |3 * 0 - 0.31 * 2| / |(3, 0.31)| = 0.62 / 3.016 = 0.206 m off.
+  const std::string scene = Write("scene.json", R"({
+    "sensors": [{"kind": "bearing", "position": [0, 0]}, {"kind": "bearing", "position": [1, 0]},
+                {"kind": "bearing", "position": [2, 0]}, {"kind": "bearing", "position": [3, 0.31]}],
+    "targets": [{"position": [1, 5]}, {"position": [2, 6]}],
+    "metric": "stereo-z-over-b"})");
+  const Outcome run =
+      Run({"solve", scene, "--assigner", "line-2approx", "--objective", "min-error"});
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_TRUE(run.OneErrorLine()) << run.err;
+  EXPECT_NE(run.err.find("scene.json: line-2approx needs collinear cameras: sensor 2 is 0.206 m "
+                        "off the line through sensors 3 and 0"),
+            std::string::npos)
+      << run.err;
+  EXPECT_TRUE(run.out.empty());
+}
+
+}  // namespace
+}  // namespace foa::cli_testing

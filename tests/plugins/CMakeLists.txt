@@ -5,3 +5,46 @@ foa_add_test(NAME two_local_assigner_test SOURCES two_local_assigner_test.cc
 foa_add_test(NAME exact_assigner_test SOURCES exact_assigner_test.cc LIBS foa_plugin_exact)
 foa_add_test(NAME assigner_conformance_test SOURCES assigner_conformance_test.cc
              LIBS foa::plugins)
+
+# Runtime plugins for the loader's failure cases, built with the tests only:
+# one built against another plugin ABI version, one whose entry point is
+# misspelt. foa_use_test_plugins(target) hands their paths, and the example
+# plugin's, to a test as FOA_EXAMPLE_PLUGIN, FOA_WRONG_VERSION_PLUGIN and
+# FOA_MISSPELT_ENTRY_POINT_PLUGIN.
+foreach(plugin wrong_version misspelt_entry_point)
+  add_library(foa_test_${plugin}_plugin MODULE ${plugin}_plugin.cc)
+  target_link_libraries(foa_test_${plugin}_plugin PRIVATE foa::core)
+  set_target_properties(foa_test_${plugin}_plugin PROPERTIES
+    LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+  foa_set_warnings(foa_test_${plugin}_plugin)
+endforeach()
+function(foa_use_test_plugins target)
+  target_compile_definitions(${target} PRIVATE
+    FOA_EXAMPLE_PLUGIN="$<TARGET_FILE:foa_example_plugin>"
+    FOA_WRONG_VERSION_PLUGIN="$<TARGET_FILE:foa_test_wrong_version_plugin>"
+    FOA_MISSPELT_ENTRY_POINT_PLUGIN="$<TARGET_FILE:foa_test_misspelt_entry_point_plugin>")
+  add_dependencies(${target} foa_example_plugin foa_test_wrong_version_plugin
+                   foa_test_misspelt_entry_point_plugin)
+endfunction()
+
+foa_add_test(NAME plugin_loader_test SOURCES plugin_loader_test.cc
+             LIBS foa_plugin_loader foa::plugins)
+foa_use_test_plugins(plugin_loader_test)
+foa_add_test(NAME link_time_plugin_test SOURCES link_time_plugin_test.cc
+             LIBS foa::plugins foa::io nlohmann_json::nlohmann_json)
+foa_add_test(NAME covariance_metrics_test SOURCES covariance_metrics_test.cc
+             LIBS foa_plugin_metrics)
+
+# The geometric assigners (issue 4): one test per plugin folder, each against
+# the exact optimum (foa_plugin_exact) on candidates from foa_plugin_metrics.
+foa_add_test(NAME geometric_test SOURCES geometric_test.cc LIBS foa_plugin_geometric)
+foa_add_test(NAME line_two_approx_assigner_test SOURCES line_two_approx_assigner_test.cc
+             LIBS foa_plugin_line foa_plugin_exact foa_plugin_metrics)
+foa_add_test(NAME line_greedy_assigner_test SOURCES line_greedy_assigner_test.cc
+             LIBS foa_plugin_line_greedy foa_plugin_line foa_plugin_exact foa_plugin_metrics)
+foa_add_test(NAME match_assign_assigner_test SOURCES match_assign_assigner_test.cc
+             LIBS foa_plugin_match_assign foa_plugin_line foa_plugin_exact foa_plugin_metrics)
+foa_add_test(NAME line_ptas_assigner_test SOURCES line_ptas_assigner_test.cc
+             LIBS foa_plugin_line_ptas foa_plugin_line foa_plugin_exact foa_plugin_metrics)
+foa_add_test(NAME circle_assigner_test SOURCES circle_assigner_test.cc
+             LIBS foa_plugin_circle foa_plugin_exact foa_plugin_metrics)

@@ -162,6 +162,11 @@ SolveOutcome Solve(const SolveOptions& options, const MetricRegistry& metrics,
 
   SolveOutcome outcome;
   outcome.result = assigner->Solve(problem);
+  if (outcome.result.status == SolveStatus::kPreconditionFailed) {
+    // The instance lacks what the assigner needs (collinear cameras, equal
+    // spacing, ...): bad input for this command, so exit 2, not an answer.
+    throw InputError(instance.source, "", outcome.result.message);
+  }
   outcome.num_candidates = candidates.size();
   logger()->info("{}: {}", options.assigner, outcome.result.BriefReport());
   outcome.json = FormatAssignment(outcome.result, candidates, options.assigner, objective);

@@ -62,7 +62,9 @@ struct SolveOutcome {
 
 // Reads the instance (and warm start), builds or prunes the candidates,
 // runs the assigner. Throws InputError for anything wrong with the options
-// or the files, before any solving starts.
+// or the files, before any solving starts, and when the assigner reports
+// that the instance fails its precondition (SolveStatus::kPreconditionFailed,
+// e.g. cameras not collinear for line-2approx), with the assigner's message.
 SolveOutcome Solve(const SolveOptions& options, const MetricRegistry& metrics,
                    const AssignerRegistry& assigners);
 

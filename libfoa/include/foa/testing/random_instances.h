@@ -23,6 +23,13 @@ namespace foa::testing {
 // Uniform in [0, 1), 53 random bits.
 inline double Uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1p-53; }
 
+// A standard normal draw (Box-Muller) from the same reproducible uniforms.
+inline double StandardNormal(std::mt19937_64& rng) {
+  const double u1 = 1.0 - Uniform01(rng);  // in (0, 1]: log(u1) is finite
+  const double u2 = Uniform01(rng);
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(kTwoPi * u2);
+}
+
 // Every (pair, target) is a candidate with probability `density`, with an
 // error uniform in [0, 1).
 inline CandidateSet RandomCandidates(int num_sensors, int num_targets, double density,

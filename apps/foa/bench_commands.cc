@@ -1,0 +1,86 @@
+#include "bench_commands.h"
+
+#include <memory>
+
+#include <nlohmann/json.hpp>
+
+#include "foa/filters/particle_filter_benchmark.h"
+#include "circle/circle_benchmark.h"
+#include "line/line_benchmark.h"
+#include "metrics/metric_benchmark.h"
+
+namespace {
+
+struct BenchOptions {
+  int particles = 100'000;
+  int steps = 100;
+  int threads = 1;
+  long long candidates = 1'000'000;
+  int targets = 1'000'000;
+  unsigned long long seed = 1;
+};
+
+}  // namespace
+
+std::function<std::string()> AddBenchCommands(CLI::App* app, CLI::App** bench) {
+  auto options = std::make_shared<BenchOptions>();
+  *bench = app->add_subcommand("bench", "Run a benchmark and print one JSON object");
+  (*bench)->require_subcommand(1);
+
+  CLI::App* pf = (*bench)->add_subcommand(
+      "pf",
+      "Particle filter: a constant-velocity target seen by two bearing sensors (sigma 1 deg) "
+      "each step; weighting and systematic resampling every step");
+  pf->add_option("--particles", options->particles, "Particles, 1 to 10^8 (default 100000)")
+      ->check(CLI::Range(1, 100'000'000));
+  pf->add_option("--steps", options->steps, "Filter steps, 1 to 10^7 (default 100)")
+      ->check(CLI::Range(1, 10'000'000));
+  pf->add_option("--threads", options->threads, "Weighting threads, 1 to 1024 (default 1)")
+      ->check(CLI::Range(1, 1024));
+
+  CLI::App* metric = (*bench)->add_subcommand(
+      "metric", "expected-posterior on N candidate (pair, target) triples, 20 sensors a target");
+  metric
+      ->add_option("--candidates", options->candidates,
+                   "Candidates, 1 to 10^8, rounded up to whole targets (default 1000000)")
+      ->check(CLI::Range(1LL, 100'000'000LL));
+  CLI::App* line = (*bench)->add_subcommand(
+      "line", "line-2approx's core on N targets and 2N cameras, beside a sort of N doubles");
+  CLI::App* circle = (*bench)->add_subcommand(
+      "circle", "circle-1.42's core on N targets and 2N range sensors, beside a sort of N doubles");
+  for (CLI::App* command : {line, circle}) {
+    command->add_option("--targets", options->targets, "Targets, 1 to 10^7 (default 1000000)")
+        ->check(CLI::Range(1, 10'000'000));
+  }
+  for (CLI::App* command : {pf, metric, line, circle}) {
+    command->add_option("--seed", options->seed, "Seed of the generated workload (default 1)")
+        ->check(CLI::NonNegativeNumber);
+  }
+
+  return [options, pf, metric, line, circle]() -> std::string {
+    nlohmann::ordered_json out;
+    if (pf->parsed()) {
+      const foa::filters::ParticleFilterBenchmarkResult result =
+          foa::filters::RunParticleFilterBenchmark(options->particles, options->steps,
+                                                   options->threads, options->seed);
+      out = {{"particles", result.particles},
+             {"steps", result.steps},
+             {"threads", result.threads},
+             {"seconds", result.seconds},
+             {"particle_updates_per_second", result.particle_updates_per_second},
+             {"rms_position_error", result.rms_position_error}};
+    } else if (metric->parsed()) {
+      const foa::plugins::MetricBenchmarkResult result =
+          foa::plugins::RunMetricBenchmark(options->candidates, options->seed);
+      out = {{"candidates", result.candidates}, {"seconds", result.seconds}};
+    } else {
+      const foa::plugins::BenchmarkTiming timing =
+          line->parsed() ? foa::plugins::RunLineBenchmark(options->targets, options->seed)
+                         : foa::plugins::RunCircleBenchmark(options->targets, options->seed);
+      out = {{"targets", timing.targets},
+             {"seconds", timing.seconds},
+             {"sort_seconds", timing.sort_seconds}};
+    }
+    return out.dump() + "\n";
+  };
+}

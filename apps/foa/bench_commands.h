@@ -1,0 +1,16 @@
+// `foa bench pf|metric|line|circle`: the benchmarks whose figures
+// docs/PERFORMANCE.md quotes, each printing one JSON object on stdout. The
+// timed code lives in the libraries (filters/particle_filter_benchmark.h,
+// plugins/metrics/metric_benchmark.h, plugins/line/line_benchmark.h,
+// plugins/circle/circle_benchmark.h); this only wires the options.
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+// Adds the `bench` command and its subcommands to `app`. After parsing,
+// the returned function runs the chosen benchmark and returns its JSON line;
+// it is only to be called when `bench` was parsed.
+std::function<std::string()> AddBenchCommands(CLI::App* app, CLI::App** bench);

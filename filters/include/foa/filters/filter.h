@@ -1,0 +1,70 @@
+// Filter: a per-target recursive estimator — the one interface of the Kalman
+// filter, the EKF, the UKF and the particle filter.
+//
+// Each time step a tracker calls Predict(dt) to move the belief forward, then
+// Update() with the measurements of the sensors assigned to the target (an
+// empty set when none was), and hands belief() to the error metrics, which
+// pick the next assignment (paper, Conclusions: the pair estimates "serve as
+// inputs to traditional Bayesian filters").
+//
+//   foa::filters::FilterOptions options;                 // filter_factory.h
+//   options.type = foa::filters::FilterType::kParticle;
+//   std::unique_ptr<foa::filters::Filter> filter = foa::filters::MakeFilter(options, prior);
+//   filter->Predict(1.0);
+//   foa::filters::UpdateReport report = filter->Update(measurements);
+//   foa::TargetBelief belief = filter->belief();
+//
+// Warnings:
+//  1. A measurement that is unusable (measurement.h), or that this filter
+//     cannot fuse (a Kalman filter takes position fixes only; an EKF cannot
+//     linearise a bearing at the sensor itself), is rejected with a warning
+//     through foa::logger() and counted in the report; the others are fused.
+//     When every measurement is rejected the filter is left unchanged.
+//  2. A filter with no measurements keeps predicting: its covariance grows
+//     and stays finite.
+//  3. Thread safety: a filter is not thread-safe; use one per target.
+#pragma once
+
+#include <optional>
+#include <span>
+#include <string>
+
+#include "foa/filters/measurement.h"
+#include "foa/target_belief.h"
+
+namespace foa::filters {
+
+// What one Update() did.
+struct UpdateReport {
+  int num_fused = 0;     // measurements fused
+  int num_rejected = 0;  // measurements rejected with a warning (see warning 1)
+
+  // Particle filter only. The effective sample size (sum w)^2 / sum w^2 after
+  // weighting, before any resampling (N when a collapse left the re-spread
+  // cloud equally weighted); nullopt when nothing was fused.
+  std::optional<double> effective_sample_size;
+  bool resampled = false;
+  // Every particle had zero likelihood (or a NaN): the particles were
+  // re-spread around the last estimate, then weighted again.
+  bool weight_collapse = false;
+
+  // One line, e.g. "fused 2, rejected 0, ESS 512.3, resampled".
+  std::string BriefReport() const;
+};
+
+class Filter {
+ public:
+  virtual ~Filter() = default;
+
+  // Moves the belief dt >= 0 seconds forward under the motion model.
+  virtual void Predict(double dt) = 0;
+
+  // Fuses the measurements taken at the current time (see warning 1).
+  virtual UpdateReport Update(std::span<const Measurement> measurements) = 0;
+
+  // The current belief about the target's position: mean and covariance;
+  // a particle filter also fills the weighted particles.
+  virtual TargetBelief belief() const = 0;
+};
+
+}  // namespace foa::filters

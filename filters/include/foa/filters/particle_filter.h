@@ -1,0 +1,174 @@
+// ParticleFilter: the sequential importance resampling (SIR) filter — a
+// weighted particle cloud over a motion model's state, for beliefs that are
+// not Gaussian (a banana behind one bearing, two range intersections).
+//
+// Each step (Gordon, Salmond and Smith, IEE Proc. F 140(2), 1993):
+//  * Predict(dt): every particle moves as x <- F x + w, w ~ N(0, Q(dt));
+//  * Update(z): every particle's log-weight gains the log-likelihood of each
+//    measurement, -r^2 / (2 sigma^2) for a residual r (bearings wrapped; a
+//    position fix -r^T R^-1 r / 2); a residual beyond `gate_sigmas` standard
+//    deviations (Mahalanobis, for a fix) makes the particle impossible;
+//  * when the effective sample size (sum w)^2 / sum w^2 drops below
+//    resample_threshold * N, resample (resampling.h) and reset the weights.
+// Weights are kept as logarithms and normalised by their maximum, so a run of
+// tiny likelihoods never underflows. If every particle is impossible anyway
+// (all outside the gate, or NaN), the weights have collapsed: the filter
+// re-spreads the particles around the last estimate, N(mean, inflation^2
+// covariance) of the cloud before the update, weighs them again and reports
+// it (UpdateReport::weight_collapse, num_collapses()). Repeated collapses
+// widen the cloud geometrically until it reaches the measurements.
+//
+// Cost: O(N n^2) per Predict and O(N m) per Update for N particles, an
+// n-dimensional state and m measurements, plus O(N) for resampling; one
+// bearing costs a few dozen flops per particle (no atan2 call: a branch-free
+// polynomial arctangent). The constant-velocity workload of `foa bench pf`
+// (particle_filter_benchmark.h) runs at about 2.4e7 particle-updates/s on
+// one core of an AMD EPYC virtual machine (GCC 12, Release).
+//
+// Layout and threads: the state is a structure of arrays (one contiguous
+// array per state component) cut into fixed blocks of kBlockSize particles;
+// every per-particle loop is a plain pass over a block, and the weighting
+// loops compile to vector code (no virtual call, no branch per particle).
+// The blocks are spread over `num_threads` threads, yet the results are
+// bit-for-bit the same for any thread count: each block draws its process
+// noise from its own random stream (the std::mt19937_64 sequence, seeded
+// from (seed, block)), so a particle's noise depends on its block and not on
+// the thread that ran it, and the sums across blocks are taken in block
+// order. (Drawing all the noise on one thread would also be deterministic,
+// but the draws are a third of the cost of a step and would not
+// parallelise.) The resampling, an O(N) merge, runs on the calling thread.
+//
+//   foa::filters::ParticleFilterOptions options;
+//   options.num_particles = 5000;
+//   options.seed = 7;
+//   foa::filters::ParticleFilter<foa::filters::ConstantVelocity> pf(
+//       foa::filters::ConstantVelocity{0.1}, x0, P0, options);
+//   pf.Predict(1.0);
+//   foa::filters::UpdateReport report = pf.Update(bearings);
+//   foa::TargetBelief belief = pf.belief();   // mean, covariance, particles
+//
+// Warnings:
+//  1. belief(), mean() and covariance() are O(N) each: weighted sums over
+//     the particles, not cached values.
+//  2. The collapse recovery widens the cloud's own spread: a cloud of one
+//     repeated particle (no process noise) cannot recover.
+//  3. Compiled for RandomWalk and ConstantVelocity.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <random>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "foa/filters/filter.h"
+#include "foa/filters/motion_model.h"
+#include "foa/filters/resampling.h"
+
+namespace foa::filters {
+
+namespace internal {
+class MersenneTwister64;
+class ThreadPool;
+}  // namespace internal
+
+struct ParticleFilterOptions {
+  // N, >= 1.
+  int num_particles = 1000;
+  ResamplingScheme resampling = ResamplingScheme::kSystematic;
+  // Resample after an update whose effective sample size is below
+  // resample_threshold * N; in [0, 1]. 1 resamples after every update, 0
+  // never.
+  double resample_threshold = 0.5;
+  // A residual beyond this many standard deviations gives a particle zero
+  // likelihood; > 0, +inf for no gate.
+  double gate_sigmas = 10.0;
+  // After a weight collapse the cloud's standard deviations are multiplied
+  // by this factor, >= 1.
+  double recovery_inflation = 3.0;
+  // Threads for the per-particle loops, >= 1. The results do not depend on it.
+  int num_threads = 1;
+  // Seed of every random stream of the filter.
+  std::uint64_t seed = 0;
+
+  bool IsValid(std::string* why) const;
+};
+
+template <MotionModel Motion>
+class ParticleFilter final : public Filter {
+ public:
+  using State = typename Motion::State;
+  using StateMatrix = typename Motion::StateMatrix;
+  static constexpr int kStateSize = Motion::kStateSize;
+  // Particles per block of work and per random stream.
+  static constexpr int kBlockSize = 2048;
+
+  // N particles drawn from N(mean, covariance), equally weighted. Checks the
+  // options, and a finite symmetric PSD covariance (FOA_CHECK).
+  ParticleFilter(Motion motion, const State& mean, const StateMatrix& covariance,
+                 ParticleFilterOptions options = {});
+  ~ParticleFilter() override;
+  ParticleFilter(const ParticleFilter&) = delete;
+  ParticleFilter& operator=(const ParticleFilter&) = delete;
+
+  void Predict(double dt) override;
+  UpdateReport Update(std::span<const Measurement> measurements) override;
+  TargetBelief belief() const override;
+
+  // Weighted mean and covariance of the full state, O(N) (warning 1).
+  State mean() const;
+  StateMatrix covariance() const;
+
+  int num_particles() const { return options_.num_particles; }
+  // State component `component` (0 = x, 1 = y, ...) of every particle.
+  std::span<const double> particles(int component) const { return state_[component]; }
+  // The normalised weights, O(N).
+  std::vector<double> weights() const;
+  // Weight collapses recovered from so far.
+  int num_collapses() const { return num_collapses_; }
+  const ParticleFilterOptions& options() const { return options_; }
+  const Motion& motion() const { return motion_; }
+
+ private:
+  int num_blocks() const { return (options_.num_particles + kBlockSize - 1) / kBlockSize; }
+  // Runs task(block) for every block, on the pool when there is one.
+  template <typename Task>
+  void ForEachBlock(const Task& task) const;
+  // Every particle x <- F x + offset + S n, n ~ N(0, I) from its block's stream.
+  void Transform(const StateMatrix& F, const State& offset, const StateMatrix& S);
+  // log_weights_ plus the measurements' log-likelihoods into posterior_ (NaN
+  // made -inf) and the matching weights, up to a common factor, into
+  // weights_; returns the maximum posterior log-weight, -inf when the weights
+  // collapsed, and otherwise the effective sample size in *ess.
+  double Weigh(std::span<const Measurement> measurements, double* ess);
+  // weights[i] = exp(log_weights[i] - max_log_weight), their sum into *sum;
+  // returns the effective sample size.
+  double Exponentiate(const std::vector<double>& log_weights, double max_log_weight,
+                      std::vector<double>* weights, double* sum) const;
+  // Weighted mean and covariance of the state (either may be null).
+  void Moments(State* mean, StateMatrix* covariance) const;
+  // Draws the particles afresh from N(mean, inflation^2 covariance) of the
+  // current cloud, equally weighted.
+  void Respread();
+
+  Motion motion_;
+  ParticleFilterOptions options_;
+  std::array<std::vector<double>, kStateSize> state_;
+  std::array<std::vector<double>, kStateSize> resampled_;  // resampling target
+  std::vector<double> log_weights_;                        // unnormalised, maximum exactly 0
+  std::vector<double> posterior_;                          // log-weights after weighting (scratch)
+  std::vector<double> weights_;                            // exp(posterior - max) (scratch)
+  std::vector<int> ancestors_;                             // resampling output (scratch)
+  std::vector<internal::MersenneTwister64> block_rngs_;    // one stream per block
+  std::mt19937_64 resampling_rng_;
+  std::unique_ptr<internal::ThreadPool> pool_;  // null for one thread
+  int num_collapses_ = 0;
+};
+
+extern template class ParticleFilter<RandomWalk>;
+extern template class ParticleFilter<ConstantVelocity>;
+
+}  // namespace foa::filters

@@ -1,0 +1,43 @@
+#include "foa/filters/gaussian_filter.h"
+
+#include <cmath>
+#include <string>
+
+#include "foa/check.h"
+#include "internal/linear_algebra.h"
+
+namespace foa::filters {
+
+template <MotionModel Motion>
+GaussianFilter<Motion>::GaussianFilter(Motion motion, const State& mean,
+                                       const StateMatrix& covariance)
+    : motion_(motion), mean_(mean), covariance_(covariance) {
+  std::string why;
+  FOA_CHECK(motion_.IsValid(&why)) << why;
+  FOA_CHECK(mean_.allFinite()) << "the initial mean is not finite";
+  FOA_CHECK(internal::IsSymmetricPsd(covariance_))
+      << "the initial covariance is not finite symmetric PSD:\n"
+      << covariance_;
+}
+
+template <MotionModel Motion>
+void GaussianFilter<Motion>::Predict(double dt) {
+  FOA_CHECK(std::isfinite(dt) && dt >= 0) << "dt = " << dt << "; must be finite and >= 0";
+  const StateMatrix F = motion_.Transition(dt);
+  mean_ = F * mean_;
+  covariance_ = internal::Symmetrized(
+      StateMatrix(F * covariance_ * F.transpose() + motion_.ProcessNoise(dt)));
+}
+
+template <MotionModel Motion>
+TargetBelief GaussianFilter<Motion>::belief() const {
+  TargetBelief belief;
+  belief.mean = mean_.template head<2>();
+  belief.covariance = covariance_.template topLeftCorner<2, 2>();
+  return belief;
+}
+
+template class GaussianFilter<RandomWalk>;
+template class GaussianFilter<ConstantVelocity>;
+
+}  // namespace foa::filters

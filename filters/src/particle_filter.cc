@@ -1,0 +1,438 @@
+#include "foa/filters/particle_filter.h"
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <utility>
+
+#include "foa/check.h"
+#include "foa/logger.h"
+#include "internal/fast_angle.h"
+#include "internal/linear_algebra.h"
+#include "internal/measurement_selection.h"
+#include "internal/random.h"
+#include "internal/thread_pool.h"
+
+namespace foa::filters {
+namespace {
+
+constexpr double kImpossible = -std::numeric_limits<double>::infinity();
+
+// The log-likelihood kernels: out[i] = in[i] + log p(z | particle i) for the
+// `count` particles at (x[i], y[i]), up to a constant common to all
+// particles, or -inf beyond the gate (in may be out). Plain loops over flat
+// arrays with selects instead of branches, so the compiler vectorises them.
+
+void AddBearingLogLikelihood(const Measurement& z, double gate_sigmas, const double* x,
+                             const double* y, int count, const double* in, double* out) {
+  // The residual is the angle between the measured direction and the
+  // direction to the particle: wrapped by construction.
+  const double ux = std::cos(z.value);
+  const double uy = std::sin(z.value);
+  const double sx = z.sensor_position.x();
+  const double sy = z.sensor_position.y();
+  const double scale = -0.5 / (z.sigma * z.sigma);
+  const double gate = gate_sigmas * z.sigma;
+  for (int i = 0; i < count; ++i) {
+    const double angle = internal::AngleBetween(ux, uy, x[i] - sx, y[i] - sy);
+    const double log_likelihood = scale * angle * angle;
+    out[i] = in[i] + (angle > gate ? kImpossible : log_likelihood);
+  }
+}
+
+void AddRangeLogLikelihood(const Measurement& z, double gate_sigmas, const double* x,
+                           const double* y, int count, const double* in, double* out) {
+  const double sx = z.sensor_position.x();
+  const double sy = z.sensor_position.y();
+  const double scale = -0.5 / (z.sigma * z.sigma);
+  const double gate = gate_sigmas * z.sigma;
+  for (int i = 0; i < count; ++i) {
+    const double dx = x[i] - sx;
+    const double dy = y[i] - sy;
+    const double residual = z.value - std::sqrt(dx * dx + dy * dy);
+    const double log_likelihood = scale * residual * residual;
+    out[i] = in[i] + (std::abs(residual) > gate ? kImpossible : log_likelihood);
+  }
+}
+
+void AddFixLogLikelihood(const Measurement& z, double gate_sigmas, const double* x, const double* y,
+                         int count, const double* in, double* out) {
+  // -r^T R^-1 r / 2 with the closed-form inverse of the 2x2 R; the gate is on
+  // the Mahalanobis distance.
+  const Mat2& R = z.fix_covariance;
+  const double det = R(0, 0) * R(1, 1) - R(0, 1) * R(1, 0);
+  const double a = R(1, 1) / det;
+  const double b = -R(0, 1) / det;
+  const double c = R(0, 0) / det;
+  const double gate_squared = gate_sigmas * gate_sigmas;
+  const double fx = z.fix.x();
+  const double fy = z.fix.y();
+  for (int i = 0; i < count; ++i) {
+    const double rx = fx - x[i];
+    const double ry = fy - y[i];
+    const double mahalanobis_squared = a * rx * rx + 2.0 * b * rx * ry + c * ry * ry;
+    const double log_likelihood = -0.5 * mahalanobis_squared;
+    out[i] = in[i] + (mahalanobis_squared > gate_squared ? kImpossible : log_likelihood);
+  }
+}
+
+void AddLogLikelihood(const Measurement& z, double gate_sigmas, const double* x, const double* y,
+                      int count, const double* in, double* out) {
+  switch (z.kind) {
+    case MeasurementKind::kBearing:
+      AddBearingLogLikelihood(z, gate_sigmas, x, y, count, in, out);
+      return;
+    case MeasurementKind::kRange:
+      AddRangeLogLikelihood(z, gate_sigmas, x, y, count, in, out);
+      return;
+    case MeasurementKind::kPositionFix:
+      AddFixLogLikelihood(z, gate_sigmas, x, y, count, in, out);
+      return;
+  }
+}
+
+// w[i] = exp(l[i] - offset) for `count` log-weights, with their sum and sum
+// of squares. Eigen's exp is vectorised; exp(-inf) is pinned to an exact 0,
+// so an impossible particle is never resampled.
+void ExponentiateBlock(const double* l, double offset, int count, double* w, double* sum,
+                       double* sum_of_squares) {
+  const Eigen::Map<const Eigen::ArrayXd> log_weights(l, count);
+  Eigen::Map<Eigen::ArrayXd> weights(w, count);
+  weights = (log_weights - offset).exp();
+  for (int i = 0; i < count; ++i) w[i] = l[i] > kImpossible ? w[i] : 0.0;
+  *sum = weights.sum();
+  *sum_of_squares = weights.square().sum();
+}
+
+// The blocks' sums added in block order, so the same for any thread count;
+// returns the effective sample size (sum w)^2 / sum w^2.
+double CombineBlockSums(const std::vector<double>& block_sum,
+                        const std::vector<double>& block_sum_of_squares, double* sum) {
+  double s = 0.0;
+  double s2 = 0.0;
+  for (std::size_t block = 0; block < block_sum.size(); ++block) {
+    s += block_sum[block];
+    s2 += block_sum_of_squares[block];
+  }
+  *sum = s;
+  return s * s / s2;
+}
+
+// out[i] = offset + sum_k coefficients[k] sources[k][i]: one pass for a row
+// of x <- F x + S n, over its nonzero terms only (F and S of the
+// constant-velocity model are mostly zeros).
+template <int K>
+void LinearCombination(double offset, const double* coefficients, const double* const* sources,
+                       int count, double* out) {
+  for (int i = 0; i < count; ++i) {
+    double value = offset;
+    for (int k = 0; k < K; ++k) value += coefficients[k] * sources[k][i];
+    out[i] = value;
+  }
+}
+
+using LinearCombinationKernel = void (*)(double, const double*, const double* const*, int, double*);
+
+// LinearCombination<K> for K = 0, ..., kMaxTerms.
+constexpr int kMaxTerms = 2 * ConstantVelocity::kStateSize;
+template <int... K>
+constexpr std::array<LinearCombinationKernel, sizeof...(K)> LinearCombinationTable(
+    std::integer_sequence<int, K...>) {
+  return {&LinearCombination<K>...};
+}
+constexpr auto kLinearCombinations =
+    LinearCombinationTable(std::make_integer_sequence<int, kMaxTerms + 1>{});
+
+}  // namespace
+
+bool ParticleFilterOptions::IsValid(std::string* why) const {
+  auto fail = [why](const char* message) {
+    if (why != nullptr) *why = message;
+    return false;
+  };
+  if (num_particles < 1) return fail("num_particles: must be >= 1");
+  if (!(resample_threshold >= 0 && resample_threshold <= 1)) {
+    return fail("resample_threshold: must be in [0, 1]");
+  }
+  if (!(gate_sigmas > 0)) return fail("gate_sigmas: must be > 0 (+inf for no gate)");
+  if (!(recovery_inflation >= 1) || !std::isfinite(recovery_inflation)) {
+    return fail("recovery_inflation: must be finite and >= 1");
+  }
+  if (num_threads < 1) return fail("num_threads: must be >= 1");
+  return true;
+}
+
+template <MotionModel Motion>
+ParticleFilter<Motion>::ParticleFilter(Motion motion, const State& mean,
+                                       const StateMatrix& covariance, ParticleFilterOptions options)
+    : motion_(motion), options_(options), resampling_rng_(internal::StreamSeed(options.seed, 0)) {
+  std::string why;
+  FOA_CHECK(options_.IsValid(&why)) << why;
+  FOA_CHECK(motion_.IsValid(&why)) << why;
+  FOA_CHECK(mean.allFinite()) << "the initial mean is not finite";
+  FOA_CHECK(internal::IsSymmetricPsd(covariance))
+      << "the initial covariance is not finite symmetric PSD:\n"
+      << covariance;
+  const int n = options_.num_particles;
+  for (int k = 0; k < kStateSize; ++k) {
+    state_[k].assign(n, 0.0);
+    resampled_[k].assign(n, 0.0);
+  }
+  log_weights_.assign(n, 0.0);
+  posterior_.assign(n, 0.0);
+  weights_.assign(n, 0.0);
+  ancestors_.assign(n, 0);
+  const int blocks = (n + kBlockSize - 1) / kBlockSize;
+  block_rngs_.reserve(blocks);
+  for (int block = 0; block < blocks; ++block) {
+    block_rngs_.emplace_back(internal::StreamSeed(options_.seed, block + 1));
+  }
+  const int threads = std::min(options_.num_threads, blocks);
+  if (threads > 1) pool_ = std::make_unique<internal::ThreadPool>(threads);
+  Transform(StateMatrix::Zero(), mean, internal::SquareRoot(covariance));
+}
+
+template <MotionModel Motion>
+ParticleFilter<Motion>::~ParticleFilter() = default;
+
+template <MotionModel Motion>
+template <typename Task>
+void ParticleFilter<Motion>::ForEachBlock(const Task& task) const {
+  if (pool_) {
+    pool_->ParallelFor(num_blocks(), task);
+  } else {
+    for (int block = 0; block < num_blocks(); ++block) task(block);
+  }
+}
+
+template <MotionModel Motion>
+void ParticleFilter<Motion>::Transform(const StateMatrix& F, const State& offset,
+                                       const StateMatrix& S) {
+  ForEachBlock([&](int block) {
+    const int begin = block * kBlockSize;
+    const int count = std::min(options_.num_particles, begin + kBlockSize) - begin;
+    // The block's normals, component by component, from its own stream.
+    std::array<std::array<double, kBlockSize>, kStateSize> noise;
+    internal::NormalSampler normal;
+    internal::MersenneTwister64& rng = block_rngs_[block];
+    for (auto& component : noise) {
+      for (int i = 0; i < count; ++i) component[i] = normal(rng);
+    }
+    // x_r <- offset_r + sum_c F_rc x_c + sum_c S_rc n_c, one vectorised pass
+    // per row over its nonzero terms.
+    static_assert(2 * kStateSize <= kMaxTerms);
+    for (int r = 0; r < kStateSize; ++r) {
+      std::array<double, 2 * kStateSize> coefficients;
+      std::array<const double*, 2 * kStateSize> sources;
+      int terms = 0;
+      for (int c = 0; c < kStateSize; ++c) {
+        if (F(r, c) != 0) {
+          coefficients[terms] = F(r, c);
+          sources[terms++] = state_[c].data() + begin;
+        }
+        if (S(r, c) != 0) {
+          coefficients[terms] = S(r, c);
+          sources[terms++] = noise[c].data();
+        }
+      }
+      kLinearCombinations[terms](offset[r], coefficients.data(), sources.data(), count,
+                                 resampled_[r].data() + begin);
+    }
+  });
+  std::swap(state_, resampled_);
+}
+
+template <MotionModel Motion>
+void ParticleFilter<Motion>::Predict(double dt) {
+  FOA_CHECK(std::isfinite(dt) && dt >= 0) << "dt = " << dt << "; must be finite and >= 0";
+  if (dt == 0) return;  // F = I, Q = 0
+  Transform(motion_.Transition(dt), State::Zero(), internal::SquareRoot(motion_.ProcessNoise(dt)));
+}
+
+template <MotionModel Motion>
+double ParticleFilter<Motion>::Weigh(std::span<const Measurement> measurements,
+                                     double* effective_sample_size) {
+  // Log-weights have maximum 0 and log-likelihoods are <= 0, so the
+  // posterior log-weights are <= 0 and, unless the measurements surprise
+  // every particle, their maximum is modest: then exp(posterior) can be taken
+  // in the same pass, without the maximum, and neither the weights nor their
+  // squares underflow (e^-300 squared is 1e-261). Otherwise a second pass
+  // exponentiates relative to the maximum.
+  constexpr double kDirectExponentFloor = -300.0;
+  std::vector<double> block_max(num_blocks());
+  std::vector<double> block_sum(num_blocks());
+  std::vector<double> block_sum_of_squares(num_blocks());
+  ForEachBlock([&](int block) {
+    const int begin = block * kBlockSize;
+    const int count = std::min(options_.num_particles, begin + kBlockSize) - begin;
+    double* posterior = posterior_.data() + begin;
+    const double* in = log_weights_.data() + begin;
+    for (const Measurement& z : measurements) {
+      AddLogLikelihood(z, options_.gate_sigmas, state_[0].data() + begin, state_[1].data() + begin,
+                       count, in, posterior);
+      in = posterior;
+    }
+    // A NaN log-weight becomes -inf: that particle is impossible.
+    for (int i = 0; i < count; ++i) {
+      posterior[i] = posterior[i] > kImpossible ? posterior[i] : kImpossible;
+    }
+    block_max[block] = Eigen::Map<const Eigen::ArrayXd>(posterior, count).maxCoeff();
+    ExponentiateBlock(posterior, 0.0, count, weights_.data() + begin, &block_sum[block],
+                      &block_sum_of_squares[block]);
+  });
+  const double max = *std::max_element(block_max.begin(), block_max.end());
+  if (!(max > kImpossible)) return max;
+  double sum = 0.0;
+  if (max >= kDirectExponentFloor) {
+    *effective_sample_size = CombineBlockSums(block_sum, block_sum_of_squares, &sum);
+  } else {
+    *effective_sample_size = Exponentiate(posterior_, max, &weights_, &sum);
+  }
+  return max;
+}
+
+template <MotionModel Motion>
+double ParticleFilter<Motion>::Exponentiate(const std::vector<double>& log_weights,
+                                            double max_log_weight, std::vector<double>* weights,
+                                            double* sum) const {
+  std::vector<double> block_sum(num_blocks());
+  std::vector<double> block_sum_of_squares(num_blocks());
+  ForEachBlock([&](int block) {
+    const int begin = block * kBlockSize;
+    const int count = std::min(options_.num_particles, begin + kBlockSize) - begin;
+    ExponentiateBlock(log_weights.data() + begin, max_log_weight, count, weights->data() + begin,
+                      &block_sum[block], &block_sum_of_squares[block]);
+  });
+  return CombineBlockSums(block_sum, block_sum_of_squares, sum);
+}
+
+template <MotionModel Motion>
+std::vector<double> ParticleFilter<Motion>::weights() const {
+  std::vector<double> w(options_.num_particles);
+  double sum = 0.0;
+  Exponentiate(log_weights_, 0.0, &w, &sum);  // the log-weights' maximum is 0
+  for (double& value : w) value /= sum;
+  return w;
+}
+
+template <MotionModel Motion>
+void ParticleFilter<Motion>::Moments(State* mean, StateMatrix* covariance) const {
+  const std::vector<double> w = weights();
+  const int n = options_.num_particles;
+  State m = State::Zero();
+  for (int k = 0; k < kStateSize; ++k) {
+    const std::vector<double>& x = state_[k];
+    double sum = 0.0;
+    for (int i = 0; i < n; ++i) sum += w[i] * x[i];
+    m[k] = sum;
+  }
+  if (mean != nullptr) *mean = m;
+  if (covariance == nullptr) return;
+  StateMatrix c = StateMatrix::Zero();
+  for (int r = 0; r < kStateSize; ++r) {
+    for (int k = r; k < kStateSize; ++k) {
+      const std::vector<double>& a = state_[r];
+      const std::vector<double>& b = state_[k];
+      double sum = 0.0;
+      for (int i = 0; i < n; ++i) sum += w[i] * (a[i] - m[r]) * (b[i] - m[k]);
+      c(r, k) = c(k, r) = sum;
+    }
+  }
+  *covariance = c;
+}
+
+template <MotionModel Motion>
+typename ParticleFilter<Motion>::State ParticleFilter<Motion>::mean() const {
+  State m;
+  Moments(&m, nullptr);
+  return m;
+}
+
+template <MotionModel Motion>
+typename ParticleFilter<Motion>::StateMatrix ParticleFilter<Motion>::covariance() const {
+  StateMatrix c;
+  Moments(nullptr, &c);
+  return c;
+}
+
+template <MotionModel Motion>
+TargetBelief ParticleFilter<Motion>::belief() const {
+  State m;
+  StateMatrix c;
+  Moments(&m, &c);
+  TargetBelief belief;
+  belief.mean = m.template head<2>();
+  belief.covariance = c.template topLeftCorner<2, 2>();
+  const int n = options_.num_particles;
+  belief.particles.resize(2, n);
+  for (int i = 0; i < n; ++i) belief.particles.col(i) = Vec2(state_[0][i], state_[1][i]);
+  const std::vector<double> w = weights();
+  belief.weights = Eigen::Map<const Eigen::VectorXd>(w.data(), n);
+  return belief;
+}
+
+template <MotionModel Motion>
+void ParticleFilter<Motion>::Respread() {
+  State m;
+  StateMatrix c;
+  Moments(&m, &c);
+  Transform(StateMatrix::Zero(), m,
+            options_.recovery_inflation * internal::SquareRoot(internal::Symmetrized(c)));
+  std::fill(log_weights_.begin(), log_weights_.end(), 0.0);
+}
+
+template <MotionModel Motion>
+UpdateReport ParticleFilter<Motion>::Update(std::span<const Measurement> measurements) {
+  UpdateReport report;
+  const std::vector<Measurement> kept =
+      internal::SelectMeasurements(measurements, "ParticleFilter", internal::AcceptAll, &report);
+  if (kept.empty()) return report;
+
+  double ess = 0.0;
+  double max_log_weight = Weigh(kept, &ess);
+  if (!(max_log_weight > kImpossible)) {
+    report.weight_collapse = true;
+    ++num_collapses_;
+    logger()->warn(
+        "ParticleFilter: every particle has zero likelihood; re-spreading {} particles around "
+        "the last estimate ({} collapses so far)",
+        options_.num_particles, num_collapses_);
+    Respread();
+    max_log_weight = Weigh(kept, &ess);
+    if (!(max_log_weight > kImpossible)) {
+      // Still nothing possible: keep the wider cloud, equally weighted, for
+      // the next step to search from.
+      report.effective_sample_size = options_.num_particles;
+      return report;
+    }
+  }
+  report.effective_sample_size = ess;
+  const double threshold = options_.resample_threshold;
+  if (threshold >= 1.0 || ess < threshold * options_.num_particles) {
+    Resample(options_.resampling, weights_, resampling_rng_, ancestors_);
+    ForEachBlock([&](int block) {
+      const int begin = block * kBlockSize;
+      const int end = std::min(options_.num_particles, begin + kBlockSize);
+      for (int k = 0; k < kStateSize; ++k) {
+        const double* from = state_[k].data();
+        double* to = resampled_[k].data();
+        for (int i = begin; i < end; ++i) to[i] = from[ancestors_[i]];
+      }
+    });
+    std::swap(state_, resampled_);
+    std::fill(log_weights_.begin(), log_weights_.end(), 0.0);
+    report.resampled = true;
+  } else {
+    // Keep the posterior log-weights, shifted so that their maximum is 0.
+    std::transform(posterior_.begin(), posterior_.end(), log_weights_.begin(),
+                   [max_log_weight](double value) { return value - max_log_weight; });
+  }
+  return report;
+}
+
+template class ParticleFilter<RandomWalk>;
+template class ParticleFilter<ConstantVelocity>;
+
+}  // namespace foa::filters

@@ -1,0 +1,80 @@
+#include "foa/filters/particle_filter_benchmark.h"
+
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "foa/check.h"
+#include "foa/filters/particle_filter.h"
+#include "foa/sensor.h"
+#include "internal/linear_algebra.h"
+#include "internal/random.h"
+
+namespace foa::filters {
+
+ParticleFilterBenchmarkResult RunParticleFilterBenchmark(int particles, int steps, int threads,
+                                                         std::uint64_t seed) {
+  FOA_CHECK(particles >= 1 && steps >= 1 && threads >= 1)
+      << "particles " << particles << ", steps " << steps << ", threads " << threads
+      << "; each must be >= 1";
+  constexpr double kDt = 0.1;  // s
+  const ConstantVelocity motion{0.01};
+  const std::array<Sensor, 2> sensors = {Sensor::Bearing({0.0, 0.0}),
+                                         Sensor::Bearing({100.0, 0.0})};  // sigma = 1 degree
+
+  // The truth and its bearings, drawn before the clock starts, from a stream
+  // the filter does not use.
+  std::mt19937_64 rng(internal::StreamSeed(seed, ~std::uint64_t{0}));
+  internal::NormalSampler normal;
+  const ConstantVelocity::StateMatrix F = motion.Transition(kDt);
+  const ConstantVelocity::StateMatrix S = internal::SquareRoot(motion.ProcessNoise(kDt));
+  ConstantVelocity::State truth(30.0, 60.0, 1.0, 0.5);
+  const ConstantVelocity::State start = truth;
+  std::vector<Vec2> positions(steps);
+  std::vector<std::array<Measurement, 2>> bearings(steps);
+  for (int step = 0; step < steps; ++step) {
+    ConstantVelocity::State noise;
+    for (int k = 0; k < 4; ++k) noise[k] = normal(rng);
+    truth = F * truth + S * noise;
+    positions[step] = truth.head<2>();
+    for (int s = 0; s < 2; ++s) {
+      const Vec2 offset = positions[step] - sensors[s].position;
+      const double bearing = std::atan2(offset.y(), offset.x()) + sensors[s].sigma * normal(rng);
+      bearings[step][s] = Measurement::FromSensor(sensors[s], bearing);
+    }
+  }
+
+  ParticleFilterOptions options;
+  options.num_particles = particles;
+  options.resampling = ResamplingScheme::kSystematic;
+  options.resample_threshold = 1.0;  // every step
+  options.num_threads = threads;
+  options.seed = seed;
+  const ConstantVelocity::StateMatrix prior =
+      ConstantVelocity::State(4.0, 4.0, 0.25, 0.25).asDiagonal();
+  ParticleFilter<ConstantVelocity> filter(motion, start, prior, options);
+
+  ParticleFilterBenchmarkResult result;
+  result.particles = particles;
+  result.steps = steps;
+  result.threads = threads;
+  std::chrono::steady_clock::duration elapsed{};
+  double squared_error = 0.0;
+  for (int step = 0; step < steps; ++step) {
+    const auto begin = std::chrono::steady_clock::now();
+    filter.Predict(kDt);
+    const UpdateReport report = filter.Update(bearings[step]);
+    elapsed += std::chrono::steady_clock::now() - begin;
+    result.resamplings += report.resampled ? 1 : 0;
+    squared_error += (filter.mean().head<2>() - positions[step]).squaredNorm();
+  }
+  result.seconds = std::chrono::duration<double>(elapsed).count();
+  result.particle_updates_per_second = static_cast<double>(particles) * steps / result.seconds;
+  result.rms_position_error = std::sqrt(squared_error / steps);
+  result.collapses = filter.num_collapses();
+  return result;
+}
+
+}  // namespace foa::filters

@@ -1,0 +1,2 @@
+foa_add_plugin(line_greedy line_greedy_assigner.cc)
+target_link_libraries(foa_plugin_line_greedy PUBLIC foa_plugin_line)

@@ -1,0 +1,2 @@
+foa_add_plugin(line_ptas edge_type_matrices.cc line_ptas_assigner.cc)
+target_link_libraries(foa_plugin_line_ptas PUBLIC foa_plugin_line)
