@@ -22,6 +22,7 @@
 #include "foa/measurement_information.h"
 #include "foa/testing/metric_conformance.h"
 #include "foa/testing/random_instances.h"
+#include "metric_test_utils.h"
 #include "metrics/expected_posterior_metric.h"
 #include "metrics/metric_benchmark.h"
 #include "metrics/particle_expected_metric.h"
@@ -32,29 +33,15 @@ namespace {
 
 using foa::testing::StandardNormal;
 using foa::testing::Uniform01;
+using metric_testing::At;
+using metric_testing::Bearing;
+using metric_testing::ExpectInfinite;
+using metric_testing::Range;
+using metric_testing::Rate;
 
 constexpr CovarianceFunctional kFunctionals[] = {CovarianceFunctional::kDeterminant,
                                                  CovarianceFunctional::kTrace,
                                                  CovarianceFunctional::kMaxEigenvalue};
-
-Sensor Bearing(const Vec2& position, double sigma = Sensor::kDefaultBearingSigma) {
-  Sensor sensor = Sensor::Bearing(position);
-  sensor.sigma = sigma;
-  return sensor;
-}
-
-Sensor Range(const Vec2& position, double sigma = Sensor::kDefaultRangeSigma) {
-  Sensor sensor = Sensor::Range(position);
-  sensor.sigma = sigma;
-  return sensor;
-}
-
-TargetBelief At(const Vec2& mean, std::optional<Mat2> covariance = std::nullopt) {
-  TargetBelief belief;
-  belief.mean = mean;
-  belief.covariance = covariance;
-  return belief;
-}
 
 // Equal weights over the given particles, the mean their centroid.
 TargetBelief Cloud(const std::vector<Vec2>& points, std::optional<Mat2> covariance = std::nullopt) {
@@ -66,15 +53,6 @@ TargetBelief Cloud(const std::vector<Vec2>& points, std::optional<Mat2> covarian
   belief.covariance = covariance;
   return belief;
 }
-
-double Rate(const ErrorMetric& metric, const Sensor& a, const Sensor& b,
-            const TargetBelief& belief) {
-  Scene scene;
-  scene.sensors = {a, b};
-  return foa::PairError(metric, scene, belief, 0, 1);
-}
-
-void ExpectInfinite(double error) { EXPECT_TRUE(std::isinf(error) && error > 0) << error; }
 
 void ExpectMatrixNear(const Mat2& expected, const Mat2& actual, double tolerance) {
   EXPECT_LE((actual - expected).cwiseAbs().maxCoeff(), tolerance) << "expected\n"

@@ -18,6 +18,7 @@
 #include "foa/posterior_covariance_metric.h"
 #include "foa/testing/metric_conformance.h"
 #include "foa/testing/random_instances.h"
+#include "metric_test_utils.h"
 #include "metrics/bearing_gdop_metric.h"
 #include "metrics/posterior_metrics.h"
 #include "metrics/range_gdop_metric.h"
@@ -27,36 +28,11 @@ namespace foa::plugins {
 namespace {
 
 using foa::testing::Uniform01;
-
-Sensor Bearing(const Vec2& position, double sigma = Sensor::kDefaultBearingSigma) {
-  Sensor sensor = Sensor::Bearing(position);
-  sensor.sigma = sigma;
-  return sensor;
-}
-
-Sensor Range(const Vec2& position, double sigma = Sensor::kDefaultRangeSigma) {
-  Sensor sensor = Sensor::Range(position);
-  sensor.sigma = sigma;
-  return sensor;
-}
-
-TargetBelief At(const Vec2& mean, std::optional<Mat2> covariance = std::nullopt) {
-  TargetBelief belief;
-  belief.mean = mean;
-  belief.covariance = covariance;
-  return belief;
-}
-
-// The error of the pair (a, b) through the low-level interface, in a scene
-// of just those two sensors.
-double Rate(const ErrorMetric& metric, const Sensor& a, const Sensor& b,
-            const TargetBelief& belief) {
-  Scene scene;
-  scene.sensors = {a, b};
-  return foa::PairError(metric, scene, belief, 0, 1);
-}
-
-void ExpectInfinite(double error) { EXPECT_TRUE(std::isinf(error) && error > 0) << error; }
+using metric_testing::At;
+using metric_testing::Bearing;
+using metric_testing::ExpectInfinite;
+using metric_testing::Range;
+using metric_testing::Rate;
 
 void ExpectMatrixNear(const Mat2& expected, const Mat2& actual, double tolerance) {
   EXPECT_TRUE(actual.isApprox(expected, tolerance) ||
