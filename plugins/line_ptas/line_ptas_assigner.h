@@ -24,9 +24,9 @@
 //    of the optimum's error) make the bound say something only for
 //    epsilon < 1/64, q >= 4096 blocks. Measured instead:
 //    line_ptas_assigner_test.cc prints the worst ratio to the exact optimum
-//    over seeded instances for several epsilon, and checks it stays within
-//    1 + epsilon (worst seen: 1.260 for epsilon = 1, 1.032 for 0.7, 1.025
-//    for 0.5, 1.010 for 0.4; docs/paper-notes.md).
+//    over seeded instances for several epsilon (worst seen: 1.260 for
+//    epsilon = 1, 1.032 for 0.7, 1.025 for 0.5, 1.010 for 0.4, all within
+//    1 + epsilon; docs/paper-notes.md) and asserts only the proven bounds.
 //
 // Running time, honestly: the number of edge-type matrices times
 // O(k log k) each. For q blocks of p = k / q cameras that number is a

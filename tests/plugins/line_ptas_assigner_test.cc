@@ -182,7 +182,6 @@ TEST(LinePtasAssignerTest, AgainstTheExactOptimumForSeveralEpsilon) {
       if (PtasBlocks(k, epsilon) == k) {
         EXPECT_NEAR(ratio, 1.0, 1e-6);
       }
-      EXPECT_LE(ratio, 1 + epsilon);
       EXPECT_GE(ratio, 1 - 1e-6);
       ASSERT_TRUE(result.stats.nodes.has_value());
       const std::vector<int> sizes = BlockSizes(k, PtasBlocks(k, epsilon));
@@ -190,6 +189,8 @@ TEST(LinePtasAssignerTest, AgainstTheExactOptimumForSeveralEpsilon) {
       worst = std::max(worst, ratio);
       most_matrices = std::max(most_matrices, *result.stats.nodes);
     }
+    // 1 + O(epsilon) is the paper's claim, with an unstated constant: the
+    // worst ratio is printed, the proven bounds above are asserted.
     std::cout << "line-ptas, epsilon " << epsilon << " (q = " << PtasBlocks(100, epsilon)
               << "): worst ratio to the optimum " << worst << " over 18 instances, k = 3..8; up to "
               << most_matrices << " matrices\n";
