@@ -276,10 +276,7 @@ TEST(CircleAssignerTest, PassesTheConformanceKit) {
     const int groups = 1 + static_cast<int>(seed % 2);
     const GeometricInstance instance =
         RandomCircleInstance(groups, 1 + static_cast<int>(seed % (2 * groups)), seed);
-    AssignmentProblem problem = instance.Problem();
-    ::foa::testing::ExpectAssignerConformance(assigner, problem);
-    problem.objective = Objective::kMaxTracks;
-    ::foa::testing::ExpectAssignerConformance(assigner, problem);
+    testing::ExpectConformanceForBothObjectives(assigner, instance);
   }
   const AssignerTraits traits = assigner.traits();
   EXPECT_EQ(traits.min_error_ratio, 1.42);

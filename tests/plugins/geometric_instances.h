@@ -194,6 +194,16 @@ inline double MinMaxErrorByBruteForce(const CandidateSet& candidates) {
 }
 
 // Solves the instance's min-error problem and checks the result's figures.
+// The conformance kit on one instance, for its own objective (min-error)
+// and for max-tracks, which the kit checks is refused when unsupported.
+inline void ExpectConformanceForBothObjectives(const Assigner& assigner,
+                                               const GeometricInstance& instance) {
+  AssignmentProblem problem = instance.Problem();
+  ::foa::testing::ExpectAssignerConformance(assigner, problem);
+  problem.objective = Objective::kMaxTracks;
+  ::foa::testing::ExpectAssignerConformance(assigner, problem);
+}
+
 inline AssignmentResult SolveInstance(const Assigner& assigner, const GeometricInstance& instance) {
   const AssignmentProblem problem = instance.Problem();
   AssignmentResult result = assigner.Solve(problem);

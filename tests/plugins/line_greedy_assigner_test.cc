@@ -127,10 +127,7 @@ TEST(LineGreedyAssignerTest, PassesTheConformanceKit) {
     const int targets = 1 + static_cast<int>(seed % 3);
     const GeometricInstance instance =
         testing::RandomLineInstance(2 * targets + static_cast<int>(seed % 3), targets, seed);
-    AssignmentProblem problem = instance.Problem();
-    ::foa::testing::ExpectAssignerConformance(assigner, problem);
-    problem.objective = Objective::kMaxTracks;
-    ::foa::testing::ExpectAssignerConformance(assigner, problem);
+    testing::ExpectConformanceForBothObjectives(assigner, instance);
   }
   const AssignerTraits traits = assigner.traits();
   EXPECT_TRUE(traits.supports_min_error);

@@ -249,10 +249,7 @@ TEST(LinePtasAssignerTest, PassesTheConformanceKit) {
     const int targets = 1 + static_cast<int>(seed % 3);
     const GeometricInstance instance =
         testing::RandomEquidistantInstance(2 * targets + static_cast<int>(seed % 2), targets, seed);
-    AssignmentProblem problem = instance.Problem();
-    ::foa::testing::ExpectAssignerConformance(assigner, problem);
-    problem.objective = Objective::kMaxTracks;
-    ::foa::testing::ExpectAssignerConformance(assigner, problem);
+    testing::ExpectConformanceForBothObjectives(assigner, instance);
   }
   const AssignerTraits traits = assigner.traits();
   EXPECT_EQ(traits.min_error_ratio, 2.0);

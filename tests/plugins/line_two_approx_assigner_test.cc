@@ -352,10 +352,8 @@ TEST(LineTwoApproxAssignerTest, PassesTheConformanceKit) {
     const int targets = 1 + static_cast<int>(seed % 3);
     const int cameras = 2 * targets + static_cast<int>(seed % 2);
     const GeometricInstance instance = testing::RandomLineInstance(cameras, targets, seed);
+    testing::ExpectConformanceForBothObjectives(assigner, instance);
     AssignmentProblem problem = instance.Problem();
-    ::foa::testing::ExpectAssignerConformance(assigner, problem);
-    problem.objective = Objective::kMaxTracks;
-    ::foa::testing::ExpectAssignerConformance(assigner, problem);
     problem.scene = nullptr;
     problem.objective = Objective::kMinError;
     ::foa::testing::ExpectAssignerConformance(assigner, problem);
