@@ -1,6 +1,5 @@
 #include "example_plugin/long_range_penalty_metric.h"
 
-#include <Eigen/LU>  // determinant()
 #include <algorithm>
 #include <cmath>
 #include <optional>

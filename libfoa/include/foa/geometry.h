@@ -6,6 +6,10 @@
 #pragma once
 
 #include <Eigen/Core>
+// Mat2::determinant() and inverse() live in Eigen's LU module; without it a
+// call still compiles but leaves an undefined symbol (a plugin would fail
+// to load), so every user of Mat2 gets it here.
+#include <Eigen/LU>
 
 namespace foa {
 
