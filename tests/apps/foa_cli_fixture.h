@@ -17,6 +17,8 @@
 #include <string>
 #include <vector>
 
+#include "scratch_directory.h"
+
 extern char** environ;
 
 namespace foa::cli_testing {
@@ -46,32 +48,17 @@ struct Outcome {
 // captured in files there.
 class FoaTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    std::string pattern = (fs::temp_directory_path() / "foa_cli_XXXXXX").string();
-    ASSERT_NE(::mkdtemp(pattern.data()), nullptr);
-    directory_ = pattern;
-  }
-  void TearDown() override { fs::remove_all(directory_); }
-
-  std::string PathOf(const std::string& name) const { return (directory_ / name).string(); }
+  std::string PathOf(const std::string& name) const { return scratch_.PathOf(name); }
+  std::vector<std::string> Entries() const { return scratch_.Entries(); }
 
   std::string Write(const std::string& name, const std::string& text) const {
     std::ofstream(PathOf(name), std::ios::binary) << text;
     return PathOf(name);
   }
 
-  std::vector<std::string> Entries() const {
-    std::vector<std::string> names;
-    for (const auto& entry : fs::directory_iterator(directory_)) {
-      names.push_back(entry.path().filename().string());
-    }
-    std::sort(names.begin(), names.end());
-    return names;
-  }
-
   Outcome Run(const std::vector<std::string>& arguments) const {
-    const fs::path out = directory_ / ".stdout";
-    const fs::path err = directory_ / ".stderr";
+    const fs::path out = scratch_.path() / ".stdout";
+    const fs::path err = scratch_.path() / ".stderr";
     posix_spawn_file_actions_t actions;
     posix_spawn_file_actions_init(&actions);
     posix_spawn_file_actions_addopen(&actions, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
@@ -111,7 +98,7 @@ class FoaTest : public ::testing::Test {
     EXPECT_TRUE(outcome.out.empty()) << outcome.out;
   }
 
-  fs::path directory_;
+  test_support::ScratchDirectory scratch_;
 };
 
 }  // namespace foa::cli_testing

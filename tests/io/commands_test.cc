@@ -1,6 +1,8 @@
 #include "foa/io/commands.h"
 
 #include <gtest/gtest.h>
+
+#include "scratch_directory.h"
 #include <stdlib.h>
 
 #include <cmath>
@@ -78,16 +80,12 @@ class SolveTest : public ::testing::Test {
     add("min-error-only", Traits(false, true, false));
     add("scene-only", Traits(true, false, true));
 
-    std::string pattern = (fs::temp_directory_path() / "foa_commands_XXXXXX").string();
-    ASSERT_NE(::mkdtemp(pattern.data()), nullptr);
-    directory_ = pattern;
     options_.instance_path = kExplicit;
     options_.assigner = "first-fit";
   }
-  void TearDown() override { fs::remove_all(directory_); }
 
   std::string Write(const std::string& name, const std::string& text) const {
-    const std::string path = (directory_ / name).string();
+    const std::string path = scratch_.PathOf(name);
     WriteTextFileAtomically(path, text);
     return path;
   }
@@ -132,7 +130,7 @@ class SolveTest : public ::testing::Test {
   MetricRegistry metrics_;
   AssignerRegistry assigners_;
   SolveOptions options_;
-  fs::path directory_;
+  test_support::ScratchDirectory scratch_;
 };
 
 TEST_F(SolveTest, ExplicitInstance) {

@@ -1,6 +1,8 @@
 #include "foa/io/text_file.h"
 
 #include <gtest/gtest.h>
+
+#include "scratch_directory.h"
 #include <stdlib.h>
 
 #include <algorithm>
@@ -20,25 +22,10 @@ namespace fs = std::filesystem;
 // A fresh empty directory, removed with everything in it at the end.
 class TextFileTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    std::string pattern = (fs::temp_directory_path() / "foa_text_file_XXXXXX").string();
-    ASSERT_NE(::mkdtemp(pattern.data()), nullptr);
-    directory_ = pattern;
-  }
-  void TearDown() override { fs::remove_all(directory_); }
+  std::string PathOf(const std::string& name) const { return scratch_.PathOf(name); }
+  std::vector<std::string> Entries() const { return scratch_.Entries(); }
 
-  std::string PathOf(const std::string& name) const { return (directory_ / name).string(); }
-
-  std::vector<std::string> Entries() const {
-    std::vector<std::string> names;
-    for (const auto& entry : fs::directory_iterator(directory_)) {
-      names.push_back(entry.path().filename().string());
-    }
-    std::sort(names.begin(), names.end());
-    return names;
-  }
-
-  fs::path directory_;
+  test_support::ScratchDirectory scratch_;
 };
 
 void ExpectInputErrorNaming(const std::string& path, const std::string& fragment,
@@ -88,8 +75,8 @@ TEST_F(TextFileTest, DestinationIsADirectory) {
 TEST_F(TextFileTest, ReadErrorsNameThePath) {
   ExpectInputErrorNaming(PathOf("absent.json"), "cannot open: No such file",
                          [&] { ReadTextFile(PathOf("absent.json")); });
-  ExpectInputErrorNaming(directory_.string(), "Is a directory",
-                         [&] { ReadTextFile(directory_.string()); });
+  ExpectInputErrorNaming(scratch_.path().string(), "Is a directory",
+                         [&] { ReadTextFile(scratch_.path().string()); });
 }
 
 }  // namespace

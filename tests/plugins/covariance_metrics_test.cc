@@ -36,6 +36,7 @@ using foa::testing::Uniform01;
 using metric_testing::At;
 using metric_testing::Bearing;
 using metric_testing::ExpectInfinite;
+using metric_testing::NamedMetric;
 using metric_testing::Range;
 using metric_testing::Rate;
 
@@ -476,11 +477,6 @@ foa::testing::MetricConformanceCase ConformanceCaseWithParticles() {
   instance.beliefs[3].particles = instance.scene.sensors[5].position.replicate(1, 40);
   return instance;
 }
-
-struct NamedMetric {
-  std::string name;
-  std::function<std::unique_ptr<ErrorMetric>()> make;
-};
 
 class CovarianceMetricConformance : public ::testing::TestWithParam<NamedMetric> {};
 

@@ -5,7 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
+#include <memory>
 #include <optional>
+#include <string>
 
 #include "foa/error_metric.h"
 
@@ -38,6 +41,12 @@ inline double Rate(const ErrorMetric& metric, const Sensor& a, const Sensor& b,
   scene.sensors = {a, b};
   return foa::PairError(metric, scene, belief, 0, 1);
 }
+
+// A metric factory with a readable name, for value-parameterised suites.
+struct NamedMetric {
+  std::string name;
+  std::function<std::unique_ptr<ErrorMetric>()> make;
+};
 
 inline void ExpectInfinite(double error) {
   EXPECT_TRUE(std::isinf(error) && error > 0) << error;

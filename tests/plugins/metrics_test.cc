@@ -31,6 +31,7 @@ using foa::testing::Uniform01;
 using metric_testing::At;
 using metric_testing::Bearing;
 using metric_testing::ExpectInfinite;
+using metric_testing::NamedMetric;
 using metric_testing::Range;
 using metric_testing::Rate;
 
@@ -487,11 +488,6 @@ TEST(MetricsGrowAsGeometryWorsens, AngleNarrowsFromRightAngle) {
 
 // ---------------------------------------------------------------------------
 // The conformance kit over every built-in metric (and the header example).
-
-struct NamedMetric {
-  std::string name;
-  std::function<std::unique_ptr<ErrorMetric>()> make;
-};
 
 class MetricConformance : public ::testing::TestWithParam<NamedMetric> {};
 
