@@ -1,12 +1,14 @@
 # Installs the libraries, their headers and a CMake package, so that
 #   find_package(foa REQUIRED)
 #   target_link_libraries(app PRIVATE foa::core foa::plugins foa::io)
+#   target_link_libraries(sim PRIVATE foa::simulation)   # the demo and experiments
 # reads the same in a consumer as in this tree.
 include(CMakePackageConfigHelpers)
 
 set(FOA_PLUGIN_FOLDERS metrics greedy two_local exact loader
     geometric line line_greedy match_assign line_ptas circle)
-set(foa_installed_targets foa_core foa_filters foa_io foa_plugins)
+set(foa_installed_targets foa_core foa_filters foa_io foa_plugins foa_simulation
+    foa_simulation_world foa_simulation_pictures foa_simulation_demo foa_simulation_experiment)
 foreach(folder IN LISTS FOA_PLUGIN_FOLDERS)
   list(APPEND foa_installed_targets foa_plugin_${folder})
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/plugins/${folder}/
@@ -19,6 +21,7 @@ install(TARGETS ${foa_installed_targets} EXPORT foaTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/libfoa/include/ ${PROJECT_SOURCE_DIR}/filters/include/
+                  ${PROJECT_SOURCE_DIR}/simulation/include/
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(FILES ${PROJECT_SOURCE_DIR}/plugins/builtins.h
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/foa/plugins)

@@ -85,9 +85,17 @@ void RegisterBuiltinAssigners(AssignerRegistry& registry) {
   registry.Register("match-assign",
                     "3.2.1 baseline: cameras on a line, max-total-baseline matching, then Lemma 4",
                     [] { return std::make_unique<MatchAssignAssigner>(); });
-  registry.Register("line-ptas",
-                    "Table 2: PTAS for equidistant cameras on a line (Z / b), epsilon 0.5",
-                    [] { return std::make_unique<LinePtasAssigner>(); });
+  registry.Register(
+      "line-ptas", "Table 2: PTAS for equidistant cameras on a line (Z / b)",
+      {{"epsilon", "in (0, 1]: ceil(1 / epsilon^2) blocks per side, 1 + O(epsilon) (default 0.5)"}},
+      [](const Parameters& parameters, std::string* why) -> std::unique_ptr<Assigner> {
+        LinePtasAssigner::Options options;
+        if (auto epsilon = parameters.find("epsilon"); epsilon != parameters.end()) {
+          options.epsilon = epsilon->second;
+        }
+        if (!options.IsValid(why)) return nullptr;
+        return std::make_unique<LinePtasAssigner>(options);
+      });
   registry.Register("circle-1.42",
                     "3.3: 4n range sensors equally spaced on a circle, quarter-turn pairs, swaps",
                     [] { return std::make_unique<CircleAssigner>(); });

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
-# foa's main job: builds everything, then solves the bundled example scene
-# (scenarios/solve_example.json) and prints the assignment as JSON.
+# foa's main job: builds everything, then runs the plane-scattered camera
+# demo (paper 3.5.1) on its embedded scenario: greedy against 2-local, a
+# table on the terminal, data and pictures in foa-demo-out/. Extra
+# arguments go to `foa demo` (e.g. --scenario scenarios/demo-dense.yaml).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh
-build/bin/foa solve scenarios/solve_example.json "$@"
+build/bin/foa demo "$@"

@@ -10,6 +10,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   nlohmann-json3-dev libcli11-dev
   coinor-libcbc-dev liblemon-dev
+  libyaml-cpp-dev libcairo2-dev
 )
 
 missing=()

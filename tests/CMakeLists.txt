@@ -2,6 +2,7 @@
 add_subdirectory(core)
 add_subdirectory(filters)
 add_subdirectory(plugins)
+add_subdirectory(simulation)
 add_subdirectory(io)
 add_subdirectory(apps)
 

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "foa/filters/particle_filter_benchmark.h"
+#include "foa/simulation/demo.h"
 #include "circle/circle_benchmark.h"
 #include "line/line_benchmark.h"
 #include "metrics/metric_benchmark.h"
@@ -18,7 +19,39 @@ struct BenchOptions {
   long long candidates = 1'000'000;
   int targets = 1'000'000;
   unsigned long long seed = 1;
+  std::string scenario;  // empty: the embedded default
+  int demo_steps = 0;    // 0: the scenario's
 };
+
+// `foa bench demo`: RunDemo() without pictures; steps per second count one
+// step of every strategy's world together, as the demo's goal does.
+nlohmann::ordered_json BenchDemo(const BenchOptions& options) {
+  const foa::simulation::DemoScenario scenario =
+      options.scenario.empty() ? foa::simulation::DefaultDemoScenario()
+                               : foa::simulation::LoadDemoScenario(options.scenario);
+  foa::simulation::DemoOptions demo;
+  if (options.demo_steps > 0) demo.steps = options.demo_steps;
+  demo.num_threads = options.threads;
+  const foa::simulation::DemoResult result = foa::simulation::RunDemo(scenario, demo);
+  foa::simulation::DemoTiming parts;
+  for (const foa::simulation::DemoStrategySummary& strategy : result.strategies) {
+    parts += strategy.seconds;
+  }
+  return {{"scenario", result.scenario_name},
+          {"cameras", result.scene.num_sensors()},
+          {"targets", result.num_targets},
+          {"particles_per_target", result.particles_per_target},
+          {"strategies", result.strategies.size()},
+          {"steps", result.steps},
+          {"threads", options.threads},
+          {"seconds", result.wall_seconds},
+          {"steps_per_second", result.steps / result.wall_seconds},
+          {"seconds_by_part",
+           {{"filter", parts.filter},
+            {"metric", parts.metric},
+            {"build", parts.build},
+            {"assign", parts.assign}}}};
+}
 
 }  // namespace
 
@@ -52,14 +85,29 @@ std::function<std::string()> AddBenchCommands(CLI::App* app, CLI::App** bench) {
     command->add_option("--targets", options->targets, "Targets, 1 to 10^7 (default 1000000)")
         ->check(CLI::Range(1, 10'000'000));
   }
+  CLI::App* demo = (*bench)->add_subcommand(
+      "demo",
+      "The demo's tracking loop (filters, metric, builder, assigners; no pictures) on a "
+      "scenario, every strategy's world");
+  demo->add_option("--scenario", options->scenario,
+                   "Demo scenario YAML (default: the embedded scenarios/demo.yaml)")
+      ->type_name("FILE");
+  demo->add_option("--steps", options->demo_steps,
+                   "Steps, 1 to 10^7 (default: the scenario's)")
+      ->check(CLI::Range(1, 10'000'000));
+  demo->add_option("--threads", options->threads,
+                   "Threads: the worlds side by side, then the builder, 1 to 1024 (default 1)")
+      ->check(CLI::Range(1, 1024));
   for (CLI::App* command : {pf, metric, line, circle}) {
     command->add_option("--seed", options->seed, "Seed of the generated workload (default 1)")
         ->check(CLI::NonNegativeNumber);
   }
 
-  return [options, pf, metric, line, circle]() -> std::string {
+  return [options, pf, metric, line, circle, demo]() -> std::string {
     nlohmann::ordered_json out;
-    if (pf->parsed()) {
+    if (demo->parsed()) {
+      out = BenchDemo(*options);
+    } else if (pf->parsed()) {
       const foa::filters::ParticleFilterBenchmarkResult result =
           foa::filters::RunParticleFilterBenchmark(options->particles, options->steps,
                                                    options->threads, options->seed);

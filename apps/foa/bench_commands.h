@@ -1,8 +1,9 @@
-// `foa bench pf|metric|line|circle`: the benchmarks whose figures
+// `foa bench pf|metric|line|circle|demo`: the benchmarks whose figures
 // docs/PERFORMANCE.md quotes, each printing one JSON object on stdout. The
 // timed code lives in the libraries (filters/particle_filter_benchmark.h,
 // plugins/metrics/metric_benchmark.h, plugins/line/line_benchmark.h,
-// plugins/circle/circle_benchmark.h); this only wires the options.
+// plugins/circle/circle_benchmark.h, foa/simulation/demo.h); this only
+// wires the options.
 #pragma once
 
 #include <functional>

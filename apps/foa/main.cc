@@ -1,6 +1,5 @@
-// foa: the command line — `foa solve`, `foa assigners`, `foa metrics`,
-// `foa bench`
-// (docs/cli.md). This file only wires arguments to foa::io's commands and to
+// foa: the command line — `foa demo`, `foa experiment`, `foa solve`,
+// `foa assigners`, `foa metrics`, `foa bench` (docs/cli.md). This file only wires arguments to foa::io's commands and to
 // the plugin loader.
 //
 // Exit status: 0 on success; 2 on bad input or options, with one line on
@@ -14,6 +13,8 @@
 
 #include "bench_commands.h"
 #include "builtins.h"
+#include "demo_command.h"
+#include "experiment_command.h"
 #include "foa/input_error.h"
 #include "foa/io/commands.h"
 #include "foa/io/text_file.h"
@@ -65,7 +66,7 @@ int Run(int argc, char** argv) {
 
   std::vector<std::string> plugin_paths;  // of the one command that runs
   foa::io::SolveOptions options;
-  std::string threshold, time_limit, threads, metric, out;
+  std::string threshold, time_limit, threads, metric, out, epsilon;
   CLI::App* solve = app.add_subcommand(
       "solve", "Solve one instance and print the assignment JSON (or write it with --out)");
   solve->footer(
@@ -97,6 +98,12 @@ int Run(int argc, char** argv) {
       "Largest error of a candidate track, >= 0 (default inf). Scene form: the smaller of this "
       "and the file's threshold; explicit form: drops listed tracks above it");
   threshold_option->type_name("X");
+  CLI::Option* epsilon_option = solve->add_option(
+      "--epsilon", epsilon,
+      "line-ptas only: epsilon in (0, 1], ceil(1 / epsilon^2) blocks per side; the answer is "
+      "within 1 + O(epsilon) of the least error, at a cost polynomial of degree about "
+      "1 / epsilon^4 (default 0.5)");
+  epsilon_option->type_name("X");
   CLI::Option* time_limit_option = solve->add_option(
       "--time-limit", time_limit,
       "Wall-clock budget of the assigner in seconds, > 0 (default inf); searches that stop "
@@ -121,6 +128,10 @@ int Run(int argc, char** argv) {
       "assigners", "List the assigners with their objectives, guarantees and running times");
   CLI::App* list_metrics = app.add_subcommand("metrics", "List the error metrics");
   for (CLI::App* command : {list_assigners, list_metrics}) AddPluginOption(command, &plugin_paths);
+  CLI::App* demo = nullptr;
+  const auto run_demo = AddDemoCommand(&app, &demo, metrics, assigners, &plugin_paths);
+  CLI::App* experiment = nullptr;
+  const auto run_experiment = AddExperimentCommand(&app, &experiment, assigners);
   CLI::App* bench = nullptr;
   const auto run_bench = AddBenchCommands(&app, &bench);
 
@@ -136,9 +147,16 @@ int Run(int argc, char** argv) {
   foa::logger()->set_level(foa::io::ParseLogLevel("--log-level", log_level));
   for (const std::string& path : plugin_paths) foa::plugins::LoadPlugin(path, metrics, assigners);
   std::string output;
-  if (solve->parsed()) {
+  if (demo->parsed()) {
+    output = run_demo();
+  } else if (experiment->parsed()) {
+    output = run_experiment();
+  } else if (solve->parsed()) {
     if (threshold_option->count() > 0) {
       options.threshold = foa::io::ParseNumberOption("--threshold", threshold);
+    }
+    if (epsilon_option->count() > 0) {
+      options.assigner_parameters["epsilon"] = foa::io::ParseNumberOption("--epsilon", epsilon);
     }
     if (time_limit_option->count() > 0) {
       options.time_limit_seconds = foa::io::ParseNumberOption("--time-limit", time_limit);

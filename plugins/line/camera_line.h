@@ -7,6 +7,10 @@
 // the two extreme cameras (found in O(S): the camera farthest from camera 0,
 // then the camera farthest from that one). The cameras are collinear when
 // every one is within kGeometryTolerance of the extent |AB| of that line.
+// When they are not, the message blames the camera farthest off the line
+// that most cameras lie on (tried through the extremes and the cameras
+// farthest off AB), so a misplaced extreme camera is named, not the
+// collinear ones that look off a line through it.
 //
 //   std::string why;
 //   std::optional<foa::plugins::CameraLine> line =

@@ -274,9 +274,8 @@ namespace foa::cli_testing {
 namespace {
 
 TEST_F(FoaTest, AFailedPreconditionIsABadInputNamingIt) {
-  // Camera 3 is 0.31 m off y = 0. The line is fitted through the extreme
-  // cameras 0 and 3, from which camera 2 at (2, 0) is
-  // |3 * 0 - 0.31 * 2| / |(3, 0.31)| = 0.62 / 3.016 = 0.206 m off.
+  // Camera 3 is 0.31 m off y = 0, where cameras 0, 1 and 2 lie: the line
+  // through two of those holds three cameras, so camera 3 is named.
   const std::string scene = Write("scene.json", R"({
     "sensors": [{"kind": "bearing", "position": [0, 0]}, {"kind": "bearing", "position": [1, 0]},
                 {"kind": "bearing", "position": [2, 0]}, {"kind": "bearing", "position": [3, 0.31]}],
@@ -286,11 +285,42 @@ TEST_F(FoaTest, AFailedPreconditionIsABadInputNamingIt) {
       Run({"solve", scene, "--assigner", "line-2approx", "--objective", "min-error"});
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_TRUE(run.OneErrorLine()) << run.err;
-  EXPECT_NE(run.err.find("scene.json: line-2approx needs collinear cameras: sensor 2 is 0.206 m "
-                        "off the line through sensors 3 and 0"),
+  EXPECT_NE(run.err.find("scene.json: line-2approx needs collinear cameras: sensor 3 is 0.31 m "
+                        "off the line through sensors 0 and 2"),
             std::string::npos)
       << run.err;
   EXPECT_TRUE(run.out.empty());
+}
+
+TEST_F(FoaTest, EpsilonReachesLinePtasAndNoOtherAssigner) {
+  // Four equidistant cameras, two targets at depths 2 and 1 over the middle:
+  // with epsilon = 1/4 (16 blocks, more than the 2 pairs) the PTAS is exact.
+  const std::string scene = Write("line.json", R"({
+    "sensors": [{"kind": "bearing", "position": [0, 0]}, {"kind": "bearing", "position": [1, 0]},
+                {"kind": "bearing", "position": [2, 0]}, {"kind": "bearing", "position": [3, 0]}],
+    "targets": [{"position": [1.5, 2]}, {"position": [1.5, 1]}],
+    "metric": "stereo-z-over-b"})");
+  const Outcome ptas = Run({"solve", scene, "--assigner", "line-ptas", "--objective",
+                            "min-error", "--epsilon", "0.25"});
+  ASSERT_EQ(ptas.exit_code, 0) << ptas.err;
+  const Outcome exact =
+      Run({"solve", scene, "--assigner", "exact", "--objective", "min-error"});
+  ASSERT_EQ(exact.exit_code, 0) << exact.err;
+  EXPECT_NEAR(ptas.Json()["total_error"].get<double>(), exact.Json()["total_error"].get<double>(),
+              1e-12);
+
+  const Outcome too_large = Run({"solve", scene, "--assigner", "line-ptas", "--objective",
+                                 "min-error", "--epsilon", "2"});
+  EXPECT_EQ(too_large.exit_code, 2);
+  EXPECT_EQ(too_large.err,
+            "command line: --epsilon: assigner 'line-ptas': epsilon must be in (0, 1], got 2\n");
+  const Outcome not_taken = Run({"solve", scene, "--assigner", "greedy", "--epsilon", "0.3"});
+  EXPECT_EQ(not_taken.exit_code, 2);
+  EXPECT_EQ(not_taken.err,
+            "command line: --epsilon: assigner 'greedy' takes no parameter 'epsilon' (it takes "
+            "none)\n");
+  const Outcome listing = Run({"assigners"});
+  EXPECT_NE(listing.out.find("parameter --epsilon: in (0, 1]"), std::string::npos);
 }
 
 }  // namespace

@@ -53,6 +53,59 @@ TEST(RegistryTest, RefusesADuplicateName) {
                InputError);
 }
 
+// A polygon of `sides` corners, 3 to 12.
+struct Polygon : Shape {
+  explicit Polygon(int sides) : sides(sides) {}
+  int corners() const override { return sides; }
+  int sides;
+};
+
+Registry<Shape> PolygonRegistry() {
+  Registry<Shape> shapes("shape");
+  shapes.Register("polygon", "regular polygon", {{"sides", "3 to 12, default 5"}},
+                  [](const Parameters& parameters, std::string* why) -> std::unique_ptr<Shape> {
+                    auto sides = parameters.find("sides");
+                    const double value = sides == parameters.end() ? 5 : sides->second;
+                    if (!(value >= 3 && value <= 12)) {
+                      *why = "sides must be in [3, 12]";
+                      return nullptr;
+                    }
+                    return std::make_unique<Polygon>(static_cast<int>(value));
+                  });
+  shapes.Register("square", "four corners", [] { return std::make_unique<Square>(); });
+  return shapes;
+}
+
+// The what() of the InputError `create` throws.
+template <typename Create>
+std::string ErrorOf(const Create& create) {
+  try {
+    create();
+  } catch (const InputError& error) {
+    return error.what();
+  }
+  return "no error";
+}
+
+TEST(RegistryTest, ParametersReachTheFactoryAndDefaultWhenAbsent) {
+  const Registry<Shape> shapes = PolygonRegistry();
+  EXPECT_EQ(shapes.Create("polygon")->corners(), 5);
+  EXPECT_EQ(shapes.Create("polygon", {{"sides", 8}})->corners(), 8);
+  ASSERT_EQ(shapes.parameters("polygon").size(), 1u);
+  EXPECT_EQ(shapes.parameters("polygon")[0].name, "sides");
+  EXPECT_TRUE(shapes.parameters("square").empty());
+}
+
+TEST(RegistryTest, BadParametersAreInputErrorsAtTheGivenLocation) {
+  const Registry<Shape> shapes = PolygonRegistry();
+  EXPECT_EQ(ErrorOf([&] { shapes.Create("polygon", {{"sides", 2}}, "command line", "--sides"); }),
+            "command line: --sides: shape 'polygon': sides must be in [3, 12]");
+  EXPECT_EQ(ErrorOf([&] { shapes.Create("polygon", {{"side", 4}}, "f.json", "/shape"); }),
+            "f.json: /shape: shape 'polygon' takes no parameter 'side' (it takes: sides)");
+  EXPECT_EQ(ErrorOf([&] { shapes.Create("square", {{"sides", 4}}, "f.json", "/shape"); }),
+            "f.json: /shape: shape 'square' takes no parameter 'sides' (it takes none)");
+}
+
 TEST(InputErrorTest, FormatsOneLineWithOrWithoutALocation) {
   EXPECT_STREQ(InputError("a.json", "/x", "bad").what(), "a.json: /x: bad");
   EXPECT_STREQ(InputError("command line", "", "bad").what(), "command line: bad");

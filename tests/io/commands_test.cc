@@ -317,6 +317,28 @@ TEST(ParseOptionTest, Integers) {
   }
 }
 
+TEST(ParseOptionTest, IntegersInARangeAndSeeds) {
+  EXPECT_EQ(ParseIntegerOption("--steps", "7", 1, 10), 7);
+  try {
+    ParseIntegerOption("--steps", "0", 1, 10);
+    ADD_FAILURE();
+  } catch (const InputError& error) {
+    EXPECT_STREQ(error.what(), "command line: --steps: must be an integer in [1, 10], got 0");
+  }
+  EXPECT_EQ(ParseSeedOption("--seed", "0"), 0u);
+  EXPECT_EQ(ParseSeedOption("--seed", "18446744073709551615"), 18446744073709551615ULL);
+  for (const char* bad : {"", "-1", "18446744073709551616", "1e3", "7x"}) {
+    try {
+      ParseSeedOption("--seed", bad);
+      ADD_FAILURE() << bad;
+    } catch (const InputError& error) {
+      EXPECT_EQ(error.location(), "--seed");
+      EXPECT_NE(error.message().find("must be an integer in [0, 18446744073709551615]"),
+                std::string::npos);
+    }
+  }
+}
+
 TEST(ParseOptionTest, LogLevels) {
   EXPECT_EQ(ParseLogLevel("--log-level", "trace"), spdlog::level::trace);
   EXPECT_EQ(ParseLogLevel("--log-level", "warn"), spdlog::level::warn);

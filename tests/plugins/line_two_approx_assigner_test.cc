@@ -127,6 +127,20 @@ TEST(CameraLineTest, NonCollinearCamerasFailNamingTheFarthestAndByHowMuch) {
   EXPECT_EQ(result.num_tracks, 0);
 }
 
+TEST(CameraLineTest, AnExtremeCameraOffTheLineIsTheOneBlamed) {
+  // Cameras at x = 0, 2, 4 on the x-axis and sensor 3 at (10, 0.5): the
+  // extremes are sensors 0 and 3, and through them sensors 1 and 2 look off
+  // the line (sensor 2 by 4 * 0.5 / |(10, 0.5)| = 0.1998 m). The line through
+  // sensors 0 and 1 holds three cameras, so sensor 3, 0.5 m off it, is the
+  // culprit.
+  GeometricInstance instance =
+      CamerasOnLine(std::vector<double>{0, 2, 4, 10}, std::vector<double>{3, 4});
+  instance.scene.sensors[3].position.y() = 0.5;
+  std::string why;
+  EXPECT_FALSE(FitCameraLine(instance.scene, instance.beliefs, "line-2approx", &why));
+  EXPECT_NE(why.find("sensor 3 is 0.5 m off the line through sensors"), std::string::npos) << why;
+}
+
 TEST(CameraLineTest, OffsetsWithinTheToleranceAreAccepted) {
   // 5e-6 m off a 10 m line: half the tolerance.
   GeometricInstance instance =

@@ -124,13 +124,14 @@ TEST(MatchAssignAssignerTest, ItsPairingHasTheLargestTotalBaseline) {
 //   (c1 c3)(c2 c4): (1 + d) + 1  = 2 + d,   crossing: 2 / (1 + d) + 1 / 1
 //   (c1 c4)(c2 c3): 2 + d         = 2 + d,  nested:   2 / 2 + 1 / d
 // — two maximum matchings, tied exactly, one of bounded error and one of
-// error growing like 1 / d (errors by Lemma 4). Match-Assign may return
-// either. The test checks that both are maximum by brute force, that
-// match-assign returns a maximum one, and that on this family it returns
-// the nested one (LEMON 1.3.1's choice among the tie: the test fails if it
-// ever returns the good one), so its ratio to the optimum grows without
+// error growing like 1 / d (errors by Lemma 4). On a line the crossing and
+// the nested matching of any four cameras always tie, so which one
+// Match-Assign returns is the matching library's tie-break. The test checks
+// that both are maximum by brute force, that match-assign returns one of
+// them with its Lemma-4 error, and that the nested one — a legitimate
+// Match-Assign answer — has a ratio to the optimum that grows without
 // bound. The paper's own example does not show this (docs/paper-notes.md).
-TEST(MatchAssignAssignerTest, TiedMaximumMatchingsDifferArbitrarilyAndItCanPickTheBadOne) {
+TEST(MatchAssignAssignerTest, TiedMaximumMatchingsDifferArbitrarilyInError) {
   double previous = 0.0;
   for (int m : {2, 4, 7, 10}) {
     const double d = std::ldexp(1.0, -m);
@@ -154,13 +155,17 @@ TEST(MatchAssignAssignerTest, TiedMaximumMatchingsDifferArbitrarilyAndItCanPickT
     EXPECT_EQ(std::abs(x[tracks[0].sensor_a] - x[tracks[0].sensor_b]) +
                   std::abs(x[tracks[1].sensor_a] - x[tracks[1].sensor_b]),
               2 + d);
-    EXPECT_NEAR(result.total_error, nested, 1e-12 * nested);
+    const bool returned_nested = std::abs(result.total_error - nested) <= 1e-12 * nested;
+    const bool returned_crossing = std::abs(result.total_error - crossing) <= 1e-12 * crossing;
+    EXPECT_TRUE(returned_nested || returned_crossing) << result.total_error;
     const AssignmentResult exact = testing::ExactOptimum(instance.candidates);
     EXPECT_NEAR(exact.total_error, crossing, 1e-9 * crossing);
-    const double ratio = result.total_error / exact.total_error;
+    const double ratio = nested / exact.total_error;
     EXPECT_GT(ratio, previous);
     previous = ratio;
-    std::cout << "Fig. 3, d = 2^-" << m << ": match-assign / OPT = " << ratio << "\n";
+    std::cout << "Fig. 3, d = 2^-" << m << ": nested maximum matching / OPT = " << ratio
+              << "; match-assign returned the " << (returned_nested ? "nested" : "crossing")
+              << " one\n";
   }
   EXPECT_GT(previous, 300.0);  // d = 2^-10: 1025 / 2.998 = 341.9
 }

@@ -67,7 +67,7 @@ namespace foa {
 // interfaces and the types they take or return (Scene, TargetBelief,
 // CandidateSet, AssignmentProblem, AssignmentResult, ...), Registry, and
 // PluginContext below.
-inline constexpr int kPluginAbiVersion = 1;
+inline constexpr int kPluginAbiVersion = 2;
 
 // What the host hands the plugin. Only `abi_version` is frozen, as the first
 // member in every version, so that any plugin can read it safely; the other

@@ -121,8 +121,12 @@ SolveOutcome Solve(const SolveOptions& options, const MetricRegistry& metrics,
                    const AssignerRegistry& assigners) {
   // Options first: a typo fails at once, not after reading a large file.
   CheckRanges(options);
+  // A bad parameter is reported at its flag (--epsilon for "epsilon").
+  const std::string location = options.assigner_parameters.empty()
+                                   ? "--assigner"
+                                   : "--" + options.assigner_parameters.begin()->first;
   const std::unique_ptr<Assigner> assigner =
-      assigners.Create(options.assigner, kCommandLine, "--assigner");
+      assigners.Create(options.assigner, options.assigner_parameters, kCommandLine, location);
   const Objective objective = CheckObjective(options, *assigner, assigners);
   std::unique_ptr<ErrorMetric> override_metric;
   if (options.metric) override_metric = metrics.Create(*options.metric, kCommandLine, "--metric");
@@ -183,6 +187,9 @@ std::string ListAssigners(const AssignerRegistry& assigners) {
     text += "    exact: " + std::string(traits.exact ? "yes" : "no") + "\n";
     text += "    proven ratio: " + Ratios(traits) + "\n";
     text += "    needs a scene: " + std::string(traits.needs_scene ? "yes" : "no") + "\n";
+    for (const ParameterInfo& parameter : assigners.parameters(name)) {
+      text += "    parameter --" + parameter.name + ": " + parameter.description + "\n";
+    }
     if (!traits.summary.empty()) text += "    " + traits.summary + "\n";
   }
   return text;
@@ -215,6 +222,25 @@ int ParseIntegerOption(std::string_view option, std::string_view text) {
     FailOption(option, "must be an integer, got '" + internal::Printable(text) + "'");
   }
   return value;
+}
+
+int ParseIntegerOption(std::string_view option, std::string_view text, int min, int max) {
+  const int value = ParseIntegerOption(option, text);
+  if (value < min || value > max) {
+    FailOption(option, "must be an integer in [" + std::to_string(min) + ", " +
+                           std::to_string(max) + "], got " + std::to_string(value));
+  }
+  return value;
+}
+
+std::uint64_t ParseSeedOption(std::string_view option, std::string_view text) {
+  std::uint64_t seed = 0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), seed);
+  if (text.empty() || error != std::errc() || end != text.data() + text.size()) {
+    FailOption(option, "must be an integer in [0, 18446744073709551615], got '" +
+                           internal::Printable(text) + "'");
+  }
+  return seed;
 }
 
 spdlog::level::level_enum ParseLogLevel(std::string_view option, std::string_view text) {

@@ -22,6 +22,7 @@
 
 #include <spdlog/common.h>
 
+#include <cstdint>
 #include <limits>
 #include <optional>
 #include <string>
@@ -39,6 +40,9 @@ inline constexpr int kMaxThreads = 1024;
 struct SolveOptions {
   std::string instance_path;
   std::string assigner = "2-local";
+  // The assigner's parameters (Registry::Create), e.g. {"epsilon", 0.25}
+  // for line-ptas from `--epsilon 0.25`.
+  Parameters assigner_parameters;
   std::string objective = "max-tracks";
   // An assignment JSON file to start from; empty for none.
   std::string initial_path;
@@ -79,6 +83,10 @@ std::string ListMetrics(const MetricRegistry& metrics);
 double ParseNumberOption(std::string_view option, std::string_view text);
 // The value of an integer option (an int).
 int ParseIntegerOption(std::string_view option, std::string_view text);
+// The same, in [min, max]: "must be an integer in [min, max], got TEXT".
+int ParseIntegerOption(std::string_view option, std::string_view text, int min, int max);
+// A seed: decimal digits, 0 to 2^64 - 1.
+std::uint64_t ParseSeedOption(std::string_view option, std::string_view text);
 // trace, debug, info, warn, error, critical or off.
 spdlog::level::level_enum ParseLogLevel(std::string_view option, std::string_view text);
 

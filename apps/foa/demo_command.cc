@@ -1,0 +1,150 @@
+#include "demo_command.h"
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <system_error>
+
+#include "foa/input_error.h"
+#include "foa/io/commands.h"
+#include "foa/logger.h"
+#include "foa/simulation/demo.h"
+#include "foa/simulation/demo_scenario.h"
+#include "progress_bar.h"
+
+namespace {
+
+constexpr char kDefaultOut[] = "foa-demo-out";
+// As many steps as a scenario file may ask for.
+constexpr int kMaxSteps = 100'000'000;
+
+// The flags as typed: numbers are parsed strictly after CLI11 is done, so
+// every error names its option in the one-line format of docs/cli.md.
+struct DemoFlags {
+  std::string scenario;
+  std::string steps;
+  std::string seed;
+  std::string out = kDefaultOut;
+  std::string metric;
+  std::string threads;
+  bool json = false;
+  CLI::Option* scenario_option = nullptr;
+  CLI::Option* steps_option = nullptr;
+  CLI::Option* seed_option = nullptr;
+  CLI::Option* metric_option = nullptr;
+  CLI::Option* threads_option = nullptr;
+};
+
+[[noreturn]] void Fail(const std::string& option, const std::string& message) {
+  throw foa::InputError("command line", option, message);
+}
+
+std::string FileList(const foa::simulation::OutputFolder& folder) {
+  std::string list;
+  for (const std::string& name : folder.names()) list += (list.empty() ? "" : ", ") + name;
+  return list;
+}
+
+}  // namespace
+
+std::function<std::string()> AddDemoCommand(CLI::App* app, CLI::App** demo,
+                                            const foa::MetricRegistry& metrics,
+                                            const foa::AssignerRegistry& assigners,
+                                            std::vector<std::string>* plugin_paths) {
+  auto flags = std::make_shared<DemoFlags>();
+  *demo = app->add_subcommand(
+      "demo",
+      "The plane-scattered camera demo (paper 3.5.1): cameras track moving targets with "
+      "particle filters, greedy against 2-local; prints a table and writes a folder of results");
+  (*demo)->footer(
+      "Writes DIR/steps.csv (one row per step and strategy), DIR/summary.json (what --json "
+      "prints),\nDIR/scene.png|svg (the last step, like Fig. 14 left) and "
+      "DIR/valid_tracks.png|svg.\nScenario files: docs/scenarios.md; the "
+      "default is scenarios/demo.yaml.");
+  flags->scenario_option =
+      (*demo)
+          ->add_option("--scenario", flags->scenario,
+                       "The scenario YAML file (default: the embedded scenarios/demo.yaml)")
+          ->type_name("FILE");
+  flags->steps_option =
+      (*demo)
+          ->add_option("--steps", flags->steps, "Time steps, 1 to 10^8, instead of the scenario's")
+          ->type_name("N");
+  flags->seed_option = (*demo)
+                           ->add_option("--seed", flags->seed,
+                                        "Seed of the truth, the noise and the filters, instead "
+                                        "of the scenario's (scattered cameras and target "
+                                        "starts stay the file's)")
+                           ->type_name("S");
+  (*demo)
+      ->add_option(
+          "--out", flags->out,
+          "Output directory, created when missing (default " + std::string(kDefaultOut) + ")")
+      ->type_name("DIR");
+  (*demo)->add_flag("--json", flags->json, "Print summary.json instead of the table");
+  flags->threads_option =
+      (*demo)
+          ->add_option("--threads", flags->threads,
+                       "Threads, 1 to " + std::to_string(foa::io::kMaxThreads) +
+                           " (default 1): the strategies side by side, then the candidate "
+                           "builder; the results do not depend on it")
+          ->type_name("N");
+  flags->metric_option = (*demo)
+                             ->add_option("--metric", flags->metric,
+                                          "Error metric instead of the scenario's (default "
+                                          "particle-expected); `foa metrics` lists them")
+                             ->type_name("NAME");
+  (*demo)
+      ->add_option("--plugin", *plugin_paths,
+                   "Load the runtime plugin LIB (a shared library, docs/plugins.md) after the "
+                   "built-in metrics and assigners, so that its names can be used; repeatable")
+      ->type_name("LIB")
+      ->allow_extra_args(false);
+
+  const foa::MetricRegistry* metric_registry = &metrics;
+  const foa::AssignerRegistry* assigner_registry = &assigners;
+  return [app, flags, metric_registry, assigner_registry]() -> std::string {
+    // The options first, so that a typo fails before any work.
+    foa::simulation::DemoOptions options;
+    options.metrics = metric_registry;
+    options.assigners = assigner_registry;
+    if (flags->steps_option->count() > 0) {
+      options.steps = foa::io::ParseIntegerOption("--steps", flags->steps, 1, kMaxSteps);
+    }
+    if (flags->seed_option->count() > 0)
+      options.seed = foa::io::ParseSeedOption("--seed", flags->seed);
+    if (flags->threads_option->count() > 0) {
+      options.num_threads =
+          foa::io::ParseIntegerOption("--threads", flags->threads, 1, foa::io::kMaxThreads);
+    }
+    if (flags->metric_option->count() > 0) {
+      if (flags->metric.empty()) Fail("--metric", "needs a metric name");
+      options.metric = flags->metric;
+    }
+    if (flags->out.empty()) Fail("--out", "needs a directory name");
+    const bool from_file = flags->scenario_option->count() > 0;
+    if (from_file && flags->scenario.empty()) Fail("--scenario", "needs a file name");
+
+    const foa::simulation::DemoScenario scenario =
+        from_file ? foa::simulation::LoadDemoScenario(flags->scenario)
+                  : foa::simulation::DefaultDemoScenario();
+    // A filter whose particles all miss a measurement re-spreads them with a
+    // warning; the table counts these, so unless --log-level was given the
+    // warnings do not break into the progress bar.
+    const CLI::Option* log_level = app->get_option_no_throw("--log-level");
+    if (log_level == nullptr || log_level->count() == 0) {
+      foa::logger()->set_level(spdlog::level::err);
+    }
+    foa::simulation::DemoResult result;
+    {
+      ProgressBar bar("demo");
+      options.progress = bar.Callback();
+      result = foa::simulation::RunDemo(scenario, options);
+    }
+    const foa::simulation::OutputFolder folder = foa::simulation::DemoOutputs(result);
+    folder.Write(flags->out);
+    if (flags->json) return folder.contents("summary.json");
+    return foa::simulation::DemoTable(result) + "\nwrote " + flags->out + "/: " + FileList(folder) +
+           "\n";
+  };
+}

@@ -1,0 +1,133 @@
+#include "experiment_command.h"
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <system_error>
+
+#include "foa/input_error.h"
+#include "foa/io/commands.h"
+#include "foa/simulation/experiment.h"
+#include "progress_bar.h"
+
+namespace {
+
+// One subcommand, `line` or `circle`, and its options as typed: numbers are
+// parsed strictly after CLI11 is done, so that every error names its option
+// in the one-line format of docs/cli.md.
+struct ExperimentFlags {
+  CLI::App* command = nullptr;
+  std::string scenario;
+  std::string steps;
+  std::string seed;
+  std::string out;
+  bool json = false;
+  CLI::Option* steps_option = nullptr;
+  CLI::Option* seed_option = nullptr;
+  CLI::Option* out_option = nullptr;
+};
+
+[[noreturn]] void Fail(const std::string& option, const std::string& message) {
+  throw foa::InputError("command line", option, message);
+}
+
+void AddFlags(ExperimentFlags* flags, const std::string& name) {
+  CLI::App* command = flags->command;
+  command
+      ->add_option("--scenario", flags->scenario,
+                   "The scenario YAML file (default: the built-in one, the same as "
+                   "scenarios/" +
+                       name + ".yaml)")
+      ->type_name("FILE");
+  flags->steps_option =
+      command
+          ->add_option("--steps", flags->steps,
+                       "Time steps, 1 to " + std::to_string(foa::simulation::kMaxExperimentSteps) +
+                           ", instead of the scenario's (default 10000)")
+          ->type_name("N");
+  flags->seed_option =
+      command
+          ->add_option("--seed", flags->seed,
+                       "Seed of the truth, the starts and the noise, instead of the "
+                       "scenario's (default 1); the same seed gives the same numbers")
+          ->type_name("S");
+  flags->out_option =
+      command
+          ->add_option("--out", flags->out,
+                       "Also write DIR/summary.json (what --json prints), DIR/errors.csv (one "
+                       "row per step and strategy) and the histograms DIR/errors.png|svg; "
+                       "created when missing, written only after a successful run")
+          ->type_name("DIR");
+  command->add_flag("--json", flags->json,
+                    "Print one JSON object (experiment, steps, seed, strategies: mse, "
+                    "variance, reassignments) instead of the table");
+}
+
+}  // namespace
+
+std::function<std::string()> AddExperimentCommand(CLI::App* app, CLI::App** experiment,
+                                                  const foa::AssignerRegistry& /*assigners*/) {
+  // The experiments run the paper's fixed strategies (docs/experiments.md),
+  // so the registry is not consulted.
+  *experiment = app->add_subcommand(
+      "experiment",
+      "The paper's tracking experiments: cameras on a line (3.2.3) and range sensors on a "
+      "circle (3.3.1); prints each strategy's error and reassignments beside the paper's");
+  (*experiment)->require_subcommand(1);
+  (*experiment)
+      ->footer(
+          "Per-step squared error: the mean over targets of |estimate - truth|^2, m^2; mse and "
+          "variance\nare over the steps. Setup, units and results: docs/experiments.md.");
+  auto all = std::make_shared<std::array<ExperimentFlags, 2>>();
+  const std::array<std::pair<const char*, const char*>, 2> kinds = {{
+      {"line",
+       "10 bearing cameras on a line, 5 random-walking targets, each estimate a triangulation: "
+       "static, greedy, line-2approx (paper 3.2.3, Fig. 5)"},
+      {"circle",
+       "16 range sensors on a circle, 8 robots localising with odometry and their pair's "
+       "ranges: static, greedy, circle-1.42 (paper 3.3.1, Fig. 12)"},
+  }};
+  for (std::size_t i = 0; i < kinds.size(); ++i) {
+    (*all)[i].command = (*experiment)->add_subcommand(kinds[i].first, kinds[i].second);
+    AddFlags(&(*all)[i], kinds[i].first);
+  }
+
+  return [all]() -> std::string {
+    const ExperimentFlags* flags = nullptr;
+    for (const ExperimentFlags& candidate : *all) {
+      if (candidate.command->parsed()) flags = &candidate;
+    }
+    if (flags == nullptr) Fail("experiment", "needs line or circle");
+    // The options first, so that a typo fails before any work.
+    foa::simulation::ExperimentRequest request;
+    request.experiment = flags->command->get_name();
+    request.scenario_path = flags->scenario;
+    if (flags->steps_option->count() > 0)
+      request.steps = foa::io::ParseIntegerOption("--steps", flags->steps, 1,
+                                                  foa::simulation::kMaxExperimentSteps);
+    if (flags->seed_option->count() > 0)
+      request.seed = foa::io::ParseSeedOption("--seed", flags->seed);
+    if (flags->out_option->count() > 0 && flags->out.empty()) {
+      Fail("--out", "needs a directory name");
+    }
+
+    foa::simulation::ExperimentResult result;
+    {
+      ProgressBar bar("experiment " + request.experiment);
+      request.progress = bar.Callback();
+      result = foa::simulation::RunExperiment(request);
+    }
+    std::string text = flags->json ? foa::simulation::ExperimentJson(result)
+                                   : foa::simulation::ExperimentReport(result);
+    if (!flags->out.empty()) {
+      const foa::simulation::OutputFolder folder = foa::simulation::ExperimentOutput(result);
+      folder.Write(flags->out);
+      if (!flags->json) {
+        std::string names;
+        for (const std::string& name : folder.names()) names += (names.empty() ? "" : ", ") + name;
+        text += "wrote " + flags->out + "/: " + names + "\n";
+      }
+    }
+    return text;
+  };
+}

@@ -1,0 +1,207 @@
+// The plane-scattered camera demo (paper 3.5.1, `foa demo`): cameras
+// scattered on a plane track targets that move at random. Each target has a
+// particle filter; each step the particle-set error metric rates every pair
+// of cameras that sees a target's estimate, the pairs within delta_0 are
+// the candidate tracks (occluders prune what a camera cannot see), an
+// assigner packs disjoint tracks (kMaxTracks), every assigned camera
+// measures its target, and the filters update.
+//
+// Every strategy of the scenario (greedy and 2-local by default) runs its
+// own world: its own filters, so its own beliefs, candidates and
+// assignments. What the worlds share is chance (common random numbers):
+// the true trajectories are drawn once (GenerateTrajectories), every filter
+// of target k starts from the same seed in every world, and the bearing
+// noise of camera c on target k at step t is CommonRandomNumbers::Normal(t,
+// c, k) whoever assigned c. So the comparison of the worlds is paired, and
+// a strategy that chose exactly the same tracks as another at every step
+// would report bit-identical figures.
+//
+// One step t = 1 .. steps of one world (step 0 is the prior; the first
+// assignment is made on the priors propagated one step):
+//   1. every filter predicts dt forward, and reports its belief;
+//   2. ValidTrackBuilder: the candidates, under delta_0, from the beliefs;
+//   3. greedy on the candidates; a strategy other than greedy then solves
+//      with greedy's tracks as its warm start (problem.initial), so 2-local
+//      starts from greedy as in the paper's Table 4, and `greedy_tracks` is
+//      greedy's count on the same candidates, for free;
+//   4. each assigned camera that sees its target's TRUE position measures
+//      its bearing: atan2 of the truth + sigma * noise (a camera whose view
+//      is blocked in truth measures nothing);
+//   5. every filter updates with its measurements (none for an unassigned
+//      target: it keeps predicting, its covariance grows).
+// The README's "link foa into your tracker" walkthrough is this loop.
+//
+//   foa::simulation::DemoScenario scenario = foa::simulation::DefaultDemoScenario();
+//   foa::simulation::DemoOptions options;
+//   options.steps = 50;                         // instead of the scenario's
+//   options.num_threads = 2;                    // the two worlds side by side
+//   foa::simulation::DemoResult result = foa::simulation::RunDemo(scenario, options);
+//   std::cout << foa::simulation::DemoTable(result);
+//   foa::simulation::DemoOutputs(result).Write("foa-demo-out");
+//
+// Warnings:
+//  1. Bad input — an unknown metric or strategy name, a strategy that cannot
+//     maximise the number of tracks, a strategy whose precondition the scene
+//     fails, bad options — throws foa::InputError naming the field
+//     ("<scenario source>: /strategies/1: ..." or "command line: --metric:
+//     ..."); nothing is returned, so nothing is written.
+//  2. Results do not depend on num_threads: the worlds are independent and
+//     the candidate builder is deterministic for any thread count. Only the
+//     seconds differ from run to run.
+//  3. "2-local never has fewer tracks than greedy" holds on the same
+//     candidates (valid_tracks >= greedy_tracks at every step), not across
+//     worlds: a world's beliefs, and so its candidates, follow from its own
+//     past assignments. ImprovementPercent() compares the worlds,
+//     PairedImprovementPercent() the same candidates.
+//  4. A NaN anywhere in the results is a broken invariant (FOA_CHECK): a
+//     target nobody measures has a growing, finite covariance, and its error
+//     stays finite.
+//  5. Units: positions and errors of the estimates in metres, times in
+//     seconds, the threshold in the metric's unit (particle-expected: the
+//     determinant of a position covariance, m^4).
+//  6. DemoOptions::seed replaces the seed of the truth, the noise and the
+//     filters; cameras and target starts scattered by the scenario file keep
+//     the file's seed (they were drawn when it was parsed).
+//  7. Pictures are drawn by DemoOutputs(), not by RunDemo(), so a benchmark
+//     of RunDemo() times the tracking alone.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "foa/geometry.h"
+#include "foa/registry.h"
+#include "foa/scene.h"
+#include "foa/simulation/demo_scenario.h"
+#include "foa/simulation/output_folder.h"
+#include "foa/simulation/pictures.h"
+#include "foa/simulation/progress.h"
+#include "foa/simulation/region.h"
+#include "foa/target_belief.h"
+
+namespace foa::simulation {
+
+struct DemoOptions {
+  // Override the scenario's steps (>= 1), seed and metric name.
+  std::optional<int> steps;
+  std::optional<std::uint64_t> seed;
+  std::optional<std::string> metric;
+  // Where names are looked up; null: the built-in metrics and assigners
+  // (foa::plugins::RegisterBuiltins). Registries must outlive the call.
+  const MetricRegistry* metrics = nullptr;
+  const AssignerRegistry* assigners = nullptr;
+  // Threads, >= 1: the worlds run side by side when there are threads for
+  // them; threads beyond one per world build the candidates.
+  int num_threads = 1;
+  // Called with (world-steps done, steps x strategies); see progress.h.
+  ProgressCallback progress;
+
+  bool IsValid(std::string* why) const;
+};
+
+// Seconds spent in each part of the tracking loop.
+struct DemoTiming {
+  double filter = 0.0;  // Predict, Update, reading the beliefs, simulating the measurements
+  double metric = 0.0;  // inside the error metric
+  double build = 0.0;   // the valid-track builder outside the metric (visibility, packing)
+  double assign = 0.0;  // inside the assigners (greedy's warm start included)
+
+  double total() const { return filter + metric + build + assign; }
+  DemoTiming& operator+=(const DemoTiming& other);
+};
+
+// One step of one world.
+struct DemoStepRecord {
+  int step = 0;              // 1 .. steps
+  int strategy = 0;          // index into DemoResult::strategies
+  int candidates = 0;        // valid tracks available (under delta_0)
+  int valid_tracks = 0;      // tracks in the strategy's assignment
+  int greedy_tracks = 0;     // greedy's count on the same candidates
+  double total_error = 0.0;  // the assigned tracks' errors summed, in the metric's unit
+  int tracked_targets = 0;   // targets whose filter fused >= 1 measurement
+  int weight_collapses = 0;  // filters that re-spread their particles (filter.h)
+  double rmse = 0.0;         // sqrt(mean over targets |estimate - truth|^2), m
+  DemoTiming seconds;        // this step's time
+};
+
+struct DemoStrategySummary {
+  std::string name;
+  int steps = 0;
+  double mean_valid_tracks = 0.0;
+  double mean_greedy_tracks = 0.0;
+  double mean_candidates = 0.0;
+  // sqrt(mean over all target-steps of |estimate - truth|^2), m.
+  double rmse = 0.0;
+  // Sum over steps of (targets - tracked_targets).
+  long long untracked_target_steps = 0;
+  // Updates whose particles all had zero likelihood, so the filter re-spread
+  // them (UpdateReport::weight_collapse): a measurement far from the belief.
+  long long weight_collapses = 0;
+  DemoTiming seconds;  // totals over the run
+  double assign_seconds_per_step() const;
+};
+
+// The last step of the last strategy's world, for the scene picture.
+struct DemoSnapshot {
+  std::string strategy;
+  int step = 0;
+  std::vector<Vec2> true_positions;   // one per target
+  std::vector<TargetBelief> beliefs;  // after the step's update
+  std::vector<SnapshotTrack> tracks;  // the step's assignment
+};
+
+struct DemoResult {
+  std::string scenario_name;
+  int steps = 0;
+  std::uint64_t seed = 0;
+  std::string metric;
+  double threshold = 0.0;
+  int particles_per_target = 0;
+  int num_targets = 0;
+  Scene scene;
+  Region region;                                // where the targets move
+  std::vector<DemoStrategySummary> strategies;  // in the scenario's order
+  // steps x strategies records, step-major: records[(step - 1) * S + s].
+  std::vector<DemoStepRecord> records;
+  DemoSnapshot snapshot;
+  double wall_seconds = 0.0;  // the whole RunDemo call
+
+  // 100 (mean valid(2-local) - mean valid(greedy)) / mean valid(greedy),
+  // across the two worlds; nullopt when either strategy is missing or
+  // greedy's mean is 0.
+  std::optional<double> ImprovementPercent() const;
+  // The same on the same candidates, in the 2-local world: its valid tracks
+  // against greedy's on its own candidates. nullopt as above.
+  std::optional<double> PairedImprovementPercent() const;
+  // The summary of `name`, or null.
+  const DemoStrategySummary* Find(const std::string& name) const;
+};
+
+// Runs the demo (warning 1 for the errors).
+DemoResult RunDemo(const DemoScenario& scenario, const DemoOptions& options = {});
+
+// summary.json: {"scenario", "steps", "seed", "metric", "threshold",
+// "cameras", "targets", "particles_per_target", "strategies": {name:
+// {"mean_valid_tracks", "mean_greedy_tracks", "mean_candidates", "rmse",
+// "untracked_target_steps", "weight_collapses", "assign_seconds_per_step",
+// "seconds": {"filter",
+// "metric", "build", "assign"}}}, "improvement_percent",
+// "paired_improvement_percent" (null when undefined), "wall_seconds"}.
+std::string DemoSummaryJson(const DemoResult& result);
+// steps.csv: one row per step and strategy, step-major, under the header
+// step,strategy,candidates,valid_tracks,greedy_tracks,tracked_targets,rmse,
+// assign_seconds,filter_seconds,metric_seconds,build_seconds,weight_collapses,
+// total_error.
+std::string DemoStepsCsv(const DemoResult& result);
+// The terminal table: per strategy the mean valid tracks per step, greedy's
+// on the same candidates, untracked target-steps, RMSE and assignment time,
+// then the improvement and where the time went.
+std::string DemoTable(const DemoResult& result);
+// steps.csv, summary.json, scene.png/.svg (the snapshot, like Fig. 14 left)
+// and valid_tracks.png/.svg (valid tracks per step per strategy, Fig. 14
+// centre and right).
+OutputFolder DemoOutputs(const DemoResult& result);
+
+}  // namespace foa::simulation

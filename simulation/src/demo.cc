@@ -1,0 +1,488 @@
+#include "foa/simulation/demo.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <memory>
+#include <mutex>
+#include <set>
+#include <thread>
+#include <utility>
+#include <vector>
+
+#include "builtins.h"
+#include "foa/assigner.h"
+#include "foa/check.h"
+#include "foa/error_metric.h"
+#include "foa/filters/filter_factory.h"
+#include "foa/input_error.h"
+#include "foa/io/commands.h"
+#include "foa/simulation/common_random_numbers.h"
+#include "foa/simulation/trajectory.h"
+#include "foa/valid_track_builder.h"
+
+namespace foa::simulation {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double SecondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// The filters' seeds are derived from the run's seed under this salt, apart
+// from the truth's and the noise's streams (which are keyed by the seed).
+constexpr std::uint64_t kFilterSalt = 0x66696c7465727321ULL;  // "filters!"
+
+constexpr std::string_view kGreedy = "greedy";
+constexpr std::string_view kTwoLocal = "2-local";
+
+struct BuiltinRegistries {
+  BuiltinRegistries() { plugins::RegisterBuiltins(metrics, assigners); }
+  MetricRegistry metrics;
+  AssignerRegistry assigners;
+};
+
+const BuiltinRegistries& Builtins() {
+  static const BuiltinRegistries registries;
+  return registries;
+}
+
+// Times the metric it wraps, so that the builder's time splits into the
+// metric's and the rest. The sum is atomic: the builder calls a metric from
+// several threads at once.
+class TimedMetric final : public ErrorMetric {
+ public:
+  explicit TimedMetric(std::unique_ptr<ErrorMetric> metric) : metric_(std::move(metric)) {}
+
+  void EvaluatePairs(const Scene& scene, const TargetBelief& belief, std::span<const int> sensors,
+                     std::span<double> errors) const override {
+    const Clock::time_point start = Clock::now();
+    metric_->EvaluatePairs(scene, belief, sensors, errors);
+    nanoseconds_ +=
+        std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - start).count();
+  }
+
+  // The seconds spent inside the metric since the last call (summed over
+  // threads), and restarts the count.
+  double TakeSeconds() const { return 1e-9 * static_cast<double>(nanoseconds_.exchange(0)); }
+
+ private:
+  std::unique_ptr<ErrorMetric> metric_;
+  mutable std::atomic<long long> nanoseconds_{0};
+};
+
+// Checks the names against the registries before anything runs; returns
+// the metric's name.
+std::string CheckNames(const DemoScenario& scenario, const DemoOptions& options,
+                       const MetricRegistry& metrics, const AssignerRegistry& assigners) {
+  if (options.metric) {
+    metrics.Create(*options.metric, "command line", "--metric");
+  } else {
+    metrics.Create(scenario.metric, scenario.source, "/metric");
+  }
+  if (scenario.strategies.empty()) {
+    throw InputError(scenario.source, "/strategies", "needs at least one assigner name");
+  }
+  std::set<std::string> seen;
+  for (std::size_t i = 0; i < scenario.strategies.size(); ++i) {
+    const std::string& name = scenario.strategies[i];
+    const std::string location = "/strategies/" + std::to_string(i);
+    if (!seen.insert(name).second) {
+      throw InputError(scenario.source, location, "'" + name + "' is listed twice");
+    }
+    const std::unique_ptr<Assigner> assigner = assigners.Create(name, scenario.source, location);
+    if (!assigner->traits().Supports(Objective::kMaxTracks)) {
+      throw InputError(scenario.source, location,
+                       "assigner '" + name + "' does not maximise the number of tracks");
+    }
+  }
+  assigners.Create(kGreedy, "registry", "greedy");  // every world's reference and warm start
+  return options.metric.value_or(scenario.metric);
+}
+
+void ValidateScenario(const DemoScenario& scenario) {
+  std::string why;
+  const auto fail = [&scenario](const std::string& location, const std::string& message) {
+    throw InputError(scenario.source, location, message);
+  };
+  if (!scenario.scene.IsValid(&why)) fail("", why);
+  if (!scenario.motion.IsValid(&why)) fail("", why);
+  if (scenario.particles_per_target < 1) fail("/filter/particles", "must be >= 1");
+  if (!(scenario.initial_sigma > 0) || !std::isfinite(scenario.initial_sigma)) {
+    fail("/filter/initial_sigma", "must be finite and > 0");
+  }
+  if (!(scenario.threshold >= 0)) fail("/threshold", "must be >= 0");
+  for (std::size_t k = 0; k < scenario.targets.size(); ++k) {
+    if (!scenario.motion.region.Contains(scenario.targets[k].position)) {
+      fail("/targets/" + std::to_string(k), "starts outside the region");
+    }
+  }
+}
+
+// One strategy's world: a particle filter per target, and the step of the
+// paper's 3.5.1 loop. It reads the truth and the noise, shared by every
+// world, and owns everything else.
+class World {
+ public:
+  World(const DemoScenario& scenario, const Trajectories& truth, const CommonRandomNumbers& noise,
+        std::uint64_t seed, std::unique_ptr<ErrorMetric> metric, std::unique_ptr<Assigner> greedy,
+        std::unique_ptr<Assigner> strategy, std::string strategy_location, int builder_threads)
+      : scenario_(scenario),
+        truth_(truth),
+        noise_(noise),
+        metric_(std::make_unique<TimedMetric>(std::move(metric))),
+        greedy_(std::move(greedy)),
+        strategy_(std::move(strategy)),
+        strategy_location_(std::move(strategy_location)),
+        builder_(BuilderOptions(scenario.threshold, builder_threads)),
+        builder_threads_(builder_threads),
+        beliefs_(scenario.targets.size()),
+        measurements_(scenario.targets.size()) {
+    filters::FilterOptions filter;
+    filter.type = filters::FilterType::kParticle;
+    filter.particle.num_particles = scenario.particles_per_target;
+    filter.particle.resampling = scenario.resampling;
+    filter.initial_speed_sigma = scenario.initial_sigma;
+    if (scenario.motion.motion == TruthMotion::kRandomWalk) {
+      // The truth steps step_sigma per axis: a diffusion of step_sigma^2 / dt.
+      filter.motion = filters::MotionType::kRandomWalk;
+      filter.process_noise =
+          scenario.motion.step_sigma * scenario.motion.step_sigma / scenario.motion.dt;
+    } else {
+      filter.motion = filters::MotionType::kConstantVelocity;
+      filter.process_noise = scenario.motion.acceleration_noise;
+    }
+    for (int k = 0; k < num_targets(); ++k) {
+      TargetBelief prior;
+      prior.mean = scenario.targets[k].position;
+      prior.covariance = scenario.initial_sigma * scenario.initial_sigma * Mat2::Identity();
+      // The same seed for target k in every world: common random numbers.
+      filter.particle.seed = MixBits(MixBits(seed ^ kFilterSalt) + static_cast<std::uint64_t>(k));
+      filters_.push_back(filters::MakeFilter(filter, prior));
+    }
+  }
+
+  int num_targets() const { return static_cast<int>(scenario_.targets.size()); }
+  double squared_error() const { return squared_error_; }
+  DemoSnapshot TakeSnapshot() { return std::move(snapshot_); }
+
+  // Step `step` >= 1 of the loop; the snapshot is kept when `keep_snapshot`.
+  DemoStepRecord Step(int step, bool keep_snapshot) {
+    const Scene& scene = scenario_.scene;
+    DemoStepRecord record;
+    record.step = step;
+
+    // 1. Every filter moves to this step; its belief is what the metric reads.
+    Clock::time_point start = Clock::now();
+    for (int k = 0; k < num_targets(); ++k) {
+      filters_[k]->Predict(scenario_.motion.dt);
+      beliefs_[k] = filters_[k]->belief();
+    }
+    record.seconds.filter = SecondsSince(start);
+
+    // 2. The valid tracks: pairs that see the estimate, with error <= delta_0.
+    start = Clock::now();
+    const CandidateSet candidates = builder_.Build(scene, beliefs_, *metric_);
+    const double build_wall = SecondsSince(start);
+    record.seconds.metric = metric_->TakeSeconds();
+    // With several builder threads the metric's seconds are summed over them.
+    record.seconds.build = std::max(0.0, build_wall - record.seconds.metric / builder_threads_);
+    record.candidates = candidates.size();
+
+    // 3. Greedy, then the strategy from greedy's tracks (Table 4 starts from
+    //    Table 3), both on the same candidates.
+    AssignmentProblem problem{.candidates = candidates,
+                              .objective = Objective::kMaxTracks,
+                              .scene = &scene,
+                              .beliefs = beliefs_};
+    AssignmentResult assignment = Solve(*greedy_, problem);
+    record.greedy_tracks = assignment.num_tracks;
+    record.seconds.assign = assignment.seconds;
+    if (strategy_ != nullptr) {
+      problem.initial = assignment.track_ids;
+      assignment = Solve(*strategy_, problem);
+      record.seconds.assign += assignment.seconds;
+    }
+    record.valid_tracks = assignment.num_tracks;
+    record.total_error = assignment.total_error;
+
+    // 4. Each assigned camera that truly sees its target measures its bearing.
+    start = Clock::now();
+    for (std::vector<filters::Measurement>& measurements : measurements_) measurements.clear();
+    for (int id : assignment.track_ids) {
+      const CandidateTrack& track = candidates[id];
+      const Vec2& truth = truth_.position(step, track.target);
+      for (int sensor : {track.sensor_a, track.sensor_b}) {
+        if (!scene.Sees(sensor, truth)) continue;  // occluded or out of view in truth
+        const Sensor& camera = scene.sensors[sensor];
+        const Vec2 offset = truth - camera.position;
+        const double bearing = std::atan2(offset.y(), offset.x()) +
+                               camera.sigma * noise_.Normal(step, sensor, track.target);
+        measurements_[track.target].push_back(filters::Measurement::FromSensor(camera, bearing));
+      }
+    }
+
+    // 5. Every filter fuses its measurements (none: it keeps predicting).
+    double squared_error = 0.0;
+    if (keep_snapshot) snapshot_ = {};
+    for (int k = 0; k < num_targets(); ++k) {
+      const filters::UpdateReport report = filters_[k]->Update(measurements_[k]);
+      if (report.num_fused > 0) ++record.tracked_targets;
+      if (report.weight_collapse) ++record.weight_collapses;
+      TargetBelief posterior = filters_[k]->belief();
+      squared_error += (posterior.mean - truth_.position(step, k)).squaredNorm();
+      if (keep_snapshot) {
+        snapshot_.true_positions.push_back(truth_.position(step, k));
+        snapshot_.beliefs.push_back(std::move(posterior));
+      }
+    }
+    record.seconds.filter += SecondsSince(start);
+    FOA_CHECK(std::isfinite(squared_error))
+        << "step " << step << ": an estimate is not finite (squared error " << squared_error << ")";
+    squared_error_ += squared_error;
+    record.rmse = num_targets() > 0 ? std::sqrt(squared_error / num_targets()) : 0.0;
+    if (keep_snapshot) {
+      snapshot_.step = step;
+      for (int id : assignment.track_ids) {
+        const CandidateTrack& track = candidates[id];
+        snapshot_.tracks.push_back({track.sensor_a, track.sensor_b, track.target});
+      }
+    }
+    return record;
+  }
+
+ private:
+  static ValidTrackBuilder::Options BuilderOptions(double threshold, int threads) {
+    ValidTrackBuilder::Options options;
+    options.threshold = threshold;
+    options.num_threads = threads;
+    return options;
+  }
+
+  AssignmentResult Solve(const Assigner& assigner, const AssignmentProblem& problem) const {
+    AssignmentResult result = assigner.Solve(problem);
+    if (result.status == SolveStatus::kPreconditionFailed) {
+      throw InputError(scenario_.source, strategy_location_, result.message);
+    }
+    FOA_CHECK(result.status == SolveStatus::kSolved)
+        << SolveStatusName(result.status) << ": " << result.message;
+    return result;
+  }
+
+  const DemoScenario& scenario_;
+  const Trajectories& truth_;
+  const CommonRandomNumbers& noise_;
+  std::unique_ptr<TimedMetric> metric_;
+  std::unique_ptr<Assigner> greedy_;
+  std::unique_ptr<Assigner> strategy_;  // null for greedy itself
+  std::string strategy_location_;       // "/strategies/<i>", for errors
+  ValidTrackBuilder builder_;
+  int builder_threads_;
+  std::vector<std::unique_ptr<filters::Filter>> filters_;
+  std::vector<TargetBelief> beliefs_;
+  std::vector<std::vector<filters::Measurement>> measurements_;
+  double squared_error_ = 0.0;
+  DemoSnapshot snapshot_;
+};
+
+}  // namespace
+
+bool DemoOptions::IsValid(std::string* why) const {
+  const auto fail = [why](const std::string& message) {
+    if (why != nullptr) *why = message;
+    return false;
+  };
+  if (steps && *steps < 1) return fail("steps: must be >= 1, got " + std::to_string(*steps));
+  if (num_threads < 1 || num_threads > io::kMaxThreads) {
+    return fail("num_threads: must be in [1, " + std::to_string(io::kMaxThreads) + "], got " +
+                std::to_string(num_threads));
+  }
+  return true;
+}
+
+DemoTiming& DemoTiming::operator+=(const DemoTiming& other) {
+  filter += other.filter;
+  metric += other.metric;
+  build += other.build;
+  assign += other.assign;
+  return *this;
+}
+
+double DemoStrategySummary::assign_seconds_per_step() const {
+  return steps > 0 ? seconds.assign / steps : 0.0;
+}
+
+const DemoStrategySummary* DemoResult::Find(const std::string& name) const {
+  for (const DemoStrategySummary& summary : strategies) {
+    if (summary.name == name) return &summary;
+  }
+  return nullptr;
+}
+
+namespace {
+
+std::optional<double> PercentAbove(double value, double reference) {
+  if (!(reference > 0)) return std::nullopt;
+  return 100.0 * (value - reference) / reference;
+}
+
+}  // namespace
+
+std::optional<double> DemoResult::ImprovementPercent() const {
+  const DemoStrategySummary* greedy = Find(std::string(kGreedy));
+  const DemoStrategySummary* two_local = Find(std::string(kTwoLocal));
+  if (greedy == nullptr || two_local == nullptr) return std::nullopt;
+  return PercentAbove(two_local->mean_valid_tracks, greedy->mean_valid_tracks);
+}
+
+std::optional<double> DemoResult::PairedImprovementPercent() const {
+  const DemoStrategySummary* two_local = Find(std::string(kTwoLocal));
+  if (two_local == nullptr || Find(std::string(kGreedy)) == nullptr) return std::nullopt;
+  return PercentAbove(two_local->mean_valid_tracks, two_local->mean_greedy_tracks);
+}
+
+namespace {
+
+// Reports world-steps done, from the calling thread only, about a hundred
+// times per run.
+class ProgressReporter {
+ public:
+  ProgressReporter(const ProgressCallback& callback, long long total)
+      : callback_(callback), total_(total), every_(std::max(1LL, total / 100)) {}
+
+  void StepDone() { ++done_; }
+  // On the calling thread: reports when another hundredth is done.
+  void MaybeReport() {
+    const long long done = done_.load();
+    if (callback_ && done >= next_ && done < total_) {
+      callback_(done, total_);
+      next_ = done + every_;
+    }
+  }
+  void Finish() {
+    if (callback_) callback_(total_, total_);
+  }
+
+ private:
+  const ProgressCallback& callback_;
+  long long total_;
+  long long every_;
+  long long next_ = 0;
+  std::atomic<long long> done_{0};
+};
+
+DemoStrategySummary Summarise(std::string name, std::span<const DemoStepRecord> records,
+                              int num_targets, double squared_error) {
+  DemoStrategySummary summary;
+  summary.name = std::move(name);
+  summary.steps = static_cast<int>(records.size());
+  for (const DemoStepRecord& record : records) {
+    summary.mean_valid_tracks += record.valid_tracks;
+    summary.mean_greedy_tracks += record.greedy_tracks;
+    summary.mean_candidates += record.candidates;
+    summary.untracked_target_steps += num_targets - record.tracked_targets;
+    summary.weight_collapses += record.weight_collapses;
+    summary.seconds += record.seconds;
+  }
+  const double steps = std::max<double>(1.0, static_cast<double>(records.size()));
+  summary.mean_valid_tracks /= steps;
+  summary.mean_greedy_tracks /= steps;
+  summary.mean_candidates /= steps;
+  const double target_steps = steps * num_targets;
+  summary.rmse = target_steps > 0 ? std::sqrt(squared_error / target_steps) : 0.0;
+  FOA_CHECK(std::isfinite(summary.rmse)) << summary.name << ": rmse " << summary.rmse;
+  return summary;
+}
+
+}  // namespace
+
+DemoResult RunDemo(const DemoScenario& scenario, const DemoOptions& options) {
+  const Clock::time_point start = Clock::now();
+  std::string why;
+  if (!options.IsValid(&why)) throw InputError("demo options", "", why);
+  ValidateScenario(scenario);
+  const MetricRegistry& metrics = options.metrics ? *options.metrics : Builtins().metrics;
+  const AssignerRegistry& assigners = options.assigners ? *options.assigners : Builtins().assigners;
+  const std::string metric = CheckNames(scenario, options, metrics, assigners);
+
+  DemoResult result;
+  result.scenario_name = scenario.name;
+  result.steps = options.steps.value_or(scenario.steps);
+  result.seed = options.seed.value_or(scenario.seed);
+  result.metric = metric;
+  result.threshold = scenario.threshold;
+  result.particles_per_target = scenario.particles_per_target;
+  result.num_targets = static_cast<int>(scenario.targets.size());
+  result.scene = scenario.scene;
+  result.region = scenario.motion.region;
+
+  // Chance shared by every world: the truth and the measurement noise.
+  const Trajectories truth =
+      GenerateTrajectories(scenario.motion, scenario.targets, result.steps, result.seed);
+  const CommonRandomNumbers noise(result.seed);
+
+  const int num_worlds = static_cast<int>(scenario.strategies.size());
+  const int lanes = std::min(options.num_threads, num_worlds);
+  const int builder_threads = std::max(1, options.num_threads / lanes);
+  std::vector<std::unique_ptr<World>> worlds;
+  for (int s = 0; s < num_worlds; ++s) {
+    const std::string& name = scenario.strategies[s];
+    worlds.push_back(std::make_unique<World>(scenario, truth, noise, result.seed,
+                                             metrics.Create(metric), assigners.Create(kGreedy),
+                                             name == kGreedy ? nullptr : assigners.Create(name),
+                                             "/strategies/" + std::to_string(s), builder_threads));
+  }
+
+  // Lane l runs worlds l, l + lanes, ...; lane 0 on this thread, which also
+  // reports progress. A failure stops every lane at its next step.
+  std::vector<std::vector<DemoStepRecord>> records(num_worlds);
+  ProgressReporter progress(options.progress, static_cast<long long>(result.steps) * num_worlds);
+  std::atomic<bool> stop{false};
+  std::exception_ptr failure;
+  std::mutex failure_mutex;
+  const auto run_lane = [&](int lane) {
+    try {
+      for (int s = lane; s < num_worlds; s += lanes) {
+        const bool last_world = s == num_worlds - 1;
+        for (int step = 1; step <= result.steps && !stop; ++step) {
+          records[s].push_back(worlds[s]->Step(step, last_world && step == result.steps));
+          progress.StepDone();
+          if (lane == 0) progress.MaybeReport();
+        }
+      }
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(failure_mutex);
+      if (!failure) failure = std::current_exception();
+      stop = true;
+    }
+  };
+  {
+    std::vector<std::jthread> others;
+    for (int lane = 1; lane < lanes; ++lane) others.emplace_back(run_lane, lane);
+    run_lane(0);
+  }
+  if (failure) std::rethrow_exception(failure);
+  progress.Finish();
+
+  for (int s = 0; s < num_worlds; ++s) {
+    result.strategies.push_back(Summarise(scenario.strategies[s], records[s], result.num_targets,
+                                          worlds[s]->squared_error()));
+  }
+  result.records.reserve(static_cast<std::size_t>(result.steps) * num_worlds);
+  for (int step = 0; step < result.steps; ++step) {
+    for (int s = 0; s < num_worlds; ++s) {
+      DemoStepRecord record = records[s][step];
+      record.strategy = s;
+      result.records.push_back(record);
+    }
+  }
+  result.snapshot = worlds.back()->TakeSnapshot();
+  result.snapshot.strategy = scenario.strategies.back();
+  result.wall_seconds = SecondsSince(start);
+  return result;
+}
+
+}  // namespace foa::simulation

@@ -1,0 +1,406 @@
+// The demo scenario's YAML reader (the format: demo_scenario.h and
+// docs/scenarios.md). Every field goes through YamlReader, so every error is
+// one "<file>:<line>: /<path>: <what>" line, and every map rejects the keys
+// it does not list.
+#include "foa/simulation/demo_scenario.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <string>
+#include <system_error>
+#include <vector>
+
+#include "foa/check.h"
+#include "foa/io/text_file.h"
+#include "foa/simulation/common_random_numbers.h"
+#include "internal/yaml_reader.h"
+
+namespace foa::simulation {
+namespace {
+
+using internal::YamlReader;
+
+constexpr long long kMaxSteps = 100'000'000;
+constexpr long long kMaxParticles = 10'000'000;
+// Cameras or targets one scatter block may draw.
+constexpr long long kMaxScatterCount = 1'000'000;
+constexpr double kDefaultJitter = 0.3;
+
+// The scatter draws are CommonRandomNumbers keyed by (index, stream, attempt,
+// channel) on these pseudo-sensor streams: apart from each other, from the
+// truth's (-1) and from every real sensor's (>= 0), so one seed serves all.
+constexpr int kScatterCameraStream = -2;
+constexpr int kScatterTargetStream = -3;
+enum Channel { kChannelX = 0, kChannelY = 1, kChannelHeading = 2 };
+
+std::string Format(double value) {
+  char text[32];
+  const std::to_chars_result result = std::to_chars(text, text + sizeof text, value);
+  return std::string(text, result.ptr);
+}
+
+// "[x, y]". (Appended piece by piece: GCC 12 warns falsely, -Wrestrict, on
+// "literal" + std::string&&.)
+std::string FormatPoint(const Vec2& point) {
+  std::string text = "[";
+  text += Format(point.x());
+  text += ", ";
+  text += Format(point.y());
+  text += "]";
+  return text;
+}
+
+// Degrees to radians as d / 360 * 2 pi: for a fraction of a turn with a
+// power-of-two denominator (360, 270, 180, 90, 45, ...) the quotient is
+// exact, so these are exactly 2 pi, 3 pi / 2, pi, ... by construction. It
+// matters for 360: Sensor treats a view of 2 pi or more as omnidirectional,
+// and one ulp less would leave a blind sliver behind the camera.
+double Radians(double degrees) { return degrees / 360.0 * kTwoPi; }
+
+double NonNegative(const YamlReader& node) {
+  const double value = node.Number();
+  if (!(value >= 0) || !std::isfinite(value)) {
+    node.Fail("must be a finite number >= 0, got " + Format(value));
+  }
+  return value;
+}
+
+std::string NonEmptyString(const YamlReader& node) {
+  std::string text = node.String();
+  if (text.empty()) node.Fail("must be a non-empty string");
+  return text;
+}
+
+// fov_deg, in (0, 360] degrees, as radians.
+double FieldOfView(const YamlReader& node) {
+  const double degrees = node.Number();
+  if (!(degrees > 0 && degrees <= 360)) node.Fail("must be in (0, 360], got " + Format(degrees));
+  return Radians(degrees);
+}
+
+// A decimal integer in [0, 2^64 - 1]: YamlReader::Integer stops at 2^63 - 1.
+std::uint64_t Seed(const YamlReader& node) {
+  const std::string text = node.String();
+  std::uint64_t seed = 0;
+  const char* end = text.data() + text.size();
+  const std::from_chars_result result = std::from_chars(text.data(), end, seed);
+  if (text.empty() || result.ec != std::errc() || result.ptr != end) {
+    node.Fail("must be an integer in [0, 18446744073709551615], got '" + text + "'");
+  }
+  return seed;
+}
+
+// delta_0: a number >= 0, or .inf (every finite-error pair is valid).
+double Threshold(const YamlReader& node) {
+  const double value = node.Number();
+  if (!(value >= 0)) node.Fail("must be a number >= 0 or .inf, got " + Format(value));
+  return value;
+}
+
+Region ReadRegion(const YamlReader& node) {
+  Region region;
+  if (node.Has("center") || node.Has("radius")) {
+    node.RejectUnknownKeys({"center", "radius"});
+    region = Region::Circle(node.Child("center").Point(), node.Child("radius").Positive());
+  } else {
+    node.RejectUnknownKeys({"min", "max"});
+    region = Region::Box(node.Child("min").Point(), node.Child("max").Point());
+  }
+  std::string why;
+  if (!region.IsValid(&why)) node.Fail(why);
+  return region;
+}
+
+std::string DescribeRegion(const Region& region) {
+  if (region.shape == Region::Shape::kDisc) {
+    return "disc of centre " + FormatPoint(region.center) + " and radius " + Format(region.radius);
+  }
+  return "box from " + FormatPoint(region.min) + " to " + FormatPoint(region.max);
+}
+
+// The `motion` map into `options` (whose region and dt are read elsewhere).
+void ReadMotion(const YamlReader& node, TrajectoryOptions* options) {
+  std::string model = "random-walk";
+  if (const auto model_node = node.Find("model")) {
+    model = model_node->Choice({"random-walk", "constant-velocity"});
+  }
+  if (model == "random-walk") {
+    node.RejectUnknownKeys({"model", "step_sigma"});
+    options->motion = TruthMotion::kRandomWalk;
+    if (const auto sigma = node.Find("step_sigma")) options->step_sigma = NonNegative(*sigma);
+    return;
+  }
+  node.RejectUnknownKeys({"model", "acceleration_noise", "max_speed"});
+  options->motion = TruthMotion::kConstantVelocity;
+  if (const auto noise = node.Find("acceleration_noise")) {
+    options->acceleration_noise = NonNegative(*noise);
+  }
+  if (const auto speed = node.Find("max_speed")) options->max_speed = speed->Positive();
+}
+
+filters::ResamplingScheme ReadResampling(const YamlReader& node) {
+  const std::string name = node.Choice({"systematic", "stratified", "residual", "multinomial"});
+  for (const filters::ResamplingScheme scheme :
+       {filters::ResamplingScheme::kSystematic, filters::ResamplingScheme::kStratified,
+        filters::ResamplingScheme::kResidual, filters::ResamplingScheme::kMultinomial}) {
+    if (name == filters::ResamplingSchemeName(scheme)) return scheme;
+  }
+  node.Fail("unknown resampling scheme '" + name + "'");
+}
+
+void ReadFilter(const YamlReader& node, DemoScenario* scenario) {
+  node.RejectUnknownKeys({"particles", "initial_sigma", "resampling"});
+  if (const auto particles = node.Find("particles")) {
+    scenario->particles_per_target = static_cast<int>(particles->Integer(1, kMaxParticles));
+  }
+  if (const auto sigma = node.Find("initial_sigma")) scenario->initial_sigma = sigma->Positive();
+  if (const auto resampling = node.Find("resampling")) {
+    scenario->resampling = ReadResampling(*resampling);
+  }
+}
+
+std::vector<std::string> ReadStrategies(const YamlReader& node) {
+  const std::vector<YamlReader> elements = node.Elements();
+  if (elements.empty()) node.Fail("must list at least one strategy");
+  std::vector<std::string> names;
+  for (const YamlReader& element : elements) {
+    std::string name = NonEmptyString(element);
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      if (names[i] == name) {
+        element.Fail("duplicate strategy '" + name + "' (also " + elements[i].path() + ")");
+      }
+    }
+    names.push_back(std::move(name));
+  }
+  return names;
+}
+
+// The keys a bearing camera shares with a scatter block.
+void ReadBearingOptics(const YamlReader& node, Sensor* sensor) {
+  if (const auto fov = node.Find("fov_deg")) sensor->field_of_view = FieldOfView(*fov);
+  if (const auto range = node.Find("range")) sensor->max_range = range->Positive();
+  if (const auto sigma = node.Find("sigma_deg")) sensor->sigma = Radians(sigma->Positive());
+}
+
+Sensor ReadCamera(const YamlReader& node) {
+  std::string kind = "bearing";
+  if (const auto kind_node = node.Find("kind")) kind = kind_node->Choice({"bearing", "range"});
+  Sensor sensor;
+  if (kind == "bearing") {
+    node.RejectUnknownKeys({"kind", "position", "heading_deg", "fov_deg", "range", "sigma_deg"});
+    sensor = Sensor::Bearing(node.Child("position").Point());
+    if (const auto heading = node.Find("heading_deg")) sensor.heading = Radians(heading->Number());
+    ReadBearingOptics(node, &sensor);
+  } else {
+    node.RejectUnknownKeys({"kind", "position", "range", "sigma"});
+    sensor = Sensor::Range(node.Child("position").Point());
+    if (const auto range = node.Find("range")) sensor.max_range = range->Positive();
+    if (const auto sigma = node.Find("sigma")) sensor.sigma = sigma->Positive();
+  }
+  std::string why;
+  if (!sensor.IsValid(&why)) node.Fail(why);
+  return sensor;
+}
+
+struct Grid {
+  int rows = 1;
+  int cols = 1;
+};
+
+// The rows x cols grid over a width x height box with rows * cols >= count
+// whose cells are closest to square: for each number of columns, the fewest
+// rows that hold `count`; of those, the cell with the smallest long/short side
+// ratio, the fewest columns on a tie. O(count).
+Grid ChooseGrid(int count, double width, double height) {
+  Grid best;
+  double best_elongation = std::numeric_limits<double>::infinity();
+  for (int cols = 1; cols <= count; ++cols) {
+    const int rows = (count + cols - 1) / cols;
+    const double cell_width = width / cols;
+    const double cell_height = height / rows;
+    const double elongation = std::max(cell_width / cell_height, cell_height / cell_width);
+    // The relative margin keeps a tie a tie despite rounding (5/4 against 1/(4/5)).
+    if (elongation < best_elongation * (1 - 1e-12)) {
+      best = {rows, cols};
+      best_elongation = elongation;
+    }
+  }
+  return best;
+}
+
+// scatter_cameras: `count` bearing cameras, the first `count` cells of the grid
+// over the region's bounding box in row-major order from the lower-left cell
+// (left to right, then bottom to top), each at its cell's centre plus a
+// uniform offset of up to `jitter` cells per axis, heading uniform in
+// [0, 2 pi).
+void ScatterCameras(const YamlReader& node, const Region& region, const CommonRandomNumbers& draws,
+                    std::vector<Sensor>* sensors) {
+  node.RejectUnknownKeys({"count", "fov_deg", "range", "sigma_deg", "jitter"});
+  const int count = static_cast<int>(node.Child("count").Integer(1, kMaxScatterCount));
+  double jitter = kDefaultJitter;
+  if (const auto jitter_node = node.Find("jitter")) jitter = jitter_node->Number(0, 0.5);
+  Sensor prototype = Sensor::Bearing(Vec2::Zero());
+  ReadBearingOptics(node, &prototype);
+
+  const Vec2 size = region.max - region.min;  // the bounding box, for a disc too
+  const Grid grid = ChooseGrid(count, size.x(), size.y());
+  const Vec2 cell(size.x() / grid.cols, size.y() / grid.rows);
+  for (int k = 0; k < count; ++k) {
+    const int row = k / grid.cols;
+    const int col = k % grid.cols;
+    // Uniform(...) is in (0, 1), so each offset is in (-jitter, jitter) cells.
+    const double dx = 2.0 * draws.Uniform(k, kScatterCameraStream, 0, kChannelX) - 1.0;
+    const double dy = 2.0 * draws.Uniform(k, kScatterCameraStream, 0, kChannelY) - 1.0;
+    Sensor camera = prototype;
+    camera.position = Vec2(region.min.x() + (col + 0.5 + jitter * dx) * cell.x(),
+                           region.min.y() + (row + 0.5 + jitter * dy) * cell.y());
+    camera.heading = kTwoPi * draws.Uniform(k, kScatterCameraStream, 0, kChannelHeading);
+    sensors->push_back(camera);
+  }
+}
+
+TargetStart ReadTarget(const YamlReader& node, const Region& region) {
+  node.RejectUnknownKeys({"position", "velocity"});
+  const YamlReader position = node.Child("position");
+  TargetStart target;
+  target.position = position.Point();
+  if (!region.Contains(target.position)) {
+    position.Fail(FormatPoint(target.position) + " is outside the region (" +
+                  DescribeRegion(region) + ")");
+  }
+  if (const auto velocity = node.Find("velocity")) target.velocity = velocity->Point();
+  return target;
+}
+
+// A point uniform in the region: directly in a box; in a disc by rejection
+// from its bounding square (accepted with probability pi/4, so about 1.27
+// tries per point), try `attempt` of target `index` keyed by both.
+Vec2 UniformIn(const Region& region, const CommonRandomNumbers& draws, int index) {
+  const Vec2 size = region.max - region.min;
+  for (int attempt = 0;; ++attempt) {
+    const double u = draws.Uniform(index, kScatterTargetStream, attempt, kChannelX);
+    const double v = draws.Uniform(index, kScatterTargetStream, attempt, kChannelY);
+    const Vec2 point(region.min.x() + u * size.x(), region.min.y() + v * size.y());
+    if (region.Contains(point)) return point;
+  }
+}
+
+// scatter_targets: `count` targets uniform in the region, each moving at
+// `speed` in a uniform direction (drawn even at speed 0, so the positions do
+// not depend on the speed).
+void ScatterTargets(const YamlReader& node, const Region& region, const CommonRandomNumbers& draws,
+                    std::vector<TargetStart>* targets) {
+  node.RejectUnknownKeys({"count", "speed"});
+  const int count = static_cast<int>(node.Child("count").Integer(1, kMaxScatterCount));
+  double speed = 0.0;
+  if (const auto speed_node = node.Find("speed")) speed = NonNegative(*speed_node);
+  for (int k = 0; k < count; ++k) {
+    TargetStart target;
+    target.position = UniformIn(region, draws, k);
+    const double direction = kTwoPi * draws.Uniform(k, kScatterTargetStream, 0, kChannelHeading);
+    target.velocity = speed * Vec2(std::cos(direction), std::sin(direction));
+    targets->push_back(target);
+  }
+}
+
+// The occluder read from `shape` (the value under its disc/polygon/segment
+// key), checked by foa::IsValid.
+Occluder Checked(Occluder occluder, const YamlReader& shape) {
+  std::string why;
+  if (!IsValid(occluder, &why)) shape.Fail(why);
+  return occluder;
+}
+
+// One of {disc: {center, radius}}, {polygon: [[x, y], ...]}, {segment: [[x, y], [x, y]]}.
+Occluder ReadOccluder(const YamlReader& node) {
+  node.RejectUnknownKeys({"disc", "polygon", "segment"});
+  const int shapes = int{node.Has("disc")} + int{node.Has("polygon")} + int{node.Has("segment")};
+  if (shapes != 1) node.Fail("must have exactly one of disc, polygon, segment");
+  if (const auto disc = node.Find("disc")) {
+    disc->RejectUnknownKeys({"center", "radius"});
+    return Checked(Disc{disc->Child("center").Point(), disc->Child("radius").Number()}, *disc);
+  }
+  if (const auto polygon = node.Find("polygon")) {
+    Polygon shape;
+    for (const YamlReader& vertex : polygon->Elements()) shape.vertices.push_back(vertex.Point());
+    return Checked(std::move(shape), *polygon);
+  }
+  const YamlReader segment = node.Child("segment");
+  const std::vector<YamlReader> ends = segment.Elements();
+  if (ends.size() != 2) segment.Fail("must be two points [[x, y], [x, y]]");
+  return Checked(Segment{ends[0].Point(), ends[1].Point()}, segment);
+}
+
+}  // namespace
+
+DemoScenario ParseDemoScenario(const std::string& text, const std::string& source) {
+  const YamlReader root = YamlReader::Parse(text, source);
+  root.RejectUnknownKeys({"name", "steps", "seed", "dt", "threshold", "metric", "strategies",
+                          "region", "motion", "filter", "cameras", "scatter_cameras", "occluders",
+                          "targets", "scatter_targets"});
+  DemoScenario scenario;
+  scenario.source = source;
+  if (const auto name = root.Find("name")) scenario.name = NonEmptyString(*name);
+  if (const auto steps = root.Find("steps")) {
+    scenario.steps = static_cast<int>(steps->Integer(1, kMaxSteps));
+  }
+  if (const auto seed = root.Find("seed")) scenario.seed = Seed(*seed);
+  if (const auto threshold = root.Find("threshold")) scenario.threshold = Threshold(*threshold);
+  if (const auto metric = root.Find("metric")) scenario.metric = NonEmptyString(*metric);
+  if (const auto strategies = root.Find("strategies")) {
+    scenario.strategies = ReadStrategies(*strategies);
+  }
+
+  TrajectoryOptions& motion = scenario.motion;
+  motion.region = Region::Box({0, 0}, {100, 100});
+  if (const auto region = root.Find("region")) motion.region = ReadRegion(*region);
+  if (const auto dt = root.Find("dt")) motion.dt = dt->Positive();
+  if (const auto motion_node = root.Find("motion")) ReadMotion(*motion_node, &motion);
+  std::string why;
+  FOA_CHECK(motion.IsValid(&why)) << "every motion field was range-checked above: " << why;
+  if (const auto filter = root.Find("filter")) ReadFilter(*filter, &scenario);
+
+  const CommonRandomNumbers draws(scenario.seed);
+  std::vector<Sensor>& sensors = scenario.scene.sensors;
+  if (const auto cameras = root.Find("cameras")) {
+    for (const YamlReader& camera : cameras->Elements()) sensors.push_back(ReadCamera(camera));
+  }
+  if (const auto scatter = root.Find("scatter_cameras")) {
+    ScatterCameras(*scatter, motion.region, draws, &sensors);
+  }
+  if (sensors.size() < 2) {
+    root.Fail("needs at least 2 cameras in cameras and scatter_cameras together, got " +
+              std::to_string(sensors.size()));
+  }
+  if (const auto occluders = root.Find("occluders")) {
+    for (const YamlReader& occluder : occluders->Elements()) {
+      scenario.scene.occluders.push_back(ReadOccluder(occluder));
+    }
+  }
+
+  if (const auto targets = root.Find("targets")) {
+    for (const YamlReader& target : targets->Elements()) {
+      scenario.targets.push_back(ReadTarget(target, motion.region));
+    }
+  }
+  if (const auto scatter = root.Find("scatter_targets")) {
+    ScatterTargets(*scatter, motion.region, draws, &scenario.targets);
+  }
+  if (scenario.targets.empty()) {
+    root.Fail("needs at least 1 target in targets and scatter_targets together, got 0");
+  }
+  return scenario;
+}
+
+DemoScenario LoadDemoScenario(const std::string& path) {
+  return ParseDemoScenario(io::ReadTextFile(path), path);
+}
+
+DemoScenario DefaultDemoScenario() {
+  return ParseDemoScenario(DefaultDemoScenarioText(), "embedded default");
+}
+
+}  // namespace foa::simulation

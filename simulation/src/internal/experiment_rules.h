@@ -1,0 +1,86 @@
+// The strategies of the experiments as pairing rules — each step, the pair
+// of every target from the estimates the step starts with — and the
+// bookkeeping that turns a strategy's per-(step, target) records into its
+// outcome (experiment.h).
+#pragma once
+
+#include <chrono>
+
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "foa/assigner.h"
+#include "foa/error_metric.h"
+#include "foa/scene.h"
+#include "foa/simulation/experiment.h"
+#include "foa/target_belief.h"
+
+namespace foa::simulation::internal {
+
+// The pair of every target under `assigner` (objective kMinError) on the
+// candidates `metric` rates for `beliefs` (every pair of finite error);
+// untracked targets get {-1, -1}. The assigner must solve (kSolved): the
+// experiments build scenes that meet every precondition, so anything else
+// is a broken invariant.
+std::vector<SensorPair> AssignPairs(const Assigner& assigner, const Scene& scene,
+                                    std::span<const TargetBelief> beliefs,
+                                    const ErrorMetric& metric);
+// The same on given candidates.
+std::vector<SensorPair> AssignPairs(const Assigner& assigner, const CandidateSet& candidates,
+                                    const Scene& scene, std::span<const TargetBelief> beliefs);
+
+class PairingRule {
+ public:
+  virtual ~PairingRule() = default;
+  // The pair of every target at `step` (0, 1, 2, ... in order), chosen on
+  // `beliefs`, one per target.
+  virtual std::vector<SensorPair> Choose(int step, std::span<const TargetBelief> beliefs) = 0;
+};
+
+// static: `pairs` at every step.
+std::unique_ptr<PairingRule> MakeStaticRule(std::vector<SensorPair> pairs);
+// Reassigned every step by `each`; step 0 takes `first` instead when it is
+// not empty.
+std::unique_ptr<PairingRule> MakeReassignRule(const Scene& scene, const ErrorMetric& metric,
+                                              std::unique_ptr<Assigner> each,
+                                              std::vector<SensorPair> first = {});
+// circle-1.42 (circle_experiment.h): step 0 takes `first` (the exact
+// optimum); the groups are fixed then by the least-GDOP assignment on
+// quarter-turn pairs; from step 1 ResolveGroup() per group, warm-started at
+// the previous arrangement. `scene`'s sensors must be 4n range sensors
+// equally spaced counter-clockwise (sensor s at angle 2 pi s / 4n), as
+// CircleScene() makes.
+std::unique_ptr<PairingRule> MakeCircleGroupRule(const Scene& scene, std::vector<SensorPair> first);
+
+// One strategy of a run: its rule and what it recorded.
+struct Strategy {
+  std::unique_ptr<PairingRule> rule;
+  StrategyOutcome outcome;
+};
+
+// An outcome with its records sized for steps x num_targets.
+StrategyOutcome StartOutcome(std::string name, int steps, int num_targets);
+// Fills the per-step means, the reassignments, the fallbacks and the
+// statistics from outcome->records.
+void FinishOutcome(StrategyOutcome* outcome);
+// Finishes every strategy's outcome, moves them into `result`, and sets its
+// wall time since `start`.
+void FinishRun(std::vector<Strategy>* strategies, std::chrono::steady_clock::time_point start,
+               ExperimentResult* result);
+
+// Calls `progress` about a hundred times over `total` steps and once at the
+// end.
+class ProgressTicker {
+ public:
+  ProgressTicker(const ProgressCallback& progress, long long total);
+  void StepDone(long long done);
+
+ private:
+  const ProgressCallback& progress_;
+  long long total_;
+  long long every_;
+};
+
+}  // namespace foa::simulation::internal

@@ -1,0 +1,83 @@
+// YamlReader: typed, located access to a YAML document (yaml-cpp), for the
+// scenario files of the demo and the experiments. Every bad field becomes
+// one foa::InputError whose what() names the file, the line and the field:
+//
+//   scenarios/demo.yaml:12: /cameras/3/fov_deg: must be in (0, 360], got 400
+//
+//   YamlReader root = YamlReader::Parse(text, "scenarios/demo.yaml");
+//   root.RejectUnknownKeys({"steps", "cameras"});
+//   int steps = root.Child("steps").Integer(1, 1'000'000);
+//   for (const YamlReader& camera : root.Child("cameras").Elements()) { ... }
+//
+// Warnings:
+//  1. Line numbers are 1-based, of the value (or of the map that lacks a
+//     required key).
+//  2. Unknown keys and repeated keys are errors (RejectUnknownKeys), so a
+//     misspelt or doubled field is never silently ignored.
+//  3. Numbers may be +-infinity (`.inf`), never NaN; integers are plain
+//     decimal digits (at most 18), never octal or hex.
+//  4. Keys and values quoted in messages have control characters replaced,
+//     so every error is one line.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <initializer_list>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "foa/geometry.h"
+
+namespace foa::simulation::internal {
+
+class YamlReader {
+ public:
+  // The document in `text`; a syntax error throws InputError with its line.
+  // An empty document is an error ("empty scenario").
+  static YamlReader Parse(const std::string& text, const std::string& source);
+
+  // The JSON-pointer-like path of this node, e.g. "/cameras/3/fov_deg"
+  // ("" for the root).
+  const std::string& path() const { return path_; }
+  int line() const;
+
+  bool Has(std::string_view key) const;
+  // A required key of this map: absent → "missing field '<key>'".
+  YamlReader Child(std::string_view key) const;
+  // An optional key: nullopt when absent (or null).
+  std::optional<YamlReader> Find(std::string_view key) const;
+  // The elements of a sequence (this node must be one).
+  std::vector<YamlReader> Elements() const;
+  // Every key of this map must be in `known`; otherwise the error names the
+  // unknown key and lists the known ones.
+  void RejectUnknownKeys(std::initializer_list<std::string_view> known) const;
+
+  // Scalars. Number() refuses NaN (infinities pass; Positive() refuses
+  // them); ranges are closed [min, max].
+  double Number() const;
+  double Number(double min, double max) const;
+  // A number > 0 (and finite).
+  double Positive() const;
+  long long Integer(long long min, long long max) const;
+  std::string String() const;
+  bool Boolean() const;
+  // A point [x, y] of two finite numbers.
+  Vec2 Point() const;
+  // One of `choices`; otherwise the error lists them.
+  std::string Choice(std::initializer_list<std::string_view> choices) const;
+
+  // Throws InputError("<source>:<line>", path(), message).
+  [[noreturn]] void Fail(const std::string& message) const;
+
+ private:
+  YamlReader(YAML::Node node, std::string source, std::string path, int line);
+
+  YAML::Node node_;
+  std::string source_;
+  std::string path_;
+  int line_;  // 1-based; of the parent map for a missing key
+};
+
+}  // namespace foa::simulation::internal

@@ -1,0 +1,45 @@
+#include "foa/simulation/region.h"
+
+#include <cmath>
+
+namespace foa::simulation {
+
+Region Region::Box(const Vec2& min, const Vec2& max) {
+  Region region;
+  region.shape = Shape::kBox;
+  region.min = min;
+  region.max = max;
+  return region;
+}
+
+Region Region::Circle(const Vec2& center, double radius) {
+  Region region;
+  region.shape = Shape::kDisc;
+  region.center = center;
+  region.radius = radius;
+  region.min = center.array() - radius;
+  region.max = center.array() + radius;
+  return region;
+}
+
+bool Region::Contains(const Vec2& point) const {
+  if (shape == Shape::kDisc) return (point - center).squaredNorm() <= radius * radius;
+  return (point.array() >= min.array()).all() && (point.array() <= max.array()).all();
+}
+
+bool Region::IsValid(std::string* why) const {
+  const auto fail = [why](const char* message) {
+    if (why != nullptr) *why = message;
+    return false;
+  };
+  if (shape == Shape::kDisc) {
+    if (!center.allFinite()) return fail("the centre must be finite");
+    if (!(radius > 0) || !std::isfinite(radius)) return fail("the radius must be finite and > 0");
+    return true;
+  }
+  if (!min.allFinite() || !max.allFinite()) return fail("the corners must be finite");
+  if (!(min.array() < max.array()).all()) return fail("min must be below max on both axes");
+  return true;
+}
+
+}  // namespace foa::simulation

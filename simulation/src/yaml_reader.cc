@@ -1,0 +1,182 @@
+#include "internal/yaml_reader.h"
+
+#include <cctype>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "foa/input_error.h"
+
+namespace foa::simulation::internal {
+namespace {
+
+int LineOf(const YAML::Node& node, int fallback) {
+  const YAML::Mark mark = node.Mark();
+  return mark.line >= 0 ? mark.line + 1 : fallback;
+}
+
+// A key or value quoted in a message, with control characters (a newline in
+// a quoted key) shown as '?', so the error stays one line.
+std::string Printable(std::string text) {
+  for (char& c : text) {
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
+  }
+  return text;
+}
+
+std::string FormatNumber(double value) {
+  std::ostringstream text;
+  text << value;
+  return text.str();
+}
+
+}  // namespace
+
+YamlReader::YamlReader(YAML::Node node, std::string source, std::string path, int line)
+    : node_(std::move(node)), source_(std::move(source)), path_(std::move(path)), line_(line) {}
+
+YamlReader YamlReader::Parse(const std::string& text, const std::string& source) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& error) {
+    throw InputError(source + ":" + std::to_string(error.mark.line + 1), "",
+                     "not valid YAML: " + error.msg);
+  }
+  if (!root.IsDefined() || root.IsNull()) throw InputError(source, "", "empty scenario");
+  YamlReader reader(root, source, "", LineOf(root, 1));
+  if (!root.IsMap()) reader.Fail("must be a map of fields");
+  return reader;
+}
+
+int YamlReader::line() const { return line_; }
+
+void YamlReader::Fail(const std::string& message) const {
+  throw InputError(source_ + ":" + std::to_string(line_), path_, message);
+}
+
+bool YamlReader::Has(std::string_view key) const { return Find(key).has_value(); }
+
+std::optional<YamlReader> YamlReader::Find(std::string_view key) const {
+  if (!node_.IsMap()) Fail("must be a map of fields");
+  const YAML::Node child = node_[std::string(key)];
+  if (!child.IsDefined() || child.IsNull()) return std::nullopt;
+  return YamlReader(child, source_, path_ + "/" + std::string(key), LineOf(child, line_));
+}
+
+YamlReader YamlReader::Child(std::string_view key) const {
+  std::optional<YamlReader> child = Find(key);
+  if (!child) Fail("missing field '" + std::string(key) + "'");
+  return *child;
+}
+
+std::vector<YamlReader> YamlReader::Elements() const {
+  if (!node_.IsSequence()) Fail("must be a list");
+  std::vector<YamlReader> elements;
+  elements.reserve(node_.size());
+  for (std::size_t i = 0; i < node_.size(); ++i) {
+    const YAML::Node element = node_[i];
+    elements.push_back(
+        YamlReader(element, source_, path_ + "/" + std::to_string(i), LineOf(element, line_)));
+  }
+  return elements;
+}
+
+void YamlReader::RejectUnknownKeys(std::initializer_list<std::string_view> known) const {
+  if (!node_.IsMap()) Fail("must be a map of fields");
+  std::vector<std::string> seen;
+  for (const auto& entry : node_) {
+    const std::string key = entry.first.Scalar();
+    const YamlReader at(entry.first, source_, path_ + "/" + Printable(key),
+                        LineOf(entry.first, line_));
+    // yaml-cpp keeps the first of two equal keys; a repeat is a mistake.
+    for (const std::string& earlier : seen) {
+      if (earlier == key) at.Fail("field '" + Printable(key) + "' is given twice");
+    }
+    seen.push_back(key);
+    bool found = false;
+    for (std::string_view name : known) found = found || name == key;
+    if (found) continue;
+    std::string names;
+    for (std::string_view name : known) names += (names.empty() ? "" : ", ") + std::string(name);
+    at.Fail("unknown field '" + Printable(key) + "' (known: " + names + ")");
+  }
+}
+
+double YamlReader::Number() const {
+  if (!node_.IsScalar()) Fail("must be a number");
+  double value = 0.0;
+  if (!YAML::convert<double>::decode(node_, value)) {
+    Fail("must be a number, got '" + Printable(node_.Scalar()) + "'");
+  }
+  if (std::isnan(value)) Fail("must be a number, got NaN");
+  return value;
+}
+
+double YamlReader::Number(double min, double max) const {
+  const double value = Number();
+  if (!(value >= min && value <= max)) {
+    Fail("must be in [" + FormatNumber(min) + ", " + FormatNumber(max) + "], got " +
+         FormatNumber(value));
+  }
+  return value;
+}
+
+double YamlReader::Positive() const {
+  const double value = Number();
+  if (!(value > 0) || !std::isfinite(value)) {
+    Fail("must be a finite number > 0, got " + FormatNumber(value));
+  }
+  return value;
+}
+
+long long YamlReader::Integer(long long min, long long max) const {
+  if (!node_.IsScalar()) Fail("must be an integer");
+  // Plain decimal digits with an optional '-': yaml-cpp alone would read
+  // "010" as octal 8 and accept "0x10" and "+5".
+  const std::string& text = node_.Scalar();
+  const std::size_t digits = !text.empty() && text[0] == '-' ? 1 : 0;
+  bool decimal = text.size() > digits && text.size() - digits <= 18;
+  for (std::size_t i = digits; i < text.size(); ++i) decimal = decimal && std::isdigit(
+      static_cast<unsigned char>(text[i]));
+  if (!decimal) Fail("must be an integer (decimal digits), got '" + Printable(text) + "'");
+  const long long value = std::stoll(text);
+  if (value < min || value > max) {
+    Fail("must be in [" + std::to_string(min) + ", " + std::to_string(max) + "], got " +
+         std::to_string(value));
+  }
+  return value;
+}
+
+std::string YamlReader::String() const {
+  if (!node_.IsScalar()) Fail("must be a string");
+  return node_.Scalar();
+}
+
+bool YamlReader::Boolean() const {
+  bool value = false;
+  if (!node_.IsScalar() || !YAML::convert<bool>::decode(node_, value)) {
+    Fail("must be true or false");
+  }
+  return value;
+}
+
+Vec2 YamlReader::Point() const {
+  if (!node_.IsSequence() || node_.size() != 2) Fail("must be a point [x, y]");
+  const std::vector<YamlReader> xy = Elements();
+  Vec2 point(xy[0].Number(), xy[1].Number());
+  if (!point.allFinite()) Fail("must be a point of finite coordinates");
+  return point;
+}
+
+std::string YamlReader::Choice(std::initializer_list<std::string_view> choices) const {
+  const std::string value = String();
+  std::string names;
+  for (std::string_view choice : choices) {
+    if (choice == value) return value;
+    names += (names.empty() ? "" : ", ") + std::string(choice);
+  }
+  Fail("must be one of " + names + ", got '" + Printable(value) + "'");
+}
+
+}  // namespace foa::simulation::internal

@@ -1,0 +1,149 @@
+// `foa demo` end to end: the --json contract, the output folder, the table,
+// and bad input — a bad scenario file, a bad flag, an unknown name — as one
+// line on stderr, exit 2, and no output directory created or touched.
+#include <filesystem>
+#include <iterator>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "foa_cli_fixture.h"
+
+namespace foa::cli_testing {
+namespace {
+
+const std::string kExample = FOA_EXAMPLE_PLUGIN;
+
+class FoaDemoTest : public FoaTest {
+ protected:
+  // The lines of `text`.
+  static std::vector<std::string> Lines(const std::string& text) {
+    std::vector<std::string> lines;
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);) lines.push_back(line);
+    return lines;
+  }
+};
+
+TEST_F(FoaDemoTest, JsonFollowsTheContractAndTheFolderHoldsTheRun) {
+  const std::string out = PathOf("out");
+  const Outcome run = Run({"demo", "--steps", "4", "--seed", "9", "--json", "--out", out});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const nlohmann::json json = run.Json();
+  EXPECT_EQ(json["steps"], 4);
+  EXPECT_EQ(json["seed"], 9);
+  for (const char* name : {"greedy", "2-local"}) {
+    const nlohmann::json& strategy = json["strategies"][name];
+    for (const char* field :
+         {"mean_valid_tracks", "rmse", "untracked_target_steps", "assign_seconds_per_step"}) {
+      EXPECT_TRUE(strategy[field].is_number()) << name << " " << field << ": " << strategy;
+    }
+    // 10 targets over 4 steps: at most 40 untracked target-steps.
+    EXPECT_LE(strategy["untracked_target_steps"].get<int>(), 40) << name;
+  }
+  ASSERT_TRUE(json["improvement_percent"].is_number()) << json;
+  const double greedy = json["strategies"]["greedy"]["mean_valid_tracks"];
+  const double two_local = json["strategies"]["2-local"]["mean_valid_tracks"];
+  EXPECT_NEAR(json["improvement_percent"].get<double>(), 100 * (two_local - greedy) / greedy, 1e-9);
+
+  // The folder: the same summary, one CSV row per step and strategy, pictures.
+  EXPECT_EQ(ReadAll(out + "/summary.json"), run.out);
+  const std::vector<std::string> rows = Lines(ReadAll(out + "/steps.csv"));
+  ASSERT_EQ(rows.size(), 1u + 4 * 2);
+  EXPECT_EQ(rows[0].rfind("step,strategy,candidates,valid_tracks,greedy_tracks,tracked_targets,"
+                          "rmse,assign_seconds",
+                          0),
+            0u)
+      << rows[0];
+  EXPECT_EQ(rows[1].rfind("1,greedy,", 0), 0u) << rows[1];
+  EXPECT_EQ(rows[8].rfind("4,2-local,", 0), 0u) << rows[8];
+  for (const char* picture : {"scene.png", "valid_tracks.png", "scene.svg", "valid_tracks.svg"}) {
+    EXPECT_TRUE(fs::is_regular_file(out + "/" + picture)) << picture;
+  }
+  EXPECT_EQ(ReadAll(out + "/scene.png").substr(1, 3), "PNG");
+}
+
+TEST_F(FoaDemoTest, WithoutJsonItPrintsTheTableAndStillWritesTheFolder) {
+  const std::string out = PathOf("table-out");
+  const Outcome run = Run({"demo", "--steps", "3", "--out", out, "--threads", "2"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("valid tracks"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("2-local over greedy"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("wrote " + out), std::string::npos) << run.out;
+  EXPECT_TRUE(fs::is_regular_file(out + "/summary.json"));
+}
+
+TEST_F(FoaDemoTest, TheShippedScenarioFileIsTheDefault) {
+  const Outcome embedded = Run({"demo", "--steps", "2", "--json", "--out", PathOf("a")});
+  const Outcome file =
+      Run({"demo", "--scenario", std::string(FOA_TEST_DATA_DIR) + "/../../scenarios/demo.yaml",
+           "--steps", "2", "--json", "--out", PathOf("b")});
+  ASSERT_EQ(embedded.exit_code, 0) << embedded.err;
+  ASSERT_EQ(file.exit_code, 0) << file.err;
+  EXPECT_EQ(embedded.Json()["scenario"], "default");
+  for (const char* name : {"greedy", "2-local"}) {
+    for (const char* field : {"mean_candidates", "mean_valid_tracks", "rmse"}) {
+      EXPECT_EQ(embedded.Json()["strategies"][name][field], file.Json()["strategies"][name][field])
+          << name << " " << field;
+    }
+  }
+}
+
+// Line 4 holds the bad field; nothing is simulated or written.
+TEST_F(FoaDemoTest, ABadScenarioNamesLineAndFieldAndWritesNothing) {
+  const std::string scenario = Write("bad.yaml",
+                                     "steps: 3\n"
+                                     "scatter_cameras: {count: 4}\n"
+                                     "scatter_targets: {count: 2}\n"
+                                     "filter: {particles: 0}\n");
+  const std::string out = PathOf("never");
+  ExpectBadInput({"demo", "--scenario", scenario, "--out", out}, scenario + ":4",
+                 "/filter/particles", "got 0");
+  EXPECT_FALSE(fs::exists(out));
+
+  // An existing folder is left as it was.
+  const std::string kept = PathOf("kept");
+  fs::create_directory(kept);
+  Write("kept/steps.csv", "old\n");
+  ExpectBadInput({"demo", "--scenario", scenario, "--out", kept}, scenario + ":4",
+                 "/filter/particles", "got 0");
+  EXPECT_EQ(ReadAll(kept + "/steps.csv"), "old\n");
+  EXPECT_EQ(std::distance(fs::directory_iterator(kept), fs::directory_iterator()), 1);
+}
+
+TEST_F(FoaDemoTest, BadFlagsAndNamesAreOneLineErrors) {
+  const std::string out = PathOf("never");
+  ExpectBadInput({"demo", "--steps", "0", "--out", out}, "command line", "--steps",
+                 "[1, 100000000], got 0");
+  ExpectBadInput({"demo", "--steps", "2.5", "--out", out}, "command line", "--steps",
+                 "must be an integer");
+  ExpectBadInput({"demo", "--seed", "-3", "--out", out}, "command line", "--seed", "got '-3'");
+  ExpectBadInput({"demo", "--threads", "0", "--out", out}, "command line", "--threads",
+                 "[1, 1024]");
+  ExpectBadInput({"demo", "--metric", "no-such-metric", "--out", out}, "command line", "--metric",
+                 "unknown metric 'no-such-metric'");
+  const std::string scenario = Write("strategies.yaml",
+                                     "steps: 2\n"
+                                     "strategies: [greedy, no-such-assigner]\n"
+                                     "scatter_cameras: {count: 4}\n"
+                                     "scatter_targets: {count: 2}\n");
+  ExpectBadInput({"demo", "--scenario", scenario, "--out", out}, scenario, "/strategies/1",
+                 "unknown assigner 'no-such-assigner'");
+  ExpectBadInput({"demo", "--scenario", PathOf("missing.yaml"), "--out", out},
+                 PathOf("missing.yaml"), "", "cannot open");
+  EXPECT_FALSE(fs::exists(out));
+}
+
+// The example plugin's metric rates bearing pairs too (sqrt det P times a
+// range penalty, m^2).
+TEST_F(FoaDemoTest, APluginMetricDrivesTheDemo) {
+  const Outcome run = Run({"demo", "--plugin", kExample, "--metric", "long-range-penalty",
+                           "--steps", "3", "--json", "--out", PathOf("plugin")});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const nlohmann::json json = run.Json();
+  EXPECT_EQ(json["metric"], "long-range-penalty");
+  EXPECT_GT(json["strategies"]["greedy"]["mean_candidates"].get<double>(), 0.0) << json;
+}
+
+}  // namespace
+}  // namespace foa::cli_testing

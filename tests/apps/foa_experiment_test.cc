@@ -1,0 +1,140 @@
+// `foa experiment line|circle`: the --json contract, same seed same
+// numbers, the --out folder, scenario files, and bad input as one line with
+// exit 2 and nothing written.
+#include <filesystem>
+#include <set>
+
+#include "foa_cli_fixture.h"
+
+namespace foa::cli_testing {
+namespace {
+
+// The contract's object: experiment, steps, seed and per strategy mse,
+// variance (both finite, >= 0) and reassignments (at most (steps - 1) x
+// targets; 0 for static).
+void ExpectContract(const nlohmann::json& json, const std::string& experiment, int steps,
+                    std::uint64_t seed, const std::set<std::string>& strategies) {
+  EXPECT_EQ(json["experiment"], experiment);
+  EXPECT_EQ(json["steps"], steps);
+  EXPECT_EQ(json["seed"].get<std::uint64_t>(), seed);
+  const long long possible = json["possible_reassignments"].get<long long>();
+  EXPECT_EQ(possible, (steps - 1) * json["targets"].get<long long>());
+  std::set<std::string> names;
+  for (const auto& [name, figures] : json["strategies"].items()) {
+    names.insert(name);
+    EXPECT_GE(figures["mse"].get<double>(), 0.0) << name;
+    EXPECT_GE(figures["variance"].get<double>(), 0.0) << name;
+    EXPECT_GE(figures["reassignments"].get<long long>(), 0) << name;
+    EXPECT_LE(figures["reassignments"].get<long long>(), possible) << name;
+  }
+  EXPECT_EQ(names, strategies);
+  EXPECT_EQ(json["strategies"]["static"]["reassignments"], 0);
+}
+
+TEST_F(FoaTest, ExperimentJsonFollowsTheContract) {
+  const Outcome line = Run({"experiment", "line", "--steps", "300", "--json"});
+  ASSERT_EQ(line.exit_code, 0) << line.err;
+  EXPECT_EQ(std::count(line.out.begin(), line.out.end(), '\n'), 1);
+  ExpectContract(line.Json(), "line", 300, 1, {"static", "greedy", "line-2approx"});
+
+  const Outcome circle = Run({"experiment", "circle", "--steps", "200", "--seed", "5", "--json"});
+  ASSERT_EQ(circle.exit_code, 0) << circle.err;
+  ExpectContract(circle.Json(), "circle", 200, 5, {"static", "greedy", "circle-1.42"});
+}
+
+TEST_F(FoaTest, ExperimentSameSeedSameNumbers) {
+  const std::vector<std::string> arguments = {"experiment", "line", "--steps", "200", "--json"};
+  const Outcome first = Run(arguments);
+  const Outcome again = Run(arguments);
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  EXPECT_EQ(first.out, again.out);
+  std::vector<std::string> other = arguments;
+  other.insert(other.end(), {"--seed", "2"});
+  const Outcome different = Run(other);
+  ASSERT_EQ(different.exit_code, 0) << different.err;
+  EXPECT_NE(first.Json()["strategies"]["line-2approx"]["mse"],
+            different.Json()["strategies"]["line-2approx"]["mse"]);
+}
+
+TEST_F(FoaTest, ExperimentTablePrintsThePapersFigures) {
+  const Outcome run = Run({"experiment", "line", "--steps", "100"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  for (const char* text : {"3.2.3", "static", "greedy", "line-2approx", "15.30", "2.69"}) {
+    EXPECT_NE(run.out.find(text), std::string::npos) << text << "\n" << run.out;
+  }
+}
+
+TEST_F(FoaTest, ExperimentOutWritesTheFolder) {
+  const std::string out = PathOf("results/circle");
+  const Outcome run = Run({"experiment", "circle", "--steps", "120", "--out", out, "--json"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  std::set<std::string> files;
+  for (const auto& entry : fs::directory_iterator(out)) {
+    files.insert(entry.path().filename().string());
+  }
+  EXPECT_EQ(files,
+            (std::set<std::string>{"summary.json", "errors.csv", "errors.png", "errors.svg"}));
+  EXPECT_EQ(ReadAll(fs::path(out) / "summary.json"), run.out);
+  const std::string csv = ReadAll(fs::path(out) / "errors.csv");
+  // A header and one row per step and strategy.
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 120 * 3);
+  EXPECT_EQ(ReadAll(fs::path(out) / "errors.png").substr(1, 3), "PNG");
+
+  // Without --json the table, and where the files went.
+  const Outcome table = Run({"experiment", "circle", "--steps", "20", "--out", out});
+  ASSERT_EQ(table.exit_code, 0) << table.err;
+  EXPECT_NE(table.out.find("wrote " + out + "/: summary.json, errors.csv"), std::string::npos)
+      << table.out;
+}
+
+TEST_F(FoaTest, ExperimentReadsAScenarioAndTheFlagsOverrideIt) {
+  const std::string scenario =
+      Write("line.yaml", "steps: 40\nseed: 3\ntargets:\n  count: 2\n  step_sigma: 0.5\n");
+  const Outcome run = Run({"experiment", "line", "--scenario", scenario, "--json"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  ExpectContract(run.Json(), "line", 40, 3, {"static", "greedy", "line-2approx"});
+  EXPECT_EQ(run.Json()["targets"], 2);
+  const Outcome overridden =
+      Run({"experiment", "line", "--scenario", scenario, "--steps", "25", "--seed", "4", "--json"});
+  ASSERT_EQ(overridden.exit_code, 0) << overridden.err;
+  ExpectContract(overridden.Json(), "line", 25, 4, {"static", "greedy", "line-2approx"});
+}
+
+TEST_F(FoaTest, ExperimentBadScenarioIsOneLocatedLineAndWritesNothing) {
+  const std::string scenario =
+      Write("bad.yaml", "steps: 10\ncameras:\n  x: [0, 10, 20, 30]\n  colour: red\n");
+  const std::string out = PathOf("never");
+  ExpectBadInput({"experiment", "line", "--scenario", scenario, "--out", out}, scenario + ":4",
+                 "/cameras/colour", "unknown field 'colour'");
+  EXPECT_FALSE(fs::exists(out));
+
+  const std::string circle = Write("circle.yaml", "sensors:\n  count: 18\n");
+  ExpectBadInput({"experiment", "circle", "--scenario", circle, "--out", out}, circle + ":2",
+                 "/sensors/count", "multiple of 4");
+  EXPECT_FALSE(fs::exists(out));
+
+  ExpectBadInput({"experiment", "circle", "--scenario", PathOf("missing.yaml"), "--out", out},
+                 PathOf("missing.yaml"), "", "");
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST_F(FoaTest, ExperimentBadFlagsAreOneLineErrors) {
+  ExpectBadInput({"experiment", "line", "--steps", "abc"}, "command line", "--steps", "");
+  ExpectBadInput({"experiment", "line", "--steps", "0"}, "command line", "--steps", "[1, ");
+  ExpectBadInput({"experiment", "circle", "--steps", "2000000"}, "command line", "--steps",
+                 "1000000");
+  ExpectBadInput({"experiment", "circle", "--seed", "1.5"}, "command line", "--seed", "'1.5'");
+  ExpectBadInput({"experiment", "circle", "--seed", "-3"}, "command line", "--seed", "");
+  ExpectBadInput({"experiment", "line", "--out", ""}, "command line", "--out", "directory");
+  for (const std::vector<std::string>& arguments : {std::vector<std::string>{"experiment"},
+                                                    {"experiment", "square"},
+                                                    {"experiment", "line", "--colour", "red"}}) {
+    const Outcome run = Run(arguments);
+    EXPECT_EQ(run.exit_code, 2) << arguments.back();
+    EXPECT_TRUE(run.OneErrorLine()) << run.err;
+    EXPECT_TRUE(run.out.empty()) << run.out;
+  }
+}
+
+}  // namespace
+}  // namespace foa::cli_testing

@@ -1,0 +1,432 @@
+// Tests of the plane-scattered camera demo (foa/simulation/demo.h): the
+// paired design (same seed, same truth, same noise), determinism across
+// thread counts, greedy as a floor on the same candidates, an uncovered
+// target, hand-checkable figures on a tiny scene, bad names, and the files.
+#include "foa/simulation/demo.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "foa/input_error.h"
+#include "foa/simulation/demo_scenario.h"
+
+namespace foa::simulation {
+namespace {
+
+const std::string kScenarios = std::string(FOA_TEST_DATA_DIR) + "/../../scenarios";
+
+// Eight scattered cameras, four targets, few particles: a few milliseconds
+// a run, with real competition for the cameras.
+DemoScenario SmallScenario() {
+  return ParseDemoScenario(R"(
+name: small
+steps: 25
+seed: 7
+threshold: 2.0
+region: {min: [0, 0], max: [60, 60]}
+motion: {model: random-walk, step_sigma: 0.5}
+filter: {particles: 200, initial_sigma: 1.0}
+scatter_cameras: {count: 8, fov_deg: 180, range: 50, sigma_deg: 1}
+occluders:
+  - {disc: {center: [30, 30], radius: 4}}
+scatter_targets: {count: 4}
+)",
+                           "small.yaml");
+}
+
+// The figures that do not depend on timing.
+void ExpectSameRecords(const DemoResult& a, const DemoResult& b) {
+  ASSERT_EQ(a.records.size(), b.records.size());
+  for (std::size_t i = 0; i < a.records.size(); ++i) {
+    const DemoStepRecord& x = a.records[i];
+    const DemoStepRecord& y = b.records[i];
+    EXPECT_EQ(x.step, y.step) << i;
+    EXPECT_EQ(x.strategy, y.strategy) << i;
+    EXPECT_EQ(x.candidates, y.candidates) << i;
+    EXPECT_EQ(x.valid_tracks, y.valid_tracks) << i;
+    EXPECT_EQ(x.greedy_tracks, y.greedy_tracks) << i;
+    EXPECT_EQ(x.tracked_targets, y.tracked_targets) << i;
+    EXPECT_EQ(x.weight_collapses, y.weight_collapses) << i;
+    EXPECT_EQ(x.rmse, y.rmse) << i;  // bit for bit
+  }
+  ASSERT_EQ(a.strategies.size(), b.strategies.size());
+  for (std::size_t s = 0; s < a.strategies.size(); ++s) {
+    EXPECT_EQ(a.strategies[s].rmse, b.strategies[s].rmse);
+    EXPECT_EQ(a.strategies[s].untracked_target_steps, b.strategies[s].untracked_target_steps);
+  }
+}
+
+TEST(Demo, SameSeedSameResults) {
+  const DemoScenario scenario = SmallScenario();
+  const DemoResult first = RunDemo(scenario);
+  ExpectSameRecords(first, RunDemo(scenario));
+  // And a different seed is a different run (else the test above proves little).
+  DemoOptions options;
+  options.seed = 8;
+  const DemoResult other = RunDemo(scenario, options);
+  EXPECT_NE(first.strategies[0].rmse, other.strategies[0].rmse);
+}
+
+TEST(Demo, ThreadCountDoesNotChangeResults) {
+  const DemoScenario scenario = SmallScenario();
+  const DemoResult one = RunDemo(scenario);
+  for (int threads : {2, 3, 5}) {
+    SCOPED_TRACE(threads);
+    DemoOptions options;
+    options.num_threads = threads;
+    ExpectSameRecords(one, RunDemo(scenario, options));
+  }
+}
+
+TEST(Demo, RecordsAreStepMajorAndSummariesAddUp) {
+  const DemoResult result = RunDemo(SmallScenario());
+  ASSERT_EQ(result.strategies.size(), 2u);
+  EXPECT_EQ(result.strategies[0].name, "greedy");
+  EXPECT_EQ(result.strategies[1].name, "2-local");
+  ASSERT_EQ(result.records.size(), 25u * 2u);
+  for (int s = 0; s < 2; ++s) {
+    double valid = 0.0;
+    long long untracked = 0;
+    for (int step = 1; step <= 25; ++step) {
+      const DemoStepRecord& record = result.records[(step - 1) * 2 + s];
+      EXPECT_EQ(record.step, step);
+      EXPECT_EQ(record.strategy, s);
+      EXPECT_LE(record.valid_tracks, record.candidates);
+      EXPECT_LE(record.tracked_targets, record.valid_tracks) << "a target needs a track";
+      valid += record.valid_tracks;
+      untracked += 4 - record.tracked_targets;
+    }
+    EXPECT_DOUBLE_EQ(result.strategies[s].mean_valid_tracks, valid / 25);
+    EXPECT_EQ(result.strategies[s].untracked_target_steps, untracked);
+  }
+}
+
+TEST(Demo, GreedyIsAFloorOnTheSameCandidates) {
+  DemoScenario scenario = SmallScenario();
+  scenario.steps = 40;
+  const DemoResult result = RunDemo(scenario);
+  bool strictly_better_somewhere = false;
+  for (const DemoStepRecord& record : result.records) {
+    if (record.strategy == 0) {
+      EXPECT_EQ(record.greedy_tracks, record.valid_tracks) << "step " << record.step;
+    } else {
+      EXPECT_LE(record.greedy_tracks, record.valid_tracks) << "step " << record.step;
+      strictly_better_somewhere |= record.valid_tracks > record.greedy_tracks;
+    }
+  }
+  EXPECT_TRUE(strictly_better_somewhere) << "the scenario should let 2-local improve";
+  ASSERT_TRUE(result.PairedImprovementPercent().has_value());
+  EXPECT_GT(*result.PairedImprovementPercent(), 0.0);
+}
+
+// Step 1 is made on the priors propagated one step, with the same filter
+// seeds in both worlds: the same beliefs, so the same candidates, and greedy
+// picks the same tracks in both. Where 2-local finds no swap it returns
+// greedy's tracks, whose summed error then agrees to the bit: other particles
+// would change it.
+TEST(Demo, FirstStepHasTheSameCandidatesInBothWorlds) {
+  int same_answers = 0;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    DemoOptions options;
+    options.steps = 1;
+    options.seed = seed;
+    const DemoResult result = RunDemo(SmallScenario(), options);
+    const DemoStepRecord& greedy = result.records[0];
+    const DemoStepRecord& two_local = result.records[1];
+    EXPECT_EQ(greedy.candidates, two_local.candidates) << seed;
+    EXPECT_EQ(greedy.valid_tracks, two_local.greedy_tracks) << seed;
+    EXPECT_GE(two_local.valid_tracks, greedy.valid_tracks) << seed;
+    if (two_local.valid_tracks == greedy.valid_tracks) {
+      EXPECT_EQ(two_local.total_error, greedy.total_error) << seed;
+      EXPECT_GT(greedy.total_error, 0.0) << seed;
+      ++same_answers;
+    }
+  }
+  EXPECT_GT(same_answers, 0);
+}
+
+// Two cameras see target 0 and only it (their wedges point at it), two more
+// see target 1 and only it: each target has one candidate pair, which both
+// strategies take. The same tracks every step, the same noise: the worlds
+// are bit-identical (common random numbers).
+TEST(Demo, SameTracksGiveBitIdenticalWorlds) {
+  const DemoScenario scenario = ParseDemoScenario(R"(
+steps: 30
+seed: 3
+threshold: .inf
+region: {min: [0, 0], max: [100, 40]}
+motion: {model: random-walk, step_sigma: 0.3}
+filter: {particles: 300, initial_sigma: 1.0}
+cameras:
+  - {position: [0, 0], heading_deg: 45, fov_deg: 60, range: 40}
+  - {position: [40, 0], heading_deg: 135, fov_deg: 60, range: 40}
+  - {position: [60, 0], heading_deg: 45, fov_deg: 60, range: 40}
+  - {position: [100, 0], heading_deg: 135, fov_deg: 60, range: 40}
+targets:
+  - {position: [20, 20]}
+  - {position: [80, 20]}
+)",
+                                                  "pairs.yaml");
+  const DemoResult result = RunDemo(scenario);
+  for (int step = 0; step < 30; ++step) {
+    const DemoStepRecord& greedy = result.records[2 * step];
+    const DemoStepRecord& two_local = result.records[2 * step + 1];
+    EXPECT_EQ(greedy.valid_tracks, 2) << "step " << step + 1;
+    EXPECT_EQ(two_local.valid_tracks, 2) << "step " << step + 1;
+    EXPECT_EQ(greedy.rmse, two_local.rmse) << "step " << step + 1;
+  }
+  EXPECT_EQ(result.strategies[0].rmse, result.strategies[1].rmse);
+  ASSERT_TRUE(result.ImprovementPercent().has_value());
+  EXPECT_EQ(*result.ImprovementPercent(), 0.0);
+}
+
+// Target 1 is 80 m from two cameras of range 20: never a candidate, never
+// measured. Its filter keeps predicting: a random walk of 1 m per step and
+// axis from an initial sigma of 1 m has variance 1 + n per axis after n
+// steps (21 m^2 at n = 20), and nothing becomes NaN.
+TEST(Demo, AnUncoveredTargetIsUntrackedAndItsCovarianceGrows) {
+  const DemoScenario scenario = ParseDemoScenario(R"(
+steps: 20
+seed: 5
+threshold: .inf
+region: {min: [0, 0], max: [100, 100]}
+motion: {model: random-walk, step_sigma: 1.0}
+filter: {particles: 2000, initial_sigma: 1.0}
+cameras:
+  - {position: [0, 0], fov_deg: 360, range: 20}
+  - {position: [20, 0], fov_deg: 360, range: 20}
+targets:
+  - {position: [10, 8]}
+  - {position: [90, 90]}
+)",
+                                                  "uncovered.yaml");
+  const DemoResult result = RunDemo(scenario);
+  for (const DemoStepRecord& record : result.records) {
+    EXPECT_LE(record.tracked_targets, 1) << "step " << record.step;
+    EXPECT_TRUE(std::isfinite(record.rmse)) << "step " << record.step;
+  }
+  for (const DemoStrategySummary& summary : result.strategies) {
+    EXPECT_GE(summary.untracked_target_steps, 20) << summary.name;
+    EXPECT_TRUE(std::isfinite(summary.rmse)) << summary.name;
+  }
+  const TargetBelief& lost = result.snapshot.beliefs[1];
+  ASSERT_TRUE(lost.covariance.has_value());
+  // 2000 particles: a sample variance within about 3% (sqrt(2 / N)) of 21.
+  EXPECT_NEAR((*lost.covariance)(0, 0), 21.0, 0.15 * 21.0);
+  EXPECT_NEAR((*lost.covariance)(1, 1), 21.0, 0.15 * 21.0);
+  EXPECT_TRUE(lost.IsValid(nullptr));
+}
+
+// Two omnidirectional cameras 20 m apart and one target between them: one
+// candidate, taken every step by both strategies, each camera measuring.
+// The figures follow from the records by hand.
+TEST(Demo, TinySceneFiguresAreHandCheckable) {
+  const DemoScenario scenario = ParseDemoScenario(R"(
+name: tiny
+steps: 12
+seed: 2
+threshold: .inf
+region: {min: [0, 0], max: [20, 20]}
+motion: {model: random-walk, step_sigma: 0.2}
+filter: {particles: 500, initial_sigma: 0.5}
+cameras:
+  - {position: [0, 0], fov_deg: 360}
+  - {position: [20, 0], fov_deg: 360}
+targets:
+  - {position: [10, 10]}
+)",
+                                                  "tiny.yaml");
+  const DemoResult result = RunDemo(scenario);
+  ASSERT_EQ(result.records.size(), 24u);
+  double sum_of_squares = 0.0;
+  for (const DemoStepRecord& record : result.records) {
+    EXPECT_EQ(record.candidates, 1);
+    EXPECT_EQ(record.valid_tracks, 1);
+    EXPECT_EQ(record.greedy_tracks, 1);
+    EXPECT_EQ(record.tracked_targets, 1);
+    if (record.strategy == 0) sum_of_squares += record.rmse * record.rmse;
+  }
+  const DemoStrategySummary& greedy = result.strategies[0];
+  EXPECT_DOUBLE_EQ(greedy.mean_valid_tracks, 1.0);
+  EXPECT_EQ(greedy.untracked_target_steps, 0);
+  // One target: the summary RMSE is sqrt(mean over steps of rmse_t^2).
+  EXPECT_NEAR(greedy.rmse, std::sqrt(sum_of_squares / 12), 1e-12);
+  // Two 1-degree bearings at about 14 m and right angles: a spread of about
+  // 14 * 0.0175 = 0.25 m per axis; the filter does at least that well.
+  EXPECT_LT(greedy.rmse, 0.5);
+  // The last record of the last strategy is the snapshot's |estimate - truth|.
+  const DemoSnapshot& last = result.snapshot;
+  EXPECT_EQ(last.strategy, "2-local");
+  EXPECT_EQ(last.step, 12);
+  ASSERT_EQ(last.tracks.size(), 1u);
+  EXPECT_EQ(last.tracks[0].sensor_a, 0);
+  EXPECT_EQ(last.tracks[0].sensor_b, 1);
+  EXPECT_DOUBLE_EQ(result.records.back().rmse,
+                   (last.beliefs[0].mean - last.true_positions[0]).norm());
+  EXPECT_EQ(*result.ImprovementPercent(), 0.0);
+  EXPECT_EQ(*result.PairedImprovementPercent(), 0.0);
+
+  // The CSV: a header and one row per step and strategy, the rmse to 9
+  // digits.
+  std::istringstream csv(DemoStepsCsv(result));
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_EQ(line,
+            "step,strategy,candidates,valid_tracks,greedy_tracks,tracked_targets,rmse,"
+            "assign_seconds,filter_seconds,metric_seconds,build_seconds,weight_collapses,"
+            "total_error");
+  std::vector<std::string> rows;
+  while (std::getline(csv, line)) rows.push_back(line);
+  ASSERT_EQ(rows.size(), 24u);
+  EXPECT_EQ(rows[0].rfind("1,greedy,1,1,1,1,", 0), 0u) << rows[0];
+  EXPECT_EQ(rows[1].rfind("1,2-local,1,1,1,1,", 0), 0u) << rows[1];
+  const std::string first_rmse = rows[0].substr(std::string("1,greedy,1,1,1,1,").size());
+  EXPECT_NEAR(std::stod(first_rmse), result.records[0].rmse, 1e-8 * result.records[0].rmse);
+
+  // The JSON: the contract's fields, with the summary's values.
+  const nlohmann::json json = nlohmann::json::parse(DemoSummaryJson(result));
+  EXPECT_EQ(json["scenario"], "tiny");
+  EXPECT_EQ(json["steps"], 12);
+  EXPECT_EQ(json["seed"], 2);
+  EXPECT_EQ(json["metric"], "particle-expected");
+  EXPECT_EQ(json["cameras"], 2);
+  EXPECT_EQ(json["targets"], 1);
+  EXPECT_EQ(json["improvement_percent"], 0.0);
+  EXPECT_EQ(json["paired_improvement_percent"], 0.0);
+  for (const char* name : {"greedy", "2-local"}) {
+    const nlohmann::json& strategy = json["strategies"][name];
+    EXPECT_EQ(strategy["mean_valid_tracks"], 1.0) << name;
+    EXPECT_EQ(strategy["untracked_target_steps"], 0) << name;
+    EXPECT_GE(strategy["assign_seconds_per_step"].get<double>(), 0.0) << name;
+    for (const char* part : {"filter", "metric", "build", "assign"}) {
+      EXPECT_GE(strategy["seconds"][part].get<double>(), 0.0) << name << " " << part;
+    }
+  }
+  EXPECT_EQ(json["strategies"]["greedy"]["rmse"].get<double>(), greedy.rmse);
+}
+
+TEST(Demo, ImprovementIsNullWithoutBothStrategies) {
+  DemoScenario scenario = SmallScenario();
+  scenario.strategies = {"2-local"};
+  scenario.steps = 3;
+  const DemoResult result = RunDemo(scenario);
+  EXPECT_FALSE(result.ImprovementPercent().has_value());
+  EXPECT_FALSE(result.PairedImprovementPercent().has_value());
+  const nlohmann::json json = nlohmann::json::parse(DemoSummaryJson(result));
+  EXPECT_TRUE(json["improvement_percent"].is_null());
+  EXPECT_EQ(result.records.size(), 3u);
+}
+
+// Progress counts world-steps (steps x strategies), rises, ends at the
+// total, and is reported about a hundred times at most.
+TEST(Demo, ProgressRisesToTheTotal) {
+  for (int threads : {1, 2}) {
+    std::vector<std::pair<long long, long long>> calls;
+    DemoOptions options;
+    options.steps = 150;
+    options.num_threads = threads;
+    options.progress = [&calls](long long done, long long total) {
+      calls.emplace_back(done, total);
+    };
+    DemoScenario scenario = SmallScenario();
+    scenario.particles_per_target = 20;
+    RunDemo(scenario, options);
+    ASSERT_FALSE(calls.empty());
+    EXPECT_LE(calls.size(), 102u) << threads;
+    EXPECT_EQ(calls.back(), std::make_pair(300LL, 300LL)) << threads;
+    for (std::size_t i = 1; i < calls.size(); ++i) {
+      EXPECT_LT(calls[i - 1].first, calls[i].first) << threads;
+      EXPECT_EQ(calls[i].second, 300) << threads;
+    }
+  }
+}
+
+// The what() of the InputError RunDemo throws.
+std::string ErrorOf(const DemoScenario& scenario, const DemoOptions& options = {}) {
+  try {
+    RunDemo(scenario, options);
+  } catch (const InputError& error) {
+    return error.what();
+  }
+  return "no error";
+}
+
+TEST(Demo, BadNamesAreInputErrorsNamingTheField) {
+  DemoScenario scenario = SmallScenario();
+  scenario.strategies = {"greedy", "no-such-assigner"};
+  std::string error = ErrorOf(scenario);
+  EXPECT_EQ(error.rfind("small.yaml: /strategies/1: unknown assigner 'no-such-assigner'", 0), 0u)
+      << error;
+  EXPECT_NE(error.find("2-local"), std::string::npos) << "lists the known names: " << error;
+
+  scenario.strategies = {"line-2approx"};  // min-error only
+  error = ErrorOf(scenario);
+  EXPECT_EQ(error.rfind("small.yaml: /strategies/0: ", 0), 0u) << error;
+  EXPECT_NE(error.find("does not maximise"), std::string::npos) << error;
+
+  scenario = SmallScenario();
+  scenario.metric = "no-such-metric";
+  error = ErrorOf(scenario);
+  EXPECT_EQ(error.rfind("small.yaml: /metric: unknown metric 'no-such-metric'", 0), 0u) << error;
+
+  DemoOptions options;
+  options.metric = "no-such-metric";
+  error = ErrorOf(SmallScenario(), options);
+  EXPECT_EQ(error.rfind("command line: --metric: unknown metric", 0), 0u) << error;
+
+  options = {};
+  options.num_threads = 0;
+  EXPECT_NE(ErrorOf(SmallScenario(), options).find("num_threads"), std::string::npos);
+}
+
+TEST(Demo, OutputsHoldTheDataAndThePictures) {
+  DemoOptions options;
+  options.steps = 6;
+  const DemoResult result = RunDemo(SmallScenario(), options);
+  const OutputFolder folder = DemoOutputs(result);
+  EXPECT_EQ(folder.names(),
+            (std::vector<std::string>{"steps.csv", "summary.json", "scene.png", "valid_tracks.png",
+                                      "scene.svg", "valid_tracks.svg"}));
+  const std::string& csv = folder.contents("steps.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 6 * 2);
+  EXPECT_EQ(folder.contents("summary.json"), DemoSummaryJson(result));
+  for (const char* png : {"scene.png", "valid_tracks.png"}) {
+    EXPECT_EQ(folder.contents(png).substr(1, 3), "PNG") << png;
+  }
+  for (const char* svg : {"scene.svg", "valid_tracks.svg"}) {
+    EXPECT_NE(folder.contents(svg).find("<svg"), std::string::npos) << svg;
+  }
+  EXPECT_NE(DemoTable(result).find("2-local over greedy"), std::string::npos);
+}
+
+// The shipped scenarios parse, with the sizes the docs promise, and the
+// default runs (a few steps, the paired floor holding).
+TEST(Demo, ShippedScenarios) {
+  const DemoScenario dense = LoadDemoScenario(kScenarios + "/demo-dense.yaml");
+  EXPECT_EQ(dense.scene.num_sensors(), 200);
+  EXPECT_EQ(dense.targets.size(), 100u);
+  EXPECT_EQ(dense.particles_per_target, 1000);
+
+  const DemoScenario fallback = DefaultDemoScenario();
+  EXPECT_EQ(fallback.scene.num_sensors(), 20);
+  EXPECT_EQ(fallback.targets.size(), 10u);
+  EXPECT_EQ(fallback.particles_per_target, 1000);
+  EXPECT_EQ(fallback.strategies, (std::vector<std::string>{"greedy", "2-local"}));
+  DemoOptions options;
+  options.steps = 5;
+  const DemoResult result = RunDemo(fallback, options);
+  for (const DemoStepRecord& record : result.records) {
+    EXPECT_LE(record.greedy_tracks, record.valid_tracks);
+    EXPECT_GT(record.candidates, 0);
+  }
+}
+
+}  // namespace
+}  // namespace foa::simulation

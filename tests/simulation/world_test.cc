@@ -1,0 +1,302 @@
+// The simulated world's pieces: regions, ground truth, common random
+// numbers, output folders and located YAML access.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+#include "foa/check.h"
+#include "foa/input_error.h"
+#include "foa/simulation/common_random_numbers.h"
+#include "foa/simulation/output_folder.h"
+#include "foa/simulation/region.h"
+#include "foa/simulation/trajectory.h"
+#include "internal/yaml_reader.h"
+#include "scratch_directory.h"
+
+namespace foa::simulation {
+namespace {
+
+TEST(RegionTest, BoxAndDiscContainTheirEdges) {
+  const Region box = Region::Box({0, 0}, {10, 5});
+  EXPECT_TRUE(box.Contains({10, 5}));
+  EXPECT_TRUE(box.Contains({0, 2.5}));
+  EXPECT_FALSE(box.Contains({10.001, 1}));
+  const Region disc = Region::Circle({1, 1}, 2);
+  EXPECT_TRUE(disc.Contains({3, 1}));             // on the circle
+  EXPECT_FALSE(disc.Contains({2.5, 2.5}));        // 1.5 sqrt 2 = 2.12 > 2
+  EXPECT_EQ(disc.min, Vec2(-1, -1));              // the bounding box
+  EXPECT_EQ(disc.max, Vec2(3, 3));
+}
+
+TEST(RegionTest, InvalidRegionsSayWhy) {
+  std::string why;
+  EXPECT_FALSE(Region::Box({0, 0}, {0, 5}).IsValid(&why));
+  EXPECT_NE(why.find("min must be below max"), std::string::npos);
+  EXPECT_FALSE(Region::Circle({0, 0}, 0).IsValid(&why));
+  EXPECT_NE(why.find("radius"), std::string::npos);
+  EXPECT_TRUE(Region::Circle({0, 0}, 1).IsValid(&why));
+}
+
+TEST(CommonRandomNumbersTest, MixBitsIsSplitMix64) {
+  // SplitMix64 seeded with 0 first returns 0xe220a8397b1dcdaf: the finaliser
+  // applied to 0 + the golden-ratio increment.
+  EXPECT_EQ(MixBits(0), 0xe220a8397b1dcdafULL);
+}
+
+TEST(CommonRandomNumbersTest, ADrawIsAFunctionOfItsKey) {
+  const CommonRandomNumbers a(7), b(7), other_seed(8);
+  EXPECT_EQ(a.Normal(3, 1, 2), b.Normal(3, 1, 2));
+  // Asked in another order, the same draw.
+  const double later = a.Normal(9, 0, 0);
+  EXPECT_EQ(a.Normal(3, 1, 2), b.Normal(3, 1, 2));
+  EXPECT_EQ(later, b.Normal(9, 0, 0));
+  // Any index changes it.
+  const double base = a.Normal(3, 1, 2, 0);
+  for (double changed : {a.Normal(4, 1, 2, 0), a.Normal(3, 2, 2, 0), a.Normal(3, 1, 3, 0),
+                         a.Normal(3, 1, 2, 1), other_seed.Normal(3, 1, 2, 0)}) {
+    EXPECT_NE(changed, base);
+  }
+}
+
+TEST(CommonRandomNumbersTest, NormalAndUniformHaveTheirMoments) {
+  // n = 200,000 draws: the sample mean of N(0, 1) has standard error
+  // 1 / sqrt(n) = 0.00224, the sample variance 0.00316 (sqrt(2 / n)); the
+  // uniform's mean 0.289 / sqrt(n) = 0.00065. Bounds are 5 standard errors.
+  const CommonRandomNumbers noise(42);
+  const int n = 200'000;
+  double sum = 0, sum_squares = 0, uniform_sum = 0;
+  for (int i = 0; i < n; ++i) {
+    const double x = noise.Normal(i / 100, i % 100, 3);
+    sum += x;
+    sum_squares += x * x;
+    const double u = noise.Uniform(i, 0, 0);
+    ASSERT_GT(u, 0.0);
+    ASSERT_LT(u, 1.0);
+    uniform_sum += u;
+  }
+  const double mean = sum / n;
+  EXPECT_NEAR(mean, 0.0, 5 * 0.00224);
+  EXPECT_NEAR(sum_squares / n - mean * mean, 1.0, 5 * 0.00316);
+  EXPECT_NEAR(uniform_sum / n, 0.5, 5 * 0.00065);
+}
+
+TrajectoryOptions WalkIn(const Region& region, double step_sigma) {
+  TrajectoryOptions options;
+  options.region = region;
+  options.step_sigma = step_sigma;
+  return options;
+}
+
+TEST(TrajectoryTest, RandomWalkStaysInItsRegionAndIsReproducible) {
+  const TrajectoryOptions options = WalkIn(Region::Circle({0, 0}, 5), 2.0);
+  const std::vector<TargetStart> starts = {{{0, 0}}, {{4.9, 0}}, {{0, -4.9}}};
+  const Trajectories truth = GenerateTrajectories(options, starts, 500, 3);
+  const Trajectories again = GenerateTrajectories(options, starts, 500, 3);
+  const Trajectories other = GenerateTrajectories(options, starts, 500, 4);
+  ASSERT_EQ(truth.num_steps(), 500);
+  ASSERT_EQ(truth.num_targets(), 3);
+  int moved = 0;
+  for (int step = 0; step <= 500; ++step) {
+    for (int target = 0; target < 3; ++target) {
+      EXPECT_TRUE(options.region.Contains(truth.position(step, target)));
+      EXPECT_EQ(truth.position(step, target), again.position(step, target));
+      if (step > 0) moved += truth.position(step, target) != truth.position(step - 1, target);
+    }
+  }
+  EXPECT_EQ(truth.position(0, 1), Vec2(4.9, 0));  // step 0 is the start
+  EXPECT_GT(moved, 1400);  // a step is refused only when both mirror images leave
+  EXPECT_NE(truth.position(500, 0), other.position(500, 0));
+}
+
+TEST(TrajectoryTest, RandomWalkStepsHaveTheStatedVariance) {
+  // Far from the walls no step is mirrored: each coordinate moves by
+  // N(0, 0.5^2). 4,000 steps x 2 axes: the sample variance's standard error
+  // is 0.25 sqrt(2 / 8000) = 0.0040; bound 5 of them.
+  const TrajectoryOptions options = WalkIn(Region::Box({-1e6, -1e6}, {1e6, 1e6}), 0.5);
+  const std::vector<TargetStart> start = {{{0, 0}}};
+  const Trajectories truth = GenerateTrajectories(options, start, 4000, 11);
+  double sum_squares = 0;
+  for (int step = 1; step <= 4000; ++step) {
+    sum_squares += (truth.position(step, 0) - truth.position(step - 1, 0)).squaredNorm();
+  }
+  EXPECT_NEAR(sum_squares / 8000, 0.25, 5 * 0.0040);
+}
+
+TEST(TrajectoryTest, NoiselessConstantVelocityBouncesOffTheWall) {
+  TrajectoryOptions options;
+  options.region = Region::Box({0, 0}, {10, 10});
+  options.motion = TruthMotion::kConstantVelocity;
+  options.acceleration_noise = 0.0;
+  const std::vector<TargetStart> start = {{{7, 5}, {1.5, 0}}};
+  const Trajectories truth = GenerateTrajectories(options, start, 4, 1);
+  // 7 -> 8.5 -> 10 (the wall is inside) -> 11.5 leaves, so it bounces to
+  // 10 - 1.5 = 8.5 with velocity -1.5 -> 7.
+  const std::vector<double> x = {7, 8.5, 10, 8.5, 7};
+  for (int step = 0; step <= 4; ++step) {
+    EXPECT_DOUBLE_EQ(truth.position(step, 0).x(), x[step]) << "step " << step;
+    EXPECT_DOUBLE_EQ(truth.position(step, 0).y(), 5.0);
+  }
+}
+
+TEST(TrajectoryTest, ConstantVelocityNoiseIsTheExactDiscretisation) {
+  // One step from rest with q = 0.3, dt = 2: the position's variance per
+  // axis is q dt^3 / 3 = 0.8. Over 10,000 targets x 2 axes the sample
+  // variance's standard error is 0.8 sqrt(2 / 20000) = 0.008; bound 5.
+  TrajectoryOptions options;
+  options.region = Region::Box({-1e6, -1e6}, {1e6, 1e6});
+  options.motion = TruthMotion::kConstantVelocity;
+  options.acceleration_noise = 0.3;
+  options.dt = 2.0;
+  const std::vector<TargetStart> starts(10'000);
+  const Trajectories truth = GenerateTrajectories(options, starts, 2, 5);
+  double first = 0, second = 0;
+  for (int target = 0; target < 10'000; ++target) {
+    first += truth.position(1, target).squaredNorm();
+    second += (truth.position(2, target) - truth.position(1, target)).squaredNorm();
+  }
+  EXPECT_NEAR(first / 20'000, 0.8, 5 * 0.008);
+  // The second step is v1 dt + a n, the velocity gained in the first step
+  // (variance q dt = 0.6 per axis, times dt^2 = 4) plus fresh noise
+  // independent of it (variance 0.8): 2.4 + 0.8 = 3.2 per axis.
+  EXPECT_NEAR(second / 20'000, 3.2, 5 * 3.2 * std::sqrt(2.0 / 20'000));
+}
+
+TEST(TrajectoryTest, AStartOutsideTheRegionIsABrokenPrecondition) {
+  const TrajectoryOptions options = WalkIn(Region::Box({0, 0}, {1, 1}), 0.1);
+  const std::vector<TargetStart> start = {{{2, 2}}};
+  EXPECT_THROW(GenerateTrajectories(options, start, 3, 1), InvariantError);
+}
+
+class OutputFolderTest : public ::testing::Test {
+ protected:
+  static std::string Read(const std::filesystem::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+  }
+  test_support::ScratchDirectory scratch_;
+};
+
+TEST_F(OutputFolderTest, WritesEveryFileIntoANewDirectory) {
+  OutputFolder out;
+  out.Add("a.csv", "1,2\n");
+  out.Add("b.json", "{}");
+  out.Add("a.csv", "3,4\n");  // replaces, keeps its place
+  EXPECT_EQ(out.names(), (std::vector<std::string>{"a.csv", "b.json"}));
+  EXPECT_EQ(out.contents("a.csv"), "3,4\n");
+  EXPECT_THROW(out.contents("c"), std::out_of_range);
+  const std::string directory = scratch_.PathOf("nested/out");
+  out.Write(directory);
+  EXPECT_EQ(Read(directory + "/a.csv"), "3,4\n");
+  EXPECT_EQ(Read(directory + "/b.json"), "{}");
+}
+
+TEST_F(OutputFolderTest, ADirectoryThatIsAFileIsAnInputError) {
+  std::ofstream(scratch_.PathOf("taken")) << "x";
+  OutputFolder out;
+  out.Add("a.csv", "1");
+  try {
+    out.Write(scratch_.PathOf("taken"));
+    FAIL() << "no error";
+  } catch (const InputError& error) {
+    EXPECT_EQ(error.source(), scratch_.PathOf("taken"));
+    EXPECT_NE(error.message().find("cannot create the output directory"), std::string::npos);
+  }
+  EXPECT_EQ(Read(scratch_.PathOf("taken")), "x");
+}
+
+TEST_F(OutputFolderTest, NamesArePlainFileNames) {
+  OutputFolder out;
+  EXPECT_THROW(out.Add("a/b.csv", ""), InvariantError);
+  EXPECT_THROW(out.Add("", ""), InvariantError);
+}
+
+using internal::YamlReader;
+
+// The what() of the InputError that `parse` throws.
+template <typename Parse>
+std::string ErrorOf(const Parse& parse) {
+  try {
+    parse();
+  } catch (const InputError& error) {
+    return error.what();
+  }
+  return "no error";
+}
+
+TEST(YamlReaderTest, ReadsTypedFields) {
+  const YamlReader root = YamlReader::Parse(
+      "steps: 20\nratio: 0.5\nname: walk\nflag: true\nat: [1, -2.5]\nlist: [3, 4]\n"
+      "far: .inf\n", "s.yaml");
+  EXPECT_EQ(root.Child("steps").Integer(1, 100), 20);
+  EXPECT_EQ(root.Child("ratio").Number(0, 1), 0.5);
+  EXPECT_EQ(root.Child("name").Choice({"walk", "run"}), "walk");
+  EXPECT_TRUE(root.Child("flag").Boolean());
+  EXPECT_EQ(root.Child("at").Point(), Vec2(1, -2.5));
+  EXPECT_TRUE(std::isinf(root.Child("far").Number()));
+  const std::vector<YamlReader> list = root.Child("list").Elements();
+  ASSERT_EQ(list.size(), 2u);
+  EXPECT_EQ(list[1].path(), "/list/1");
+  EXPECT_EQ(list[1].Integer(0, 10), 4);
+  EXPECT_FALSE(root.Find("missing").has_value());
+  EXPECT_TRUE(root.Has("steps"));
+}
+
+TEST(YamlReaderTest, ErrorsNameFileLineAndField) {
+  const std::string text =
+      "steps: 0\n"             // line 1
+      "camera:\n"              // line 2
+      "  fov_deg: wide\n"      // line 3
+      "  at: [1]\n"            // line 4
+      "  kind: lidar\n"        // line 5
+      "  colour: red\n";       // line 6
+  const YamlReader root = YamlReader::Parse(text, "s.yaml");
+  const YamlReader camera = root.Child("camera");
+  EXPECT_EQ(ErrorOf([&] { root.Child("steps").Integer(1, 9); }),
+            "s.yaml:1: /steps: must be in [1, 9], got 0");
+  EXPECT_EQ(ErrorOf([&] { camera.Child("fov_deg").Number(); }),
+            "s.yaml:3: /camera/fov_deg: must be a number, got 'wide'");
+  EXPECT_EQ(ErrorOf([&] { camera.Child("at").Point(); }),
+            "s.yaml:4: /camera/at: must be a point [x, y]");
+  EXPECT_EQ(ErrorOf([&] { camera.Child("kind").Choice({"bearing", "range"}); }),
+            "s.yaml:5: /camera/kind: must be one of bearing, range, got 'lidar'");
+  EXPECT_EQ(ErrorOf([&] { camera.RejectUnknownKeys({"fov_deg", "at", "kind"}); }),
+            "s.yaml:6: /camera/colour: unknown field 'colour' (known: fov_deg, at, kind)");
+  // A missing key is reported at the map that lacks it.
+  EXPECT_EQ(ErrorOf([&] { camera.Child("range"); }),
+            "s.yaml:3: /camera: missing field 'range'");
+  EXPECT_EQ(ErrorOf([&] { camera.Child("at").Positive(); }),
+            "s.yaml:4: /camera/at: must be a number");
+}
+
+TEST(YamlReaderTest, RepeatedKeysAndNonDecimalIntegersAreErrors) {
+  const YamlReader root = YamlReader::Parse("seed: 1\nsteps: 010\nhex: 0x10\nseed: 2\n", "s.yaml");
+  EXPECT_EQ(ErrorOf([&] { root.RejectUnknownKeys({"seed", "steps", "hex"}); }),
+            "s.yaml:4: /seed: field 'seed' is given twice");
+  EXPECT_EQ(root.Child("steps").Integer(0, 100), 10);  // decimal, not octal 8
+  EXPECT_EQ(ErrorOf([&] { root.Child("hex").Integer(0, 100); }),
+            "s.yaml:3: /hex: must be an integer (decimal digits), got '0x10'");
+  EXPECT_EQ(YamlReader::Parse("n: -12\n", "s.yaml").Child("n").Integer(-20, 0), -12);
+  // A quoted key with a newline stays on one line in the message.
+  const YamlReader quoted = YamlReader::Parse("\"a\\nb\": 1\n", "s.yaml");
+  EXPECT_EQ(ErrorOf([&] { quoted.RejectUnknownKeys({"c"}); }),
+            "s.yaml:1: /a?b: unknown field 'a?b' (known: c)");
+}
+
+TEST(YamlReaderTest, SyntaxErrorsAndEmptyDocuments) {
+  EXPECT_EQ(ErrorOf([] { YamlReader::Parse("a: 1\nb: [2\n", "bad.yaml"); }).rfind("bad.yaml:", 0),
+            0u);
+  EXPECT_NE(ErrorOf([] { YamlReader::Parse("a: 1\nb: [2\n", "bad.yaml"); }).find("not valid YAML"),
+            std::string::npos);
+  EXPECT_EQ(ErrorOf([] { YamlReader::Parse("", "e.yaml"); }), "e.yaml: empty scenario");
+  EXPECT_EQ(ErrorOf([] { YamlReader::Parse("- 1\n- 2\n", "l.yaml"); }),
+            "l.yaml:1: must be a map of fields");
+}
+
+}  // namespace
+}  // namespace foa::simulation
