@@ -318,8 +318,8 @@ std::vector<double> ParticleFilter<Motion>::weights() const {
 }
 
 template <MotionModel Motion>
-void ParticleFilter<Motion>::Moments(State* mean, StateMatrix* covariance) const {
-  const std::vector<double> w = weights();
+void ParticleFilter<Motion>::Moments(std::span<const double> w, State* mean,
+                                     StateMatrix* covariance) const {
   const int n = options_.num_particles;
   State m = State::Zero();
   for (int k = 0; k < kStateSize; ++k) {
@@ -346,29 +346,30 @@ void ParticleFilter<Motion>::Moments(State* mean, StateMatrix* covariance) const
 template <MotionModel Motion>
 typename ParticleFilter<Motion>::State ParticleFilter<Motion>::mean() const {
   State m;
-  Moments(&m, nullptr);
+  Moments(weights(), &m, nullptr);
   return m;
 }
 
 template <MotionModel Motion>
 typename ParticleFilter<Motion>::StateMatrix ParticleFilter<Motion>::covariance() const {
   StateMatrix c;
-  Moments(nullptr, &c);
+  Moments(weights(), nullptr, &c);
   return c;
 }
 
 template <MotionModel Motion>
 TargetBelief ParticleFilter<Motion>::belief() const {
+  // One pass of exp() for the moments and the belief's weights alike.
+  const std::vector<double> w = weights();
   State m;
   StateMatrix c;
-  Moments(&m, &c);
+  Moments(w, &m, &c);
   TargetBelief belief;
   belief.mean = m.template head<2>();
   belief.covariance = c.template topLeftCorner<2, 2>();
   const int n = options_.num_particles;
   belief.particles.resize(2, n);
   for (int i = 0; i < n; ++i) belief.particles.col(i) = Vec2(state_[0][i], state_[1][i]);
-  const std::vector<double> w = weights();
   belief.weights = Eigen::Map<const Eigen::VectorXd>(w.data(), n);
   return belief;
 }
@@ -377,7 +378,7 @@ template <MotionModel Motion>
 void ParticleFilter<Motion>::Respread() {
   State m;
   StateMatrix c;
-  Moments(&m, &c);
+  Moments(weights(), &m, &c);
   Transform(StateMatrix::Zero(), m,
             options_.recovery_inflation * internal::SquareRoot(internal::Symmetrized(c)));
   std::fill(log_weights_.begin(), log_weights_.end(), 0.0);

@@ -19,6 +19,32 @@ void ExtendGreedily(std::span<const int> order, PackingOwners& owners, std::vect
 
 void ExtendGreedilyByError(const CandidateSet& candidates, PackingOwners& owners,
                            std::vector<int>* packing) {
+  struct Survivor {
+    double error;
+    std::int32_t id;
+  };
+  auto by_error_then_id = [](const Survivor& x, const Survivor& y) {
+    return x.error < y.error || (x.error == y.error && x.id < y.id);
+  };
+  auto take_in_order = [&owners, packing](const std::vector<Survivor>& survivors) {
+    for (const Survivor& survivor : survivors) {
+      if (owners.IsFree(survivor.id)) {
+        owners.Take(survivor.id);
+        packing->push_back(survivor.id);
+      }
+    }
+  };
+  // Below this many candidates one sort is cheaper than zeroing and scanning
+  // the 2^15 buckets (about 0.05 ms); the order, so the packing, is the same.
+  constexpr int kDirectSortSize = 4096;
+  if (candidates.size() < kDirectSortSize) {
+    std::vector<Survivor> all(candidates.size());
+    for (int id = 0; id < candidates.size(); ++id) all[id] = {candidates[id].error, id};
+    std::sort(all.begin(), all.end(), by_error_then_id);
+    take_in_order(all);
+    return;
+  }
+
   // The top 16 bits of an error >= +0 (sign 0, 11 exponent bits, 4 mantissa
   // bits) number its bucket; buckets ascend with the error. (CandidateSet
   // stores -0.0 as +0.0, whose bits are all zero.)
@@ -29,10 +55,6 @@ void ExtendGreedilyByError(const CandidateSet& candidates, PackingOwners& owners
   };
   struct Entry {
     std::int32_t sensor_a, sensor_b, target, id;
-  };
-  struct Survivor {
-    double error;
-    std::int32_t id;
   };
   std::vector<std::uint32_t> begin(kBuckets + 1, 0);
   for (const CandidateTrack& track : candidates.tracks()) ++begin[bucket_of(track.error) + 1];
@@ -60,18 +82,10 @@ void ExtendGreedilyByError(const CandidateSet& candidates, PackingOwners& owners
     }
     // Survivors come in id order, so a bucket of equal errors is in order
     // already: only buckets of distinct errors are sorted.
-    auto by_error_then_id = [](const Survivor& x, const Survivor& y) {
-      return x.error < y.error || (x.error == y.error && x.id < y.id);
-    };
     if (!std::is_sorted(survivors.begin(), survivors.end(), by_error_then_id)) {
       std::sort(survivors.begin(), survivors.end(), by_error_then_id);
     }
-    for (const Survivor& survivor : survivors) {
-      if (owners.IsFree(survivor.id)) {
-        owners.Take(survivor.id);
-        packing->push_back(survivor.id);
-      }
-    }
+    take_in_order(survivors);
   }
 }
 

@@ -105,7 +105,9 @@ void ExtendGreedily(std::span<const int> order, PackingOwners& owners, std::vect
 // of a binade per bucket), and a bucket's candidates that already conflict
 // with the packing when its turn comes are dropped before the exact
 // (error, id) sort of the rest. Reads the candidates twice in order and
-// writes one copy; O(N) plus the sorts of the surviving candidates.
+// writes one copy; O(N) plus the sorts of the surviving candidates. Below
+// 4,096 candidates one plain (error, id) sort replaces the 2^15 buckets,
+// whose fixed cost (about 0.05 ms) would dominate: O(N log N) on small N.
 void ExtendGreedilyByError(const CandidateSet& candidates, PackingOwners& owners,
                            std::vector<int>* packing);
 

@@ -123,13 +123,15 @@ TEST(GreedyAssignerTest, EqualErrorsGoToTheLowerId) {
 TEST(GreedyAssignerTest, BucketedScanIsTheGreedyPackingOverTheWholeDoubleRange) {
   // Errors over the whole double range with many ties, so that the error
   // buckets range from the first to the last and equal errors must keep id
-  // order; 40 sensors leave room for up to 20 tracks.
+  // order; 40 sensors leave room for up to 20 tracks. 150 targets make about
+  // 5,850 candidates, above the 4,096 below which one plain sort replaces
+  // the buckets (the small instances of the other tests take that path).
   const double special[] = {0.0, -0.0,  std::numeric_limits<double>::denorm_min(), 1e-300, 0.5,
                             1.0, 1e299, kMaxTrackError};
   for (std::uint64_t seed = 0; seed < 20; ++seed) {
     std::mt19937_64 rng(seed);
     std::vector<CandidateTrack> tracks;
-    for (int target = 0; target < 60; ++target) {
+    for (int target = 0; target < 150; ++target) {
       for (int a = 0; a < 40; ++a) {
         for (int b = a + 1; b < 40; ++b) {
           if (testing::Uniform01(rng) > 0.05) continue;
@@ -140,7 +142,8 @@ TEST(GreedyAssignerTest, BucketedScanIsTheGreedyPackingOverTheWholeDoubleRange) 
         }
       }
     }
-    const CandidateSet candidates(40, 60, std::move(tracks));
+    const CandidateSet candidates(40, 150, std::move(tracks));
+    ASSERT_GE(candidates.size(), 4096);
     ExpectGreedyPackingOf(candidates, AscendingRanks(candidates),
                           Solve(GreedyAssigner(), candidates));
   }

@@ -148,8 +148,9 @@ class ParticleFilter final : public Filter {
   // returns the effective sample size.
   double Exponentiate(const std::vector<double>& log_weights, double max_log_weight,
                       std::vector<double>* weights, double* sum) const;
-  // Weighted mean and covariance of the state (either may be null).
-  void Moments(State* mean, StateMatrix* covariance) const;
+  // Mean and covariance of the state under the normalised `weights` (either
+  // output may be null).
+  void Moments(std::span<const double> weights, State* mean, StateMatrix* covariance) const;
   // Draws the particles afresh from N(mean, inflation^2 covariance) of the
   // current cloud, equally weighted.
   void Respread();
