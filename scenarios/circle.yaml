@@ -4,7 +4,7 @@
 # like this one, in which every key is optional (a missing key keeps the
 # value below) and an unknown key is an error. Units: metres, seconds.
 steps: 10000          # time steps, 1 to 1000000
-seed: 1               # the truth, the starts and the noise; same seed, same numbers
+seed: 1               # truth, starts and noise, 0 to 2^64 - 1; same seed, same numbers
 dt: 1.0               # seconds per step
 sensors:
   count: 16           # range sensors, a multiple of 4, equally spaced; sensor 0 at angle 0

@@ -4,7 +4,7 @@
 # in which every key is optional (a missing key keeps the value below) and
 # an unknown key is an error. Units: metres, degrees, one step per time unit.
 steps: 10000          # time steps, 1 to 1000000
-seed: 1               # the truth, the starts and the noise; same seed, same numbers
+seed: 1               # truth, starts and noise, 0 to 2^64 - 1; same seed, same numbers
 cameras:
   # Bearing cameras on the line y = 0, looking along +y (180 degree field of
   # view), equally spaced: 10 m apart, a 90 m span.

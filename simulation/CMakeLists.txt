@@ -26,6 +26,7 @@ endfunction()
 foa_add_simulation_library(world
   src/common_random_numbers.cc
   src/output_folder.cc
+  src/progress.cc
   src/region.cc
   src/trajectory.cc
   src/yaml_reader.cc)
@@ -59,7 +60,7 @@ foa_add_simulation_library(experiment
   src/experiment_scenario.cc)
 target_link_libraries(foa_simulation_experiment
   PUBLIC foa_simulation_world foa_simulation_pictures foa::filters foa::plugins
-  PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
+  PRIVATE yaml-cpp nlohmann_json::nlohmann_json fmt::fmt)
 
 add_library(foa_simulation INTERFACE)
 add_library(foa::simulation ALIAS foa_simulation)

@@ -1,12 +1,12 @@
 #include "bench_commands.h"
 
 #include <memory>
-
 #include <nlohmann/json.hpp>
 
-#include "foa/filters/particle_filter_benchmark.h"
-#include "foa/simulation/demo.h"
 #include "circle/circle_benchmark.h"
+#include "foa/filters/particle_filter_benchmark.h"
+#include "foa/logger.h"
+#include "foa/simulation/demo.h"
 #include "line/line_benchmark.h"
 #include "metrics/metric_benchmark.h"
 
@@ -25,7 +25,13 @@ struct BenchOptions {
 
 // `foa bench demo`: RunDemo() without pictures; steps per second count one
 // step of every strategy's world together, as the demo's goal does.
-nlohmann::ordered_json BenchDemo(const BenchOptions& options) {
+// `log_level_given`: whether --log-level was on the command line.
+nlohmann::ordered_json BenchDemo(const BenchOptions& options, bool log_level_given) {
+  // As `foa demo` does (demo_command.cc): a bench prints its JSON line and
+  // nothing else, and the filters' weight-collapse recoveries would each
+  // print a warning on stderr; so unless --log-level asked for them, the
+  // library logs errors only.
+  if (!log_level_given) foa::logger()->set_level(spdlog::level::err);
   const foa::simulation::DemoScenario scenario =
       options.scenario.empty() ? foa::simulation::DefaultDemoScenario()
                                : foa::simulation::LoadDemoScenario(options.scenario);
@@ -92,8 +98,7 @@ std::function<std::string()> AddBenchCommands(CLI::App* app, CLI::App** bench) {
   demo->add_option("--scenario", options->scenario,
                    "Demo scenario YAML (default: the embedded scenarios/demo.yaml)")
       ->type_name("FILE");
-  demo->add_option("--steps", options->demo_steps,
-                   "Steps, 1 to 10^7 (default: the scenario's)")
+  demo->add_option("--steps", options->demo_steps, "Steps, 1 to 10^7 (default: the scenario's)")
       ->check(CLI::Range(1, 10'000'000));
   demo->add_option("--threads", options->threads,
                    "Threads: the worlds side by side, then the builder, 1 to 1024 (default 1)")
@@ -103,10 +108,11 @@ std::function<std::string()> AddBenchCommands(CLI::App* app, CLI::App** bench) {
         ->check(CLI::NonNegativeNumber);
   }
 
-  return [options, pf, metric, line, circle, demo]() -> std::string {
+  return [app, options, pf, metric, line, circle, demo]() -> std::string {
     nlohmann::ordered_json out;
     if (demo->parsed()) {
-      out = BenchDemo(*options);
+      const CLI::Option* log_level = app->get_option_no_throw("--log-level");
+      out = BenchDemo(*options, log_level != nullptr && log_level->count() > 0);
     } else if (pf->parsed()) {
       const foa::filters::ParticleFilterBenchmarkResult result =
           foa::filters::RunParticleFilterBenchmark(options->particles, options->steps,

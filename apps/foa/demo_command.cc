@@ -39,12 +39,6 @@ struct DemoFlags {
   throw foa::InputError("command line", option, message);
 }
 
-std::string FileList(const foa::simulation::OutputFolder& folder) {
-  std::string list;
-  for (const std::string& name : folder.names()) list += (list.empty() ? "" : ", ") + name;
-  return list;
-}
-
 }  // namespace
 
 std::function<std::string()> AddDemoCommand(CLI::App* app, CLI::App** demo,
@@ -122,6 +116,8 @@ std::function<std::string()> AddDemoCommand(CLI::App* app, CLI::App** demo,
       options.metric = flags->metric;
     }
     if (flags->out.empty()) Fail("--out", "needs a directory name");
+    // A --out that can never be a directory fails now, not after the run.
+    foa::simulation::OutputFolder::CheckDirectory(flags->out);
     const bool from_file = flags->scenario_option->count() > 0;
     if (from_file && flags->scenario.empty()) Fail("--scenario", "needs a file name");
 
@@ -144,7 +140,7 @@ std::function<std::string()> AddDemoCommand(CLI::App* app, CLI::App** demo,
     const foa::simulation::OutputFolder folder = foa::simulation::DemoOutputs(result);
     folder.Write(flags->out);
     if (flags->json) return folder.contents("summary.json");
-    return foa::simulation::DemoTable(result) + "\nwrote " + flags->out + "/: " + FileList(folder) +
-           "\n";
+    return foa::simulation::DemoTable(result) + "\nwrote " + flags->out +
+           "/: " + foa::io::JoinNames(folder.names()) + "\n";
   };
 }

@@ -1,9 +1,9 @@
 #include "experiment_command.h"
 
 #include <array>
-#include <cstdint>
 #include <memory>
-#include <system_error>
+#include <string>
+#include <utility>
 
 #include "foa/input_error.h"
 #include "foa/io/commands.h"
@@ -22,6 +22,7 @@ struct ExperimentFlags {
   std::string seed;
   std::string out;
   bool json = false;
+  CLI::Option* scenario_option = nullptr;
   CLI::Option* steps_option = nullptr;
   CLI::Option* seed_option = nullptr;
   CLI::Option* out_option = nullptr;
@@ -33,12 +34,13 @@ struct ExperimentFlags {
 
 void AddFlags(ExperimentFlags* flags, const std::string& name) {
   CLI::App* command = flags->command;
-  command
-      ->add_option("--scenario", flags->scenario,
-                   "The scenario YAML file (default: the built-in one, the same as "
-                   "scenarios/" +
-                       name + ".yaml)")
-      ->type_name("FILE");
+  flags->scenario_option =
+      command
+          ->add_option("--scenario", flags->scenario,
+                       "The scenario YAML file (default: the built-in one, the same as "
+                       "scenarios/" +
+                           name + ".yaml)")
+          ->type_name("FILE");
   flags->steps_option =
       command
           ->add_option("--steps", flags->steps,
@@ -65,10 +67,9 @@ void AddFlags(ExperimentFlags* flags, const std::string& name) {
 
 }  // namespace
 
-std::function<std::string()> AddExperimentCommand(CLI::App* app, CLI::App** experiment,
-                                                  const foa::AssignerRegistry& /*assigners*/) {
+std::function<std::string()> AddExperimentCommand(CLI::App* app, CLI::App** experiment) {
   // The experiments run the paper's fixed strategies (docs/experiments.md),
-  // so the registry is not consulted.
+  // so no registry is consulted.
   *experiment = app->add_subcommand(
       "experiment",
       "The paper's tracking experiments: cameras on a line (3.2.3) and range sensors on a "
@@ -101,14 +102,19 @@ std::function<std::string()> AddExperimentCommand(CLI::App* app, CLI::App** expe
     // The options first, so that a typo fails before any work.
     foa::simulation::ExperimentRequest request;
     request.experiment = flags->command->get_name();
+    if (flags->scenario_option->count() > 0 && flags->scenario.empty()) {
+      Fail("--scenario", "needs a file name");
+    }
     request.scenario_path = flags->scenario;
     if (flags->steps_option->count() > 0)
       request.steps = foa::io::ParseIntegerOption("--steps", flags->steps, 1,
                                                   foa::simulation::kMaxExperimentSteps);
     if (flags->seed_option->count() > 0)
       request.seed = foa::io::ParseSeedOption("--seed", flags->seed);
-    if (flags->out_option->count() > 0 && flags->out.empty()) {
-      Fail("--out", "needs a directory name");
+    if (flags->out_option->count() > 0) {
+      if (flags->out.empty()) Fail("--out", "needs a directory name");
+      // A --out that can never be written fails now, not after the run.
+      foa::simulation::OutputFolder::CheckDirectory(flags->out);
     }
 
     foa::simulation::ExperimentResult result;
@@ -123,9 +129,7 @@ std::function<std::string()> AddExperimentCommand(CLI::App* app, CLI::App** expe
       const foa::simulation::OutputFolder folder = foa::simulation::ExperimentOutput(result);
       folder.Write(flags->out);
       if (!flags->json) {
-        std::string names;
-        for (const std::string& name : folder.names()) names += (names.empty() ? "" : ", ") + name;
-        text += "wrote " + flags->out + "/: " + names + "\n";
+        text += "wrote " + flags->out + "/: " + foa::io::JoinNames(folder.names()) + "\n";
       }
     }
     return text;

@@ -9,11 +9,8 @@
 
 #include <CLI/CLI.hpp>
 
-#include "foa/registry.h"
-
 // Adds the `experiment` command and its subcommands to `app`. After
 // parsing, the returned function runs the chosen experiment, writes its
 // output folder when --out is given, and returns what goes to stdout; it is
 // only to be called when `experiment` was parsed.
-std::function<std::string()> AddExperimentCommand(CLI::App* app, CLI::App** experiment,
-                                                  const foa::AssignerRegistry& assigners);
+std::function<std::string()> AddExperimentCommand(CLI::App* app, CLI::App** experiment);

@@ -1,6 +1,7 @@
 // foa: the command line — `foa demo`, `foa experiment`, `foa solve`,
-// `foa assigners`, `foa metrics`, `foa bench` (docs/cli.md). This file only wires arguments to foa::io's commands and to
-// the plugin loader.
+// `foa assigners`, `foa metrics` and `foa bench` (docs/cli.md). This file
+// wires the commands' flags (the commands themselves are library code:
+// foa::io, foa::simulation) and loads the --plugin libraries.
 //
 // Exit status: 0 on success; 2 on bad input or options, with one line on
 // stderr ("file: /json/pointer: what is wrong") and no output file written;
@@ -25,12 +26,6 @@ namespace {
 
 constexpr int kExitBadInput = 2;
 constexpr int kExitInternalError = 1;
-
-std::string Join(const std::vector<std::string>& names) {
-  std::string joined;
-  for (const std::string& name : names) joined += (joined.empty() ? "" : ", ") + name;
-  return joined;
-}
 
 // Adds `--plugin LIB`, repeatable, to a command that takes a metric or an
 // assigner name; the paths collect in `paths`, in command-line order.
@@ -80,7 +75,7 @@ int Run(int argc, char** argv) {
   solve->add_option("INSTANCE", options.instance_path, "Instance JSON file")->required();
   solve
       ->add_option("--assigner", options.assigner,
-                   "Assignment algorithm: " + Join(assigners.names()) +
+                   "Assignment algorithm: " + foa::io::JoinNames(assigners.names()) +
                        ", or one a --plugin adds (default 2-local; see `foa assigners`)")
       ->type_name("NAME");
   solve
@@ -116,7 +111,7 @@ int Run(int argc, char** argv) {
   threads_option->type_name("N");
   CLI::Option* metric_option = solve->add_option(
       "--metric", metric,
-      "Error metric for a scene, overriding the file's: " + Join(metrics.names()) +
+      "Error metric for a scene, overriding the file's: " + foa::io::JoinNames(metrics.names()) +
           ", or one a --plugin adds (default: the file's, else posterior-det)");
   metric_option->type_name("NAME");
   CLI::Option* out_option = solve->add_option(
@@ -131,7 +126,7 @@ int Run(int argc, char** argv) {
   CLI::App* demo = nullptr;
   const auto run_demo = AddDemoCommand(&app, &demo, metrics, assigners, &plugin_paths);
   CLI::App* experiment = nullptr;
-  const auto run_experiment = AddExperimentCommand(&app, &experiment, assigners);
+  const auto run_experiment = AddExperimentCommand(&app, &experiment);
   CLI::App* bench = nullptr;
   const auto run_bench = AddBenchCommands(&app, &bench);
 

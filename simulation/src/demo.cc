@@ -17,11 +17,14 @@
 #include "foa/check.h"
 #include "foa/error_metric.h"
 #include "foa/filters/filter_factory.h"
+#include "foa/filters/measurement.h"
+#include "foa/filters/particle_filter.h"
 #include "foa/input_error.h"
 #include "foa/io/commands.h"
 #include "foa/simulation/common_random_numbers.h"
 #include "foa/simulation/trajectory.h"
 #include "foa/valid_track_builder.h"
+#include "internal/yaml_reader.h"
 
 namespace foa::simulation {
 namespace {
@@ -74,6 +77,18 @@ class TimedMetric final : public ErrorMetric {
   mutable std::atomic<long long> nanoseconds_{0};
 };
 
+// "<source>:<line>" when the line is known (> 0), else the source alone.
+std::string Located(const std::string& source, int line) {
+  return line > 0 ? source + ":" + std::to_string(line) : source;
+}
+
+// Where strategy i came from, for its errors: the file and its line when the
+// parser recorded them for these very strategies (demo_scenario.h, warning 3).
+std::string StrategySource(const DemoScenario& scenario, std::size_t i) {
+  const bool known = scenario.strategy_lines.size() == scenario.strategies.size();
+  return Located(scenario.source, known ? scenario.strategy_lines[i] : 0);
+}
+
 // Checks the names against the registries before anything runs; returns
 // the metric's name.
 std::string CheckNames(const DemoScenario& scenario, const DemoOptions& options,
@@ -81,7 +96,7 @@ std::string CheckNames(const DemoScenario& scenario, const DemoOptions& options,
   if (options.metric) {
     metrics.Create(*options.metric, "command line", "--metric");
   } else {
-    metrics.Create(scenario.metric, scenario.source, "/metric");
+    metrics.Create(scenario.metric, Located(scenario.source, scenario.metric_line), "/metric");
   }
   if (scenario.strategies.empty()) {
     throw InputError(scenario.source, "/strategies", "needs at least one assigner name");
@@ -89,13 +104,14 @@ std::string CheckNames(const DemoScenario& scenario, const DemoOptions& options,
   std::set<std::string> seen;
   for (std::size_t i = 0; i < scenario.strategies.size(); ++i) {
     const std::string& name = scenario.strategies[i];
+    const std::string source = StrategySource(scenario, i);
     const std::string location = "/strategies/" + std::to_string(i);
     if (!seen.insert(name).second) {
-      throw InputError(scenario.source, location, "'" + name + "' is listed twice");
+      throw InputError(source, location, "'" + name + "' is listed twice");
     }
-    const std::unique_ptr<Assigner> assigner = assigners.Create(name, scenario.source, location);
+    const std::unique_ptr<Assigner> assigner = assigners.Create(name, source, location);
     if (!assigner->traits().Supports(Objective::kMaxTracks)) {
-      throw InputError(scenario.source, location,
+      throw InputError(source, location,
                        "assigner '" + name + "' does not maximise the number of tracks");
     }
   }
@@ -122,6 +138,53 @@ void ValidateScenario(const DemoScenario& scenario) {
   }
 }
 
+// The bytes one particle of one world holds: the filter's state and its
+// resampling target (2 x state-size doubles, a structure of arrays), its
+// log-weight, posterior log-weight and weight (3 doubles), its resampling
+// ancestor (an int), and the belief the metric reads (x, y and weight: 3
+// doubles). 84 bytes for a random walk, 116 for constant velocity.
+double BytesPerParticle(TruthMotion motion) {
+  const int state_size = motion == TruthMotion::kRandomWalk ? 2 : 4;
+  return 8.0 * (2 * state_size + 3 + 3) + 4.0;
+}
+
+// Throws InputError when the run would hold more than kMaxDemoBytes at its
+// peak: the truth, (steps + 1) x targets positions of 16 bytes; the step
+// records, twice (each world's list, then DemoResult::records); and every
+// world's particles. The error names the part that dominates. (In double,
+// so that no product of the counts can overflow.)
+void CheckMemory(const DemoScenario& scenario, const DemoOptions& options, int steps) {
+  const double targets = static_cast<double>(scenario.targets.size());
+  const double worlds = static_cast<double>(scenario.strategies.size());
+  const double step_bytes =
+      (steps + 1.0) * targets * sizeof(Vec2) + 2.0 * steps * worlds * sizeof(DemoStepRecord);
+  const double particle_bytes =
+      worlds * targets * scenario.particles_per_target * BytesPerParticle(scenario.motion.motion);
+  const double bytes = step_bytes + particle_bytes;
+  if (bytes <= static_cast<double>(kMaxDemoBytes)) return;
+  constexpr double kGiB = 1024.0 * 1024.0 * 1024.0;
+  const std::string message =
+      "needs about " + internal::FormatNumber(std::round(10 * bytes / kGiB) / 10) +
+      " GiB of memory, more than the " +
+      internal::FormatNumber(static_cast<double>(kMaxDemoBytes) / kGiB) + " GiB limit";
+  if (particle_bytes >= step_bytes) throw InputError(scenario.source, "/filter/particles", message);
+  if (options.steps) throw InputError("command line", "--steps", message);
+  throw InputError(scenario.source, "/steps", message);
+}
+
+// A filter's position mean. belief() would also copy a particle filter's
+// particles and weights; mean() only sums over them in place.
+Vec2 PositionMean(const filters::Filter& filter) {
+  using filters::ParticleFilter;
+  if (const auto* pf = dynamic_cast<const ParticleFilter<filters::RandomWalk>*>(&filter)) {
+    return pf->mean();
+  }
+  if (const auto* pf = dynamic_cast<const ParticleFilter<filters::ConstantVelocity>*>(&filter)) {
+    return pf->mean().head<2>();
+  }
+  return filter.belief().mean;
+}
+
 // One strategy's world: a particle filter per target, and the step of the
 // paper's 3.5.1 loop. It reads the truth and the noise, shared by every
 // world, and owns everything else.
@@ -129,13 +192,15 @@ class World {
  public:
   World(const DemoScenario& scenario, const Trajectories& truth, const CommonRandomNumbers& noise,
         std::uint64_t seed, std::unique_ptr<ErrorMetric> metric, std::unique_ptr<Assigner> greedy,
-        std::unique_ptr<Assigner> strategy, std::string strategy_location, int builder_threads)
+        std::unique_ptr<Assigner> strategy, std::string strategy_source,
+        std::string strategy_location, int builder_threads)
       : scenario_(scenario),
         truth_(truth),
         noise_(noise),
         metric_(std::make_unique<TimedMetric>(std::move(metric))),
         greedy_(std::move(greedy)),
         strategy_(std::move(strategy)),
+        strategy_source_(std::move(strategy_source)),
         strategy_location_(std::move(strategy_location)),
         builder_(BuilderOptions(scenario.threshold, builder_threads)),
         builder_threads_(builder_threads),
@@ -209,7 +274,9 @@ class World {
     record.valid_tracks = assignment.num_tracks;
     record.total_error = assignment.total_error;
 
-    // 4. Each assigned camera that truly sees its target measures its bearing.
+    // 4. Each assigned sensor that truly sees its target measures it: its
+    //    model h of the truth (a camera's bearing atan2, a range sensor's
+    //    distance; filters/measurement.h) + sigma * noise.
     start = Clock::now();
     for (std::vector<filters::Measurement>& measurements : measurements_) measurements.clear();
     for (int id : assignment.track_ids) {
@@ -217,26 +284,31 @@ class World {
       const Vec2& truth = truth_.position(step, track.target);
       for (int sensor : {track.sensor_a, track.sensor_b}) {
         if (!scene.Sees(sensor, truth)) continue;  // occluded or out of view in truth
-        const Sensor& camera = scene.sensors[sensor];
-        const Vec2 offset = truth - camera.position;
-        const double bearing = std::atan2(offset.y(), offset.x()) +
-                               camera.sigma * noise_.Normal(step, sensor, track.target);
-        measurements_[track.target].push_back(filters::Measurement::FromSensor(camera, bearing));
+        const Sensor& observer = scene.sensors[sensor];
+        filters::Measurement measurement = filters::Measurement::FromSensor(observer, 0.0);
+        measurement.value = filters::PredictScalar(measurement, truth) +
+                            observer.sigma * noise_.Normal(step, sensor, track.target);
+        measurements_[track.target].push_back(measurement);
       }
     }
 
     // 5. Every filter fuses its measurements (none: it keeps predicting).
+    //    The error needs the mean only; the whole belief is kept for the
+    //    snapshot alone.
     double squared_error = 0.0;
     if (keep_snapshot) snapshot_ = {};
     for (int k = 0; k < num_targets(); ++k) {
       const filters::UpdateReport report = filters_[k]->Update(measurements_[k]);
       if (report.num_fused > 0) ++record.tracked_targets;
       if (report.weight_collapse) ++record.weight_collapses;
-      TargetBelief posterior = filters_[k]->belief();
-      squared_error += (posterior.mean - truth_.position(step, k)).squaredNorm();
+      const Vec2& truth = truth_.position(step, k);
       if (keep_snapshot) {
-        snapshot_.true_positions.push_back(truth_.position(step, k));
+        TargetBelief posterior = filters_[k]->belief();
+        squared_error += (posterior.mean - truth).squaredNorm();
+        snapshot_.true_positions.push_back(truth);
         snapshot_.beliefs.push_back(std::move(posterior));
+      } else {
+        squared_error += (PositionMean(*filters_[k]) - truth).squaredNorm();
       }
     }
     record.seconds.filter += SecondsSince(start);
@@ -265,7 +337,7 @@ class World {
   AssignmentResult Solve(const Assigner& assigner, const AssignmentProblem& problem) const {
     AssignmentResult result = assigner.Solve(problem);
     if (result.status == SolveStatus::kPreconditionFailed) {
-      throw InputError(scenario_.source, strategy_location_, result.message);
+      throw InputError(strategy_source_, strategy_location_, result.message);
     }
     FOA_CHECK(result.status == SolveStatus::kSolved)
         << SolveStatusName(result.status) << ": " << result.message;
@@ -278,6 +350,7 @@ class World {
   std::unique_ptr<TimedMetric> metric_;
   std::unique_ptr<Assigner> greedy_;
   std::unique_ptr<Assigner> strategy_;  // null for greedy itself
+  std::string strategy_source_;         // "<file>:<line>" of the strategy, for errors
   std::string strategy_location_;       // "/strategies/<i>", for errors
   ValidTrackBuilder builder_;
   int builder_threads_;
@@ -346,34 +419,6 @@ std::optional<double> DemoResult::PairedImprovementPercent() const {
 
 namespace {
 
-// Reports world-steps done, from the calling thread only, about a hundred
-// times per run.
-class ProgressReporter {
- public:
-  ProgressReporter(const ProgressCallback& callback, long long total)
-      : callback_(callback), total_(total), every_(std::max(1LL, total / 100)) {}
-
-  void StepDone() { ++done_; }
-  // On the calling thread: reports when another hundredth is done.
-  void MaybeReport() {
-    const long long done = done_.load();
-    if (callback_ && done >= next_ && done < total_) {
-      callback_(done, total_);
-      next_ = done + every_;
-    }
-  }
-  void Finish() {
-    if (callback_) callback_(total_, total_);
-  }
-
- private:
-  const ProgressCallback& callback_;
-  long long total_;
-  long long every_;
-  long long next_ = 0;
-  std::atomic<long long> done_{0};
-};
-
 DemoStrategySummary Summarise(std::string name, std::span<const DemoStepRecord> records,
                               int num_targets, double squared_error) {
   DemoStrategySummary summary;
@@ -407,6 +452,7 @@ DemoResult RunDemo(const DemoScenario& scenario, const DemoOptions& options) {
   const MetricRegistry& metrics = options.metrics ? *options.metrics : Builtins().metrics;
   const AssignerRegistry& assigners = options.assigners ? *options.assigners : Builtins().assigners;
   const std::string metric = CheckNames(scenario, options, metrics, assigners);
+  CheckMemory(scenario, options, options.steps.value_or(scenario.steps));
 
   DemoResult result;
   result.scenario_name = scenario.name;
@@ -430,16 +476,18 @@ DemoResult RunDemo(const DemoScenario& scenario, const DemoOptions& options) {
   std::vector<std::unique_ptr<World>> worlds;
   for (int s = 0; s < num_worlds; ++s) {
     const std::string& name = scenario.strategies[s];
-    worlds.push_back(std::make_unique<World>(scenario, truth, noise, result.seed,
-                                             metrics.Create(metric), assigners.Create(kGreedy),
-                                             name == kGreedy ? nullptr : assigners.Create(name),
-                                             "/strategies/" + std::to_string(s), builder_threads));
+    worlds.push_back(std::make_unique<World>(
+        scenario, truth, noise, result.seed, metrics.Create(metric), assigners.Create(kGreedy),
+        name == kGreedy ? nullptr : assigners.Create(name), StrategySource(scenario, s),
+        "/strategies/" + std::to_string(s), builder_threads));
   }
 
-  // Lane l runs worlds l, l + lanes, ...; lane 0 on this thread, which also
-  // reports progress. A failure stops every lane at its next step.
+  // Lane l runs worlds l, l + lanes, ...; lane 0 on this thread. Every lane
+  // counts its steps, so the progress moves as long as any world runs. A
+  // failure stops every lane at its next step.
   std::vector<std::vector<DemoStepRecord>> records(num_worlds);
-  ProgressReporter progress(options.progress, static_cast<long long>(result.steps) * num_worlds);
+  for (std::vector<DemoStepRecord>& list : records) list.reserve(result.steps);
+  ProgressMeter progress(options.progress, static_cast<long long>(result.steps) * num_worlds);
   std::atomic<bool> stop{false};
   std::exception_ptr failure;
   std::mutex failure_mutex;
@@ -449,8 +497,7 @@ DemoResult RunDemo(const DemoScenario& scenario, const DemoOptions& options) {
         const bool last_world = s == num_worlds - 1;
         for (int step = 1; step <= result.steps && !stop; ++step) {
           records[s].push_back(worlds[s]->Step(step, last_world && step == result.steps));
-          progress.StepDone();
-          if (lane == 0) progress.MaybeReport();
+          progress.Advance();
         }
       }
     } catch (...) {

@@ -14,7 +14,7 @@
 namespace foa::simulation {
 namespace {
 
-// printf into a std::string.
+// printf into a std::string: the one printf wrapper of the demo library.
 template <typename... Args>
 std::string Format(const char* format, Args... args) {
   const int size = std::snprintf(nullptr, 0, format, args...);
@@ -49,21 +49,6 @@ nlohmann::ordered_json TimingJson(const DemoTiming& seconds) {
           {"metric", Checked(seconds.metric, "metric seconds")},
           {"build", Checked(seconds.build, "build seconds")},
           {"assign", Checked(seconds.assign, "assign seconds")}};
-}
-
-// The drawn area: the region's bounding box widened to hold every camera,
-// plus a 5% margin.
-Region DrawnArea(const Region& region, const Scene& scene) {
-  Vec2 low = region.shape == Region::Shape::kBox ? region.min
-                                                 : Vec2(region.center.array() - region.radius);
-  Vec2 high = region.shape == Region::Shape::kBox ? region.max
-                                                  : Vec2(region.center.array() + region.radius);
-  for (const Sensor& sensor : scene.sensors) {
-    low = low.cwiseMin(sensor.position);
-    high = high.cwiseMax(sensor.position);
-  }
-  const Vec2 margin = 0.05 * (high - low).cwiseMax(Vec2::Constant(1.0));
-  return Region::Box(low - margin, high + margin);
 }
 
 }  // namespace
@@ -185,7 +170,7 @@ OutputFolder DemoOutputs(const DemoResult& result) {
   snapshot.title = Format("%s, step %d: %zu valid tracks for %d targets", last.strategy.c_str(),
                           last.step, last.tracks.size(), result.num_targets);
   snapshot.scene = &result.scene;
-  snapshot.region = DrawnArea(result.region, result.scene);
+  snapshot.region = result.region;  // the picture widens it to the cameras (pictures.h)
   snapshot.true_positions = last.true_positions;
   snapshot.beliefs = last.beliefs;
   snapshot.tracks = last.tracks;

@@ -5,12 +5,10 @@
 #include "foa/simulation/demo_scenario.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <limits>
 #include <optional>
 #include <string>
-#include <system_error>
 #include <vector>
 
 #include "foa/check.h"
@@ -21,6 +19,7 @@
 namespace foa::simulation {
 namespace {
 
+using internal::FormatNumber;
 using internal::YamlReader;
 
 constexpr long long kMaxSteps = 100'000'000;
@@ -36,34 +35,21 @@ constexpr int kScatterCameraStream = -2;
 constexpr int kScatterTargetStream = -3;
 enum Channel { kChannelX = 0, kChannelY = 1, kChannelHeading = 2 };
 
-std::string Format(double value) {
-  char text[32];
-  const std::to_chars_result result = std::to_chars(text, text + sizeof text, value);
-  return std::string(text, result.ptr);
-}
-
 // "[x, y]". (Appended piece by piece: GCC 12 warns falsely, -Wrestrict, on
 // "literal" + std::string&&.)
 std::string FormatPoint(const Vec2& point) {
   std::string text = "[";
-  text += Format(point.x());
+  text += FormatNumber(point.x());
   text += ", ";
-  text += Format(point.y());
+  text += FormatNumber(point.y());
   text += "]";
   return text;
 }
 
-// Degrees to radians as d / 360 * 2 pi: for a fraction of a turn with a
-// power-of-two denominator (360, 270, 180, 90, 45, ...) the quotient is
-// exact, so these are exactly 2 pi, 3 pi / 2, pi, ... by construction. It
-// matters for 360: Sensor treats a view of 2 pi or more as omnidirectional,
-// and one ulp less would leave a blind sliver behind the camera.
-double Radians(double degrees) { return degrees / 360.0 * kTwoPi; }
-
 double NonNegative(const YamlReader& node) {
   const double value = node.Number();
   if (!(value >= 0) || !std::isfinite(value)) {
-    node.Fail("must be a finite number >= 0, got " + Format(value));
+    node.Fail("must be a finite number >= 0, got " + FormatNumber(value));
   }
   return value;
 }
@@ -74,29 +60,20 @@ std::string NonEmptyString(const YamlReader& node) {
   return text;
 }
 
-// fov_deg, in (0, 360] degrees, as radians.
+// fov_deg, in (0, 360] degrees, as radians (foa::Radians: 360 is exactly
+// 2 pi, so omnidirectional).
 double FieldOfView(const YamlReader& node) {
   const double degrees = node.Number();
-  if (!(degrees > 0 && degrees <= 360)) node.Fail("must be in (0, 360], got " + Format(degrees));
-  return Radians(degrees);
-}
-
-// A decimal integer in [0, 2^64 - 1]: YamlReader::Integer stops at 2^63 - 1.
-std::uint64_t Seed(const YamlReader& node) {
-  const std::string text = node.String();
-  std::uint64_t seed = 0;
-  const char* end = text.data() + text.size();
-  const std::from_chars_result result = std::from_chars(text.data(), end, seed);
-  if (text.empty() || result.ec != std::errc() || result.ptr != end) {
-    node.Fail("must be an integer in [0, 18446744073709551615], got '" + text + "'");
+  if (!(degrees > 0 && degrees <= 360)) {
+    node.Fail("must be in (0, 360], got " + FormatNumber(degrees));
   }
-  return seed;
+  return Radians(degrees);
 }
 
 // delta_0: a number >= 0, or .inf (every finite-error pair is valid).
 double Threshold(const YamlReader& node) {
   const double value = node.Number();
-  if (!(value >= 0)) node.Fail("must be a number >= 0 or .inf, got " + Format(value));
+  if (!(value >= 0)) node.Fail("must be a number >= 0 or .inf, got " + FormatNumber(value));
   return value;
 }
 
@@ -116,7 +93,8 @@ Region ReadRegion(const YamlReader& node) {
 
 std::string DescribeRegion(const Region& region) {
   if (region.shape == Region::Shape::kDisc) {
-    return "disc of centre " + FormatPoint(region.center) + " and radius " + Format(region.radius);
+    return "disc of centre " + FormatPoint(region.center) + " and radius " +
+           FormatNumber(region.radius);
   }
   return "box from " + FormatPoint(region.min) + " to " + FormatPoint(region.max);
 }
@@ -162,10 +140,13 @@ void ReadFilter(const YamlReader& node, DemoScenario* scenario) {
   }
 }
 
-std::vector<std::string> ReadStrategies(const YamlReader& node) {
+// The strategy names, and each one's line for the demo's name check.
+void ReadStrategies(const YamlReader& node, DemoScenario* scenario) {
   const std::vector<YamlReader> elements = node.Elements();
   if (elements.empty()) node.Fail("must list at least one strategy");
-  std::vector<std::string> names;
+  std::vector<std::string>& names = scenario->strategies;
+  names.clear();
+  scenario->strategy_lines.clear();
   for (const YamlReader& element : elements) {
     std::string name = NonEmptyString(element);
     for (std::size_t i = 0; i < names.size(); ++i) {
@@ -174,8 +155,8 @@ std::vector<std::string> ReadStrategies(const YamlReader& node) {
       }
     }
     names.push_back(std::move(name));
+    scenario->strategy_lines.push_back(element.line());
   }
-  return names;
 }
 
 // The keys a bearing camera shares with a scatter block.
@@ -275,22 +256,10 @@ TargetStart ReadTarget(const YamlReader& node, const Region& region) {
   return target;
 }
 
-// A point uniform in the region: directly in a box; in a disc by rejection
-// from its bounding square (accepted with probability pi/4, so about 1.27
-// tries per point), try `attempt` of target `index` keyed by both.
-Vec2 UniformIn(const Region& region, const CommonRandomNumbers& draws, int index) {
-  const Vec2 size = region.max - region.min;
-  for (int attempt = 0;; ++attempt) {
-    const double u = draws.Uniform(index, kScatterTargetStream, attempt, kChannelX);
-    const double v = draws.Uniform(index, kScatterTargetStream, attempt, kChannelY);
-    const Vec2 point(region.min.x() + u * size.x(), region.min.y() + v * size.y());
-    if (region.Contains(point)) return point;
-  }
-}
-
-// scatter_targets: `count` targets uniform in the region, each moving at
-// `speed` in a uniform direction (drawn even at speed 0, so the positions do
-// not depend on the speed).
+// scatter_targets: `count` targets uniform in the region (Region::UniformPoint;
+// try `attempt` of target k is keyed by both), each moving at `speed` in a
+// uniform direction (drawn even at speed 0, so the positions do not depend on
+// the speed).
 void ScatterTargets(const YamlReader& node, const Region& region, const CommonRandomNumbers& draws,
                     std::vector<TargetStart>* targets) {
   node.RejectUnknownKeys({"count", "speed"});
@@ -299,7 +268,9 @@ void ScatterTargets(const YamlReader& node, const Region& region, const CommonRa
   if (const auto speed_node = node.Find("speed")) speed = NonNegative(*speed_node);
   for (int k = 0; k < count; ++k) {
     TargetStart target;
-    target.position = UniformIn(region, draws, k);
+    target.position = region.UniformPoint([&draws, k](int attempt, int axis) {
+      return draws.Uniform(k, kScatterTargetStream, attempt, axis == 0 ? kChannelX : kChannelY);
+    });
     const double direction = kTwoPi * draws.Uniform(k, kScatterTargetStream, 0, kChannelHeading);
     target.velocity = speed * Vec2(std::cos(direction), std::sin(direction));
     targets->push_back(target);
@@ -347,12 +318,13 @@ DemoScenario ParseDemoScenario(const std::string& text, const std::string& sourc
   if (const auto steps = root.Find("steps")) {
     scenario.steps = static_cast<int>(steps->Integer(1, kMaxSteps));
   }
-  if (const auto seed = root.Find("seed")) scenario.seed = Seed(*seed);
+  if (const auto seed = root.Find("seed")) scenario.seed = seed->Seed();
   if (const auto threshold = root.Find("threshold")) scenario.threshold = Threshold(*threshold);
-  if (const auto metric = root.Find("metric")) scenario.metric = NonEmptyString(*metric);
-  if (const auto strategies = root.Find("strategies")) {
-    scenario.strategies = ReadStrategies(*strategies);
+  if (const auto metric = root.Find("metric")) {
+    scenario.metric = NonEmptyString(*metric);
+    scenario.metric_line = metric->line();
   }
+  if (const auto strategies = root.Find("strategies")) ReadStrategies(*strategies, &scenario);
 
   TrajectoryOptions& motion = scenario.motion;
   motion.region = Region::Box({0, 0}, {100, 100});

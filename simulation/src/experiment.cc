@@ -2,18 +2,19 @@
 // figures, the request dispatch and the outputs.
 #include "foa/simulation/experiment.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "foa/check.h"
 #include "foa/input_error.h"
 #include "foa/simulation/circle_experiment.h"
 #include "foa/simulation/line_experiment.h"
 #include "foa/simulation/pictures.h"
-#include "internal/experiment_scenario.h"
 
 namespace foa::simulation {
 namespace {
@@ -37,12 +38,6 @@ double Quantile(std::vector<double> values, double quantile) {
   std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(rank),
                    values.end());
   return values[rank];
-}
-
-std::string Printf(const char* format, auto... values) {
-  char line[256];
-  std::snprintf(line, sizeof line, format, values...);
-  return line;
 }
 
 }  // namespace
@@ -119,6 +114,11 @@ std::string ExperimentJson(const ExperimentResult& result) {
   nlohmann::ordered_json& strategies = json["strategies"];
   strategies = nlohmann::ordered_json::object();
   for (const StrategyOutcome& strategy : result.strategies) {
+    // nlohmann writes a NaN or an infinity as null.
+    FOA_CHECK(std::isfinite(strategy.statistics.mean) &&
+              std::isfinite(strategy.statistics.variance))
+        << strategy.name << ": mse " << strategy.statistics.mean << ", variance "
+        << strategy.statistics.variance;
     strategies[strategy.name] = {{"mse", strategy.statistics.mean},
                                  {"variance", strategy.statistics.variance},
                                  {"reassignments", strategy.reassignments},
@@ -138,35 +138,36 @@ std::string ExperimentReport(const ExperimentResult& result) {
     }
   }
   const auto ratio = [](double value, double best) {
-    return best > 0 ? Printf("%6.2f", value / best) : std::string("     -");
+    return best > 0 ? fmt::format("{:6.2f}", value / best) : std::string("     -");
   };
   std::string text = std::string(Title(result.experiment)) + "\n";
-  text += Printf("%d steps, seed %llu, %d targets; scenario: ", result.steps,
-                 static_cast<unsigned long long>(result.seed), result.num_targets) +
-          result.scenario + Printf("; %.1f s\n", result.seconds);
+  text += fmt::format("{} steps, seed {}, {} targets; scenario: {}; {:.1f} s\n", result.steps,
+                      result.seed, result.num_targets, result.scenario, result.seconds);
   text +=
       "Per-step squared position error (mean over targets), ours in m^2; the paper gives no "
       "unit.\n\n";
-  text += Printf("%-14s %11s %6s %11s %15s   %8s %6s %8s %13s\n", "strategy", "mse", "/best",
-                 "variance", "reassignments", "paper", "/best", "variance", "reassignments");
+  text += fmt::format("{:<14} {:>11} {:>6} {:>11} {:>15}   {:>8} {:>6} {:>8} {:>13}\n", "strategy",
+                      "mse", "/best", "variance", "reassignments", "paper", "/best", "variance",
+                      "reassignments");
   for (const StrategyOutcome& strategy : result.strategies) {
     const ErrorStatistics& ours = strategy.statistics;
-    text += Printf("%-14s %11.4g %s %11.4g %15lld   ", strategy.name.c_str(), ours.mean,
-                   ratio(ours.mean, best_ours).c_str(), ours.variance, strategy.reassignments);
+    text += fmt::format("{:<14} {:11.4g} {} {:11.4g} {:15}   ", strategy.name, ours.mean,
+                        ratio(ours.mean, best_ours), ours.variance, strategy.reassignments);
     if (std::optional<PaperFigures> paper = PaperFiguresOf(result.experiment, strategy.name)) {
-      text += Printf("%8.2f %s %8.2f ", paper->mse, ratio(paper->mse, best_paper).c_str(),
-                     paper->variance);
-      text += paper->reassignments ? Printf("%13lld", *paper->reassignments) : Printf("%13s", "-");
+      text += fmt::format("{:8.2f} {} {:8.2f} ", paper->mse, ratio(paper->mse, best_paper),
+                          paper->variance);
+      text += paper->reassignments ? fmt::format("{:13}", *paper->reassignments)
+                                   : fmt::format("{:>13}", "-");
     }
     text += "\n";
   }
-  text +=
-      Printf("Reassignments out of %lld, (steps - 1) x targets", result.possible_reassignments());
+  text += fmt::format("Reassignments out of {}, (steps - 1) x targets",
+                      result.possible_reassignments());
   text += result.experiment == "circle" ? "; the paper's out of 80,000.\n"
                                         : "; the paper does not report them.\n";
-  text += "Fallbacks (measurements not usable; estimate kept):";
+  text += "Fallbacks (no measurement usable):";
   for (const StrategyOutcome& strategy : result.strategies) {
-    text += " " + strategy.name + Printf(" %lld", strategy.fallbacks);
+    text += fmt::format(" {} {}", strategy.name, strategy.fallbacks);
   }
   return text + "\n";
 }
@@ -175,6 +176,7 @@ OutputFolder ExperimentOutput(const ExperimentResult& result) {
   OutputFolder folder;
   folder.Add("summary.json", ExperimentJson(result));
 
+  // Numbers as the shortest text that reads back to the same double.
   std::string csv = "step,strategy,squared_error,reassignments,fallbacks\n";
   for (const StrategyOutcome& strategy : result.strategies) {
     for (int step = 0; step < static_cast<int>(strategy.squared_errors.size()); ++step) {
@@ -183,7 +185,7 @@ OutputFolder ExperimentOutput(const ExperimentResult& result) {
         fallbacks += strategy.record(step, target).fallback ? 1 : 0;
       }
       csv += std::to_string(step) + "," + strategy.name + "," +
-             internal::FormatNumber(strategy.squared_errors[step]) + "," +
+             fmt::format("{}", strategy.squared_errors[step]) + "," +
              std::to_string(strategy.reassignments_per_step[step]) + "," +
              std::to_string(fallbacks) + "\n";
     }

@@ -80,7 +80,7 @@ CircleScenario ParseCircleScenario(const std::string& text, const std::string& s
   if (std::optional<YamlReader> steps = root.Find("steps")) {
     scenario.steps = internal::ReadSteps(*steps);
   }
-  if (std::optional<YamlReader> seed = root.Find("seed")) scenario.seed = internal::ReadSeed(*seed);
+  if (std::optional<YamlReader> seed = root.Find("seed")) scenario.seed = seed->Seed();
   if (std::optional<YamlReader> dt = root.Find("dt")) scenario.dt = dt->Number(1e-9, 1e9);
 
   std::optional<YamlReader> sensor_count;
@@ -233,7 +233,7 @@ ExperimentResult RunCircleExperiment(const CircleScenario& scenario,
   const Mat2 odometry_noise = scenario.odometry_sigma * scenario.odometry_sigma * Mat2::Identity();
 
   std::vector<Vec2> odometry(robots, Vec2::Zero());
-  internal::ProgressTicker ticker(progress, steps);
+  ProgressMeter meter(progress, steps);
   for (int step = 0; step < steps; ++step) {
     // The measured displacements, the same for every strategy.
     for (int robot = 0; robot < robots && step > 0; ++robot) {
@@ -273,14 +273,17 @@ ExperimentResult RunCircleExperiment(const CircleScenario& scenario,
           const filters::UpdateReport report = ekf.Update(ranges);
           filter.mean = ekf.mean();
           filter.covariance = ekf.covariance();
-          record.fallback = report.num_fused < 2;
+          // Both ranges rejected leaves the prediction (a fallback); with
+          // one rejected the update uses the other.
+          record.fallback = report.num_fused == 0;
         }
         record.estimate = filter.mean;
         record.squared_error = (record.estimate - truth).squaredNorm();
       }
     }
-    ticker.StepDone(step + 1);
+    meter.Advance();
   }
+  meter.Finish();
   internal::FinishRun(&strategies, start_time, &result);
   return result;
 }

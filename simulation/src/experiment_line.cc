@@ -30,9 +30,6 @@ using internal::YamlReader;
 // 32 cameras and 16 targets take about a second.
 constexpr long long kMaxCameras = 32;
 
-// Degrees to radians as d / 360 * 2 pi: exact for 180, 90, 45, ...
-double Radians(double degrees) { return degrees / 360.0 * kTwoPi; }
-
 // The triangulations of one step, shared by the strategies: a target
 // measured by the same pair gives the same two bearings in every strategy
 // (common random numbers: the noise is keyed by step, camera and target),
@@ -134,7 +131,7 @@ LineScenario ParseLineScenario(const std::string& text, const std::string& sourc
   if (std::optional<YamlReader> steps = root.Find("steps")) {
     scenario.steps = internal::ReadSteps(*steps);
   }
-  if (std::optional<YamlReader> seed = root.Find("seed")) scenario.seed = internal::ReadSeed(*seed);
+  if (std::optional<YamlReader> seed = root.Find("seed")) scenario.seed = seed->Seed();
 
   std::optional<YamlReader> camera_list;
   if (std::optional<YamlReader> cameras = root.Find("cameras")) {
@@ -272,7 +269,7 @@ ExperimentResult RunLineExperiment(const LineScenario& scenario, const ProgressC
 
   const CommonRandomNumbers noise(scenario.seed);
   StepFixes fixes(scene, noise, Radians(scenario.bearing_sigma_deg));
-  internal::ProgressTicker ticker(progress, steps);
+  ProgressMeter meter(progress, steps);
   for (int step = 0; step < steps; ++step) {
     fixes.Start(step);
     for (std::size_t s = 0; s < strategies.size(); ++s) {
@@ -293,8 +290,9 @@ ExperimentResult RunLineExperiment(const LineScenario& scenario, const ProgressC
         record.squared_error = (record.estimate - truth).squaredNorm();
       }
     }
-    ticker.StepDone(step + 1);
+    meter.Advance();
   }
+  meter.Finish();
   internal::FinishRun(&strategies, start_time, &result);
   return result;
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <utility>
 
 #include "circle/circle_assignment.h"
@@ -200,8 +201,7 @@ void FinishRun(std::vector<Strategy>* strategies, std::chrono::steady_clock::tim
     FinishOutcome(&strategy.outcome);
     result->strategies.push_back(std::move(strategy.outcome));
   }
-  result->seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 void FinishOutcome(StrategyOutcome* outcome) {
@@ -222,16 +222,15 @@ void FinishOutcome(StrategyOutcome* outcome) {
       }
     }
     outcome->squared_errors[step] = sum / targets;
+    FOA_CHECK(std::isfinite(outcome->squared_errors[step]))
+        << outcome->name << ", step " << step << ": per-step squared error "
+        << outcome->squared_errors[step];
     outcome->reassignments += outcome->reassignments_per_step[step];
   }
   outcome->statistics = ComputeStatistics(outcome->squared_errors);
-}
-
-ProgressTicker::ProgressTicker(const ProgressCallback& progress, long long total)
-    : progress_(progress), total_(total), every_(std::max<long long>(1, total / 100)) {}
-
-void ProgressTicker::StepDone(long long done) {
-  if (progress_ && (done % every_ == 0 || done == total_)) progress_(done, total_);
+  FOA_CHECK(std::isfinite(outcome->statistics.mean) && std::isfinite(outcome->statistics.variance))
+      << outcome->name << ": mse " << outcome->statistics.mean << ", variance "
+      << outcome->statistics.variance;
 }
 
 }  // namespace foa::simulation::internal

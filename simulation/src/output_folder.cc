@@ -35,16 +35,52 @@ const std::string& OutputFolder::contents(const std::string& name) const {
   throw std::out_of_range("no output file '" + name + "'");
 }
 
-void OutputFolder::Write(const std::string& directory) const {
+void OutputFolder::CheckDirectory(const std::string& directory) {
   std::error_code error;
-  std::filesystem::create_directories(directory, error);
-  if (error || !std::filesystem::is_directory(directory)) {
+  if (std::filesystem::exists(directory, error) && !std::filesystem::is_directory(directory)) {
+    throw InputError(directory, "", "cannot create the output directory: not a directory");
+  }
+}
+
+void OutputFolder::Write(const std::string& directory) const {
+  namespace fs = std::filesystem;
+  CheckDirectory(directory);
+  std::error_code error;
+  fs::create_directories(directory, error);
+  if (error || !fs::is_directory(directory)) {
     throw InputError(directory, "",
                      "cannot create the output directory" +
                          (error ? ": " + error.message() : std::string(": not a directory")));
   }
-  for (const auto& [name, text] : files_) {
-    io::WriteTextFileAtomically((std::filesystem::path(directory) / name).string(), text);
+  std::vector<fs::path> staged;
+  const auto remove_staged = [&staged] {
+    std::error_code ignored;
+    for (const fs::path& path : staged) fs::remove(path, ignored);
+  };
+  // Phase 1: every file complete on disk under a hidden name; a destination
+  // that a file cannot replace (a directory) fails here, before any change.
+  try {
+    for (const auto& [name, text] : files_) {
+      const fs::path destination = fs::path(directory) / name;
+      if (fs::is_directory(destination)) {
+        throw InputError(destination.string(), "", "cannot replace a directory with a file");
+      }
+      staged.push_back(fs::path(directory) / ("." + name + ".staged"));
+      io::WriteTextFileAtomically(staged.back().string(), text);
+    }
+  } catch (...) {
+    remove_staged();
+    throw;
+  }
+  // Phase 2: the renames, each atomic.
+  for (std::size_t i = 0; i < files_.size(); ++i) {
+    const fs::path destination = fs::path(directory) / files_[i].first;
+    fs::rename(staged[i], destination, error);
+    if (error) {
+      staged.erase(staged.begin(), staged.begin() + static_cast<std::ptrdiff_t>(i));
+      remove_staged();
+      throw InputError(destination.string(), "", "cannot write: " + error.message());
+    }
   }
 }
 

@@ -27,6 +27,14 @@ bool Region::Contains(const Vec2& point) const {
   return (point.array() >= min.array()).all() && (point.array() <= max.array()).all();
 }
 
+Vec2 Region::UniformPoint(const std::function<double(int attempt, int axis)>& uniform) const {
+  const Vec2 size = max - min;
+  for (int attempt = 0;; ++attempt) {
+    const Vec2 point = min + Vec2(uniform(attempt, 0), uniform(attempt, 1)).cwiseProduct(size);
+    if (Contains(point)) return point;
+  }
+}
+
 bool Region::IsValid(std::string* why) const {
   const auto fail = [why](const char* message) {
     if (why != nullptr) *why = message;

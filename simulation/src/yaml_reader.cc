@@ -1,6 +1,7 @@
 #include "internal/yaml_reader.h"
 
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -24,13 +25,13 @@ std::string Printable(std::string text) {
   return text;
 }
 
+}  // namespace
+
 std::string FormatNumber(double value) {
   std::ostringstream text;
   text << value;
   return text.str();
 }
-
-}  // namespace
 
 YamlReader::YamlReader(YAML::Node node, std::string source, std::string path, int line)
     : node_(std::move(node)), source_(std::move(source)), path_(std::move(path)), line_(line) {}
@@ -148,17 +149,20 @@ long long YamlReader::Integer(long long min, long long max) const {
   return value;
 }
 
+std::uint64_t YamlReader::Seed() const {
+  const std::string text = node_.IsScalar() ? node_.Scalar() : std::string();
+  std::uint64_t seed = 0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), seed);
+  if (text.empty() || !std::isdigit(static_cast<unsigned char>(text[0])) ||
+      error != std::errc() || end != text.data() + text.size()) {
+    Fail("must be an integer in [0, 18446744073709551615], got '" + Printable(text) + "'");
+  }
+  return seed;
+}
+
 std::string YamlReader::String() const {
   if (!node_.IsScalar()) Fail("must be a string");
   return node_.Scalar();
-}
-
-bool YamlReader::Boolean() const {
-  bool value = false;
-  if (!node_.IsScalar() || !YAML::convert<bool>::decode(node_, value)) {
-    Fail("must be true or false");
-  }
-  return value;
 }
 
 Vec2 YamlReader::Point() const {

@@ -6,7 +6,8 @@ namespace foa::cli_testing {
 namespace {
 
 TEST_F(FoaTest, BenchPfPrintsItsFiguresAndTracks) {
-  const Outcome run = Run({"bench", "pf", "--particles", "2000", "--steps", "20", "--threads", "2"});
+  const Outcome run =
+      Run({"bench", "pf", "--particles", "2000", "--steps", "20", "--threads", "2"});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const nlohmann::json json = run.Json();
   EXPECT_EQ(json["particles"], 2000);
@@ -40,6 +41,53 @@ TEST_F(FoaTest, BenchLineAndCirclePrintTheirTimesBesideASort) {
     EXPECT_GT(json["seconds"].get<double>(), 0.0) << command;
     EXPECT_GT(json["sort_seconds"].get<double>(), 0.0) << command;
   }
+}
+
+// The demo's loop on the default scenario (10 targets, 2 strategies), 3
+// steps: the figures of one run, and nothing on stderr.
+TEST_F(FoaTest, BenchDemoPrintsOneJsonLine) {
+  const Outcome run = Run({"bench", "demo", "--steps", "3"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_TRUE(run.err.empty()) << run.err;
+  EXPECT_EQ(std::count(run.out.begin(), run.out.end(), '\n'), 1) << run.out;
+  const nlohmann::json json = run.Json();
+  EXPECT_EQ(json["scenario"], "default");
+  EXPECT_EQ(json["steps"], 3);
+  EXPECT_EQ(json["threads"], 1);
+  EXPECT_EQ(json["cameras"], 20);
+  EXPECT_EQ(json["targets"], 10);
+  EXPECT_EQ(json["particles_per_target"], 1000);
+  EXPECT_EQ(json["strategies"], 2);
+  const double seconds = json["seconds"];
+  ASSERT_GT(seconds, 0.0);
+  EXPECT_GT(json["steps_per_second"].get<double>(), 0.0);
+  EXPECT_NEAR(json["steps_per_second"].get<double>(), 3 / seconds, 1e-9 * 3 / seconds);
+  for (const char* part : {"filter", "metric", "build", "assign"}) {
+    ASSERT_TRUE(json["seconds_by_part"][part].is_number()) << part;
+    EXPECT_GE(json["seconds_by_part"][part].get<double>(), 0.0) << part;
+  }
+}
+
+// 20 particles a target are too few to follow the targets, so some filters
+// collapse and re-spread (a warning each with --log-level warn); unless
+// --log-level is given the bench silences them, as `foa demo` does.
+TEST_F(FoaTest, BenchDemoSilencesTheFiltersWarnings) {
+  const std::string scenario = Write("collapsing.yaml",
+                                     "steps: 30\n"
+                                     "seed: 7\n"
+                                     "threshold: 2.0\n"
+                                     "region: {min: [0, 0], max: [60, 60]}\n"
+                                     "motion: {model: random-walk, step_sigma: 0.5}\n"
+                                     "filter: {particles: 20, initial_sigma: 1.0}\n"
+                                     "scatter_cameras: {count: 8, fov_deg: 180, range: 50}\n"
+                                     "scatter_targets: {count: 4}\n");
+  const Outcome loud = Run({"bench", "demo", "--scenario", scenario, "--log-level", "warn"});
+  ASSERT_EQ(loud.exit_code, 0) << loud.err;
+  EXPECT_NE(loud.err.find("re-spreading"), std::string::npos) << "no collapse to silence";
+  const Outcome quiet = Run({"bench", "demo", "--scenario", scenario});
+  ASSERT_EQ(quiet.exit_code, 0) << quiet.err;
+  EXPECT_TRUE(quiet.err.empty()) << quiet.err;
+  EXPECT_EQ(quiet.Json()["steps"], 30);
 }
 
 TEST_F(FoaTest, BenchOptionsOutOfRangeAreOneLineErrors) {

@@ -1,6 +1,7 @@
 // `foa demo` end to end: the --json contract, the output folder, the table,
-// and bad input — a bad scenario file, a bad flag, an unknown name — as one
-// line on stderr, exit 2, and no output directory created or touched.
+// and bad input — a bad scenario file, a bad flag, an unknown name (at its
+// line), an --out that is a file — as one line on stderr, exit 2, and no
+// output directory created or touched.
 #include <filesystem>
 #include <iterator>
 #include <sstream>
@@ -120,6 +121,10 @@ TEST_F(FoaDemoTest, BadFlagsAndNamesAreOneLineErrors) {
   ExpectBadInput({"demo", "--seed", "-3", "--out", out}, "command line", "--seed", "got '-3'");
   ExpectBadInput({"demo", "--threads", "0", "--out", out}, "command line", "--threads",
                  "[1, 1024]");
+  // 10^8 steps of the default's 10 targets: a truth of 10^8 x 10 x 16 B =
+  // 15 GiB alone, refused before the run rather than ending in bad_alloc.
+  ExpectBadInput({"demo", "--steps", "100000000", "--out", out}, "command line", "--steps",
+                 "GiB of memory, more than the 8 GiB limit");
   ExpectBadInput({"demo", "--metric", "no-such-metric", "--out", out}, "command line", "--metric",
                  "unknown metric 'no-such-metric'");
   const std::string scenario = Write("strategies.yaml",
@@ -127,11 +132,28 @@ TEST_F(FoaDemoTest, BadFlagsAndNamesAreOneLineErrors) {
                                      "strategies: [greedy, no-such-assigner]\n"
                                      "scatter_cameras: {count: 4}\n"
                                      "scatter_targets: {count: 2}\n");
-  ExpectBadInput({"demo", "--scenario", scenario, "--out", out}, scenario, "/strategies/1",
+  // Line 2 holds the strategies.
+  ExpectBadInput({"demo", "--scenario", scenario, "--out", out}, scenario + ":2", "/strategies/1",
                  "unknown assigner 'no-such-assigner'");
+  const Outcome named = Run({"demo", "--scenario", scenario, "--out", out});
+  EXPECT_EQ(named.err.rfind(scenario + ":2: /strategies/1: unknown assigner 'no-such-assigner'", 0),
+            0u)
+      << named.err;
   ExpectBadInput({"demo", "--scenario", PathOf("missing.yaml"), "--out", out},
                  PathOf("missing.yaml"), "", "cannot open");
   EXPECT_FALSE(fs::exists(out));
+}
+
+// An --out that is an existing file fails at once, before the run: with an
+// unknown metric too, which RunDemo would report first, the error is the
+// folder's. The file is left as it was.
+TEST_F(FoaDemoTest, AnOutThatIsAFileFailsBeforeTheRun) {
+  const std::string file = Write("a-file", "keep\n");
+  ExpectBadInput({"demo", "--out", file}, file, "",
+                 "cannot create the output directory: not a directory");
+  ExpectBadInput({"demo", "--out", file, "--metric", "no-such-metric"}, file, "",
+                 "not a directory");
+  EXPECT_EQ(ReadAll(file), "keep\n");
 }
 
 // The example plugin's metric rates bearing pairs too (sqrt det P times a

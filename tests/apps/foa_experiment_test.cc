@@ -1,6 +1,7 @@
 // `foa experiment line|circle`: the --json contract, same seed same
-// numbers, the --out folder, scenario files, and bad input as one line with
-// exit 2 and nothing written.
+// numbers, the --out folder, scenario files, and bad input (an empty
+// --scenario, a --out that is a file) as one line with exit 2 and nothing
+// written or run.
 #include <filesystem>
 #include <set>
 
@@ -118,6 +119,19 @@ TEST_F(FoaTest, ExperimentBadScenarioIsOneLocatedLineAndWritesNothing) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+TEST_F(FoaTest, ExperimentOutOnAFileFailsBeforeRunning) {
+  // --out naming an existing file can never be written: one line, exit 2,
+  // at once. The check comes before the run: a million steps (well over a
+  // minute of work) are asked for, and the file is left as it was.
+  const std::string file = Write("results", "not a folder\n");
+  ExpectBadInput({"experiment", "line", "--steps", "1000000", "--out", file, "--json"}, file, "",
+                 "not a directory");
+  EXPECT_EQ(ReadAll(file), "not a folder\n");
+  // The options are checked before the scenario is read, too.
+  ExpectBadInput({"experiment", "circle", "--scenario", PathOf("missing.yaml"), "--out", file},
+                 file, "", "not a directory");
+}
+
 TEST_F(FoaTest, ExperimentBadFlagsAreOneLineErrors) {
   ExpectBadInput({"experiment", "line", "--steps", "abc"}, "command line", "--steps", "");
   ExpectBadInput({"experiment", "line", "--steps", "0"}, "command line", "--steps", "[1, ");
@@ -126,6 +140,9 @@ TEST_F(FoaTest, ExperimentBadFlagsAreOneLineErrors) {
   ExpectBadInput({"experiment", "circle", "--seed", "1.5"}, "command line", "--seed", "'1.5'");
   ExpectBadInput({"experiment", "circle", "--seed", "-3"}, "command line", "--seed", "");
   ExpectBadInput({"experiment", "line", "--out", ""}, "command line", "--out", "directory");
+  // An empty --scenario is a mistake, not a request for the built-in one.
+  ExpectBadInput({"experiment", "line", "--scenario", "", "--json"}, "command line", "--scenario",
+                 "needs a file name");
   for (const std::vector<std::string>& arguments : {std::vector<std::string>{"experiment"},
                                                     {"experiment", "square"},
                                                     {"experiment", "line", "--colour", "red"}}) {

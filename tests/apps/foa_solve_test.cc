@@ -319,6 +319,10 @@ TEST_F(FoaTest, EpsilonReachesLinePtasAndNoOtherAssigner) {
   EXPECT_EQ(not_taken.err,
             "command line: --epsilon: assigner 'greedy' takes no parameter 'epsilon' (it takes "
             "none)\n");
+  const Outcome unknown = Run({"solve", scene, "--assigner", "bogus", "--epsilon", "0.5"});
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_EQ(unknown.err.rfind("command line: --assigner: unknown assigner 'bogus'", 0), 0u)
+      << unknown.err;
   const Outcome listing = Run({"assigners"});
   EXPECT_NE(listing.out.find("parameter --epsilon: in (0, 1]"), std::string::npos);
 }

@@ -140,6 +140,9 @@ TEST(DemoScenarioTest, EveryFieldIsReadBack) {
   EXPECT_EQ(scenario.threshold, 12.5);
   EXPECT_EQ(scenario.metric, "stereo-z-over-b");
   EXPECT_EQ(scenario.strategies, (std::vector<std::string>{"greedy", "2-local", "exact"}));
+  // Their lines, for the demo's name errors: all three strategies on line 7.
+  EXPECT_EQ(scenario.metric_line, 6);
+  EXPECT_EQ(scenario.strategy_lines, (std::vector<int>{7, 7, 7}));
 
   const TrajectoryOptions& motion = scenario.motion;
   EXPECT_EQ(motion.region.shape, Region::Shape::kDisc);
@@ -196,8 +199,10 @@ TEST(DemoScenarioTest, OmittedFieldsTakeTheDocumentedDefaults) {
   EXPECT_EQ(scenario.name, "default");
   EXPECT_EQ(scenario.steps, 200);
   EXPECT_EQ(scenario.seed, 1u);
-  EXPECT_EQ(scenario.threshold, 25.0);
+  EXPECT_EQ(scenario.threshold, 0.3);  // the shipped scenarios' delta_0
   EXPECT_EQ(scenario.metric, "particle-expected");
+  EXPECT_EQ(scenario.metric_line, 0);
+  EXPECT_TRUE(scenario.strategy_lines.empty());
   EXPECT_EQ(scenario.strategies, (std::vector<std::string>{"greedy", "2-local"}));
   EXPECT_EQ(scenario.motion.region.shape, Region::Shape::kBox);
   EXPECT_EQ(scenario.motion.region.min, Vec2(0, 0));
@@ -686,14 +691,12 @@ TEST(DemoScenarioFileTest, MissingFileIsAnInputErrorNamingIt) {
   }
 }
 
-// Every shipped scenarios/demo*.yaml parses into a runnable demo (an empty
-// file is one still being written, and is skipped).
+// Every shipped scenarios/demo*.yaml parses into a runnable demo.
 TEST(DemoScenarioFileTest, ShippedScenariosAreValid) {
   int checked = 0;
   for (const auto& entry : std::filesystem::directory_iterator(FOA_SCENARIOS_DIR)) {
     const std::string name = entry.path().filename().string();
     if (name.rfind("demo", 0) != 0 || entry.path().extension() != ".yaml") continue;
-    if (std::filesystem::file_size(entry.path()) == 0) continue;
     SCOPED_TRACE(name);
     const DemoScenario scenario = LoadDemoScenario(entry.path().string());
     EXPECT_GE(scenario.scene.num_sensors(), 2);
@@ -709,14 +712,27 @@ TEST(DemoScenarioFileTest, ShippedScenariosAreValid) {
     }
     ++checked;
   }
-  if (checked == 0) GTEST_SKIP() << "no non-empty scenarios/demo*.yaml yet";
+  EXPECT_GE(checked, 2) << "demo.yaml and demo-dense.yaml at least";
+}
+
+// The sizes the docs (scenarios/*.yaml, docs/experiments.md) promise.
+TEST(DemoScenarioFileTest, ShippedScenariosHaveTheDocumentedSizes) {
+  const DemoScenario fallback = LoadDemoScenario(FOA_SCENARIOS_DIR "/demo.yaml");
+  EXPECT_EQ(fallback.scene.num_sensors(), 20);
+  EXPECT_EQ(fallback.targets.size(), 10u);
+  EXPECT_EQ(fallback.particles_per_target, 1000);
+  EXPECT_EQ(fallback.threshold, 0.3);
+  EXPECT_EQ(fallback.strategies, (std::vector<std::string>{"greedy", "2-local"}));
+  const DemoScenario dense = LoadDemoScenario(FOA_SCENARIOS_DIR "/demo-dense.yaml");
+  EXPECT_EQ(dense.scene.num_sensors(), 200);
+  EXPECT_EQ(dense.targets.size(), 100u);
+  EXPECT_EQ(dense.particles_per_target, 1000);
+  EXPECT_EQ(dense.threshold, 0.3);
 }
 
 TEST(DemoScenarioFileTest, DefaultIsTheShippedDemoYaml) {
   const std::string path = FOA_SCENARIOS_DIR "/demo.yaml";
-  const std::string text = io::ReadTextFile(path);
-  if (text.empty()) GTEST_SKIP() << "scenarios/demo.yaml is still empty";
-  EXPECT_EQ(DefaultDemoScenarioText(), text);
+  EXPECT_EQ(DefaultDemoScenarioText(), io::ReadTextFile(path));
   const DemoScenario embedded = DefaultDemoScenario();
   EXPECT_EQ(embedded.source, "embedded default");
   ExpectSameScenario(embedded, LoadDemoScenario(path));

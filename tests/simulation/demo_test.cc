@@ -1,7 +1,8 @@
 // Tests of the plane-scattered camera demo (foa/simulation/demo.h): the
 // paired design (same seed, same truth, same noise), determinism across
 // thread counts, greedy as a floor on the same candidates, an uncovered
-// target, hand-checkable figures on a tiny scene, bad names, and the files.
+// target, range sensors, hand-checkable figures on a tiny scene, progress,
+// bad names (with their lines), the memory limit, and the files.
 #include "foa/simulation/demo.h"
 
 #include <gtest/gtest.h>
@@ -19,8 +20,6 @@
 
 namespace foa::simulation {
 namespace {
-
-const std::string kScenarios = std::string(FOA_TEST_DATA_DIR) + "/../../scenarios";
 
 // Eight scattered cameras, four targets, few particles: a few milliseconds
 // a run, with real competition for the cameras.
@@ -114,12 +113,9 @@ TEST(Demo, GreedyIsAFloorOnTheSameCandidates) {
   const DemoResult result = RunDemo(scenario);
   bool strictly_better_somewhere = false;
   for (const DemoStepRecord& record : result.records) {
-    if (record.strategy == 0) {
-      EXPECT_EQ(record.greedy_tracks, record.valid_tracks) << "step " << record.step;
-    } else {
-      EXPECT_LE(record.greedy_tracks, record.valid_tracks) << "step " << record.step;
-      strictly_better_somewhere |= record.valid_tracks > record.greedy_tracks;
-    }
+    if (record.strategy == 0) continue;  // greedy's world: greedy_tracks is valid_tracks
+    EXPECT_LE(record.greedy_tracks, record.valid_tracks) << "step " << record.step;
+    strictly_better_somewhere |= record.valid_tracks > record.greedy_tracks;
   }
   EXPECT_TRUE(strictly_better_somewhere) << "the scenario should let 2-local improve";
   ASSERT_TRUE(result.PairedImprovementPercent().has_value());
@@ -187,7 +183,8 @@ targets:
   EXPECT_EQ(*result.ImprovementPercent(), 0.0);
 }
 
-// Target 1 is 80 m from two cameras of range 20: never a candidate, never
+// Target 1, at (90, 90), is 127 m and 114 m from the two cameras of range
+// 20 (sqrt(90^2 + 90^2) and sqrt(70^2 + 90^2)): never a candidate, never
 // measured. Its filter keeps predicting: a random walk of 1 m per step and
 // axis from an initial sigma of 1 m has variance 1 + n per axis after n
 // steps (21 m^2 at n = 20), and nothing becomes NaN.
@@ -218,10 +215,49 @@ targets:
   }
   const TargetBelief& lost = result.snapshot.beliefs[1];
   ASSERT_TRUE(lost.covariance.has_value());
-  // 2000 particles: a sample variance within about 3% (sqrt(2 / N)) of 21.
+  // Never updated, the 2000 particles are independent N(., 21) draws per
+  // axis: their sample variance has a relative standard deviation of
+  // sqrt(2 / (N - 1)) = sqrt(2 / 1999) = 3.2%, so the 15% bound is about
+  // 0.15 / 0.032 = 4.7 standard deviations.
   EXPECT_NEAR((*lost.covariance)(0, 0), 21.0, 0.15 * 21.0);
   EXPECT_NEAR((*lost.covariance)(1, 1), 21.0, 0.15 * 21.0);
   EXPECT_TRUE(lost.IsValid(nullptr));
+}
+
+// Two range sensors at (0, 0) and (40, 0) and one target starting at (20,
+// 20): its lines of sight to them cross at right angles, so one step's two
+// ranges (sigma 0.5 m) fix it to about 0.5 m per axis, an RMS distance of
+// 0.5 sqrt(2) = 0.71 m, and the filter, fusing them with its prediction,
+// does at least about as well. The 2 m bound on the 20-step RMSE leaves a
+// factor of almost 3 (a mean squared error 8 times the expected 0.5 m^2).
+// A range sensor handed a bearing instead (about 0.8 rad, as if the target
+// were 0.8 m from the sensor) would land every particle outside the 10-sigma
+// gate: a weight collapse each step and an error of tens of metres.
+TEST(Demo, RangeSensorsMeasureDistances) {
+  const DemoScenario scenario = ParseDemoScenario(R"(
+steps: 20
+seed: 4
+threshold: .inf
+region: {min: [10, 10], max: [30, 30]}
+motion: {model: random-walk, step_sigma: 0.2}
+filter: {particles: 1000, initial_sigma: 1.0}
+cameras:
+  - {kind: range, position: [0, 0], sigma: 0.5}
+  - {kind: range, position: [40, 0], sigma: 0.5}
+targets:
+  - {position: [20, 20]}
+)",
+                                                  "ranges.yaml");
+  const DemoResult result = RunDemo(scenario);
+  for (const DemoStepRecord& record : result.records) {
+    EXPECT_EQ(record.valid_tracks, 1) << "step " << record.step;
+    EXPECT_EQ(record.tracked_targets, 1) << "step " << record.step;
+    EXPECT_EQ(record.weight_collapses, 0) << "step " << record.step;
+  }
+  for (const DemoStrategySummary& summary : result.strategies) {
+    EXPECT_EQ(summary.weight_collapses, 0) << summary.name;
+    EXPECT_LT(summary.rmse, 2.0) << summary.name;
+  }
 }
 
 // Two omnidirectional cameras 20 m apart and one target between them: one
@@ -298,6 +334,7 @@ targets:
   EXPECT_EQ(json["metric"], "particle-expected");
   EXPECT_EQ(json["cameras"], 2);
   EXPECT_EQ(json["targets"], 1);
+  EXPECT_TRUE(json["threshold"].is_null()) << "JSON has no infinity: .inf is written as null";
   EXPECT_EQ(json["improvement_percent"], 0.0);
   EXPECT_EQ(json["paired_improvement_percent"], 0.0);
   for (const char* name : {"greedy", "2-local"}) {
@@ -325,25 +362,42 @@ TEST(Demo, ImprovementIsNullWithoutBothStrategies) {
 }
 
 // Progress counts world-steps (steps x strategies), rises, ends at the
-// total, and is reported about a hundred times at most.
+// total, and is reported about a hundred times. 150 steps x 2 worlds = 300
+// world-steps, reported every 300 / 100 = 3: every world's steps count,
+// whichever lane ran them, so the reports are exactly 3, 6, ..., 297 (99 of
+// them) and then 300 once at the end. With one thread they come in exactly
+// that order; with two, both lanes report, one call at a time, and a report
+// overtaken by a later one at the same instant is dropped, so the reports
+// are a strictly rising selection of those, still ending at 300.
 TEST(Demo, ProgressRisesToTheTotal) {
+  std::vector<long long> expected;
+  for (long long done = 3; done < 300; done += 3) expected.push_back(done);
+  expected.push_back(300);
   for (int threads : {1, 2}) {
-    std::vector<std::pair<long long, long long>> calls;
+    SCOPED_TRACE(threads);
+    std::vector<long long> reports;
+    std::vector<long long> totals;
     DemoOptions options;
     options.steps = 150;
     options.num_threads = threads;
-    options.progress = [&calls](long long done, long long total) {
-      calls.emplace_back(done, total);
+    options.progress = [&reports, &totals](long long done, long long total) {
+      reports.push_back(done);
+      totals.push_back(total);
     };
     DemoScenario scenario = SmallScenario();
     scenario.particles_per_target = 20;
     RunDemo(scenario, options);
-    ASSERT_FALSE(calls.empty());
-    EXPECT_LE(calls.size(), 102u) << threads;
-    EXPECT_EQ(calls.back(), std::make_pair(300LL, 300LL)) << threads;
-    for (std::size_t i = 1; i < calls.size(); ++i) {
-      EXPECT_LT(calls[i - 1].first, calls[i].first) << threads;
-      EXPECT_EQ(calls[i].second, 300) << threads;
+    ASSERT_FALSE(reports.empty());
+    EXPECT_EQ(reports.back(), 300) << "Finish() reports the total last";
+    EXPECT_EQ(totals, std::vector<long long>(totals.size(), 300));
+    if (threads == 1) {
+      EXPECT_EQ(reports, expected);
+    } else {
+      // Strictly rising: no neighbour at or below the one before it.
+      EXPECT_EQ(std::adjacent_find(reports.begin(), reports.end(), std::greater_equal<>()),
+                reports.end());
+      EXPECT_TRUE(std::includes(expected.begin(), expected.end(), reports.begin(), reports.end()));
+      EXPECT_GE(reports.size(), 50u);  // a drop needs two reports at one instant
     }
   }
 }
@@ -386,6 +440,77 @@ TEST(Demo, BadNamesAreInputErrorsNamingTheField) {
   EXPECT_NE(ErrorOf(SmallScenario(), options).find("num_threads"), std::string::npos);
 }
 
+// Read from a file, the names keep their lines: the metric on line 3, the
+// strategies on lines 5 and 6 (block style) or all on one line (flow style).
+TEST(Demo, BadNamesFromAFileNameTheirLines) {
+  const std::string cameras =
+      "scatter_cameras: {count: 4}\n"
+      "scatter_targets: {count: 2}\n";
+  std::string error =
+      ErrorOf(ParseDemoScenario("name: lines\n"               // 1
+                                "steps: 2\n"                  // 2
+                                "metric: no-such-metric\n" +  // 3
+                                    cameras,
+                                "lines.yaml"));
+  EXPECT_EQ(error.rfind("lines.yaml:3: /metric: unknown metric 'no-such-metric'", 0), 0u) << error;
+
+  DemoScenario scenario = ParseDemoScenario(
+      "name: lines\n"             // 1
+      "steps: 2\n"                // 2
+      "strategies:\n"             // 3
+      "  - line-2approx\n"        // 4
+      "  - no-such-assigner\n" +  // 5
+          cameras,
+      "lines.yaml");
+  ASSERT_EQ(scenario.strategy_lines, (std::vector<int>{4, 5}));
+  error = ErrorOf(scenario);
+  EXPECT_EQ(error.rfind("lines.yaml:4: /strategies/0: ", 0), 0u) << error;
+  EXPECT_NE(error.find("does not maximise"), std::string::npos) << error;
+  scenario.strategies[0] = "greedy";
+  error = ErrorOf(scenario);
+  EXPECT_EQ(error.rfind("lines.yaml:5: /strategies/1: unknown assigner 'no-such-assigner'", 0), 0u)
+      << error;
+
+  // Strategies replaced in code no longer match the recorded lines: the
+  // file alone is named.
+  scenario.strategies = {"no-such-assigner"};
+  error = ErrorOf(scenario);
+  EXPECT_EQ(error.rfind("lines.yaml: /strategies/0: unknown assigner", 0), 0u) << error;
+
+  error = ErrorOf(ParseDemoScenario("strategies: [greedy, 2-local, no-such-assigner]\n" + cameras,
+                                    "flow.yaml"));
+  EXPECT_EQ(error.rfind("flow.yaml:1: /strategies/2: unknown assigner", 0), 0u) << error;
+}
+
+// A run that would need more than kMaxDemoBytes is refused before anything
+// is allocated, naming the part that dominates. (Were it not refused, the
+// test would try to allocate tens of GiB.)
+TEST(Demo, RunsTooLargeForMemoryAreInputErrors) {
+  // 10^8 steps of 4 targets: the truth alone is 10^8 x 4 x 16 B = 6.4e9 B,
+  // and the records 2 x 10^8 x 2 x sizeof(DemoStepRecord) more.
+  DemoOptions options;
+  options.steps = 100'000'000;
+  std::string error = ErrorOf(SmallScenario(), options);
+  EXPECT_EQ(error.rfind("command line: --steps: needs about ", 0), 0u) << error;
+  EXPECT_NE(error.find(" GiB of memory, more than the 8 GiB limit"), std::string::npos) << error;
+
+  DemoScenario scenario = SmallScenario();
+  scenario.steps = 100'000'000;
+  error = ErrorOf(scenario);
+  EXPECT_EQ(error.rfind("small.yaml: /steps: needs about ", 0), 0u) << error;
+
+  // 2 worlds x 20 targets x 10^7 particles x 84 B (a random walk's particle:
+  // 2 x 2 state doubles, 3 weight doubles, 3 belief doubles, a 4-byte
+  // ancestor) = 3.36e10 B; 25 steps add some 16 kB. 3.36e10 / 2^30 = 31.3 GiB.
+  scenario = SmallScenario();
+  scenario.particles_per_target = 10'000'000;
+  const TargetStart first = scenario.targets[0];
+  scenario.targets.resize(20, first);
+  EXPECT_EQ(ErrorOf(scenario),
+            "small.yaml: /filter/particles: needs about 31.3 GiB of memory, more than the 8 GiB "
+            "limit");
+}
+
 TEST(Demo, OutputsHoldTheDataAndThePictures) {
   DemoOptions options;
   options.steps = 6;
@@ -406,22 +531,14 @@ TEST(Demo, OutputsHoldTheDataAndThePictures) {
   EXPECT_NE(DemoTable(result).find("2-local over greedy"), std::string::npos);
 }
 
-// The shipped scenarios parse, with the sizes the docs promise, and the
-// default runs (a few steps, the paired floor holding).
-TEST(Demo, ShippedScenarios) {
-  const DemoScenario dense = LoadDemoScenario(kScenarios + "/demo-dense.yaml");
-  EXPECT_EQ(dense.scene.num_sensors(), 200);
-  EXPECT_EQ(dense.targets.size(), 100u);
-  EXPECT_EQ(dense.particles_per_target, 1000);
-
-  const DemoScenario fallback = DefaultDemoScenario();
-  EXPECT_EQ(fallback.scene.num_sensors(), 20);
-  EXPECT_EQ(fallback.targets.size(), 10u);
-  EXPECT_EQ(fallback.particles_per_target, 1000);
-  EXPECT_EQ(fallback.strategies, (std::vector<std::string>{"greedy", "2-local"}));
+// The default scenario runs (a few steps, the paired floor holding, every
+// step with candidates). The shipped files themselves are checked in
+// demo_scenario_test.cc.
+TEST(Demo, TheDefaultScenarioRuns) {
   DemoOptions options;
   options.steps = 5;
-  const DemoResult result = RunDemo(fallback, options);
+  const DemoResult result = RunDemo(DefaultDemoScenario(), options);
+  ASSERT_EQ(result.records.size(), 5u * 2u);
   for (const DemoStepRecord& record : result.records) {
     EXPECT_LE(record.greedy_tracks, record.valid_tracks);
     EXPECT_GT(record.candidates, 0);

@@ -9,17 +9,22 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "circle/circle_assignment.h"
 #include "exact/exact_assigner.h"
+#include "foa/check.h"
 #include "foa/input_error.h"
 #include "foa/io/text_file.h"
 #include "foa/simulation/circle_experiment.h"
+#include "foa/simulation/common_random_numbers.h"
 #include "foa/simulation/line_experiment.h"
+#include "foa/simulation/region.h"
 #include "foa/valid_track_builder.h"
 #include "metrics/range_gdop_metric.h"
 #include "metrics/stereo_metric.h"
@@ -198,6 +203,10 @@ TEST(LineExperiment, DegenerateTriangulationsKeepThePreviousEstimate) {
   for (const StrategyOutcome& strategy : result.strategies) {
     EXPECT_GT(strategy.fallbacks, 0) << strategy.name;
     EXPECT_TRUE(std::isfinite(strategy.statistics.mean)) << strategy.name;
+    EXPECT_TRUE(std::isfinite(strategy.statistics.variance)) << strategy.name;
+    EXPECT_TRUE(std::all_of(strategy.squared_errors.begin(), strategy.squared_errors.end(),
+                            [](double value) { return std::isfinite(value); }))
+        << strategy.name;
     for (int step = 0; step < result.steps; ++step) {
       for (int target = 0; target < result.num_targets; ++target) {
         const TargetStep& record = strategy.record(step, target);
@@ -416,6 +425,36 @@ TEST(CircleExperiment, CircleOneFortyTwoStaysInItsGroupsWithinSqrtTwo) {
   EXPECT_LT(circle.reassignments, Find(result, "greedy").reassignments);
 }
 
+TEST(CircleExperiment, FiltersStartingFarOutsideStayFinite) {
+  // The filters start 10 km off (initial_sigma 1e4 m, covariance 1e8 m^2),
+  // far outside the circle, where the ranges linearise badly: the figures
+  // are huge at first but finite, and the JSON carries numbers, not nulls.
+  CircleScenario scenario = ShortCircle(100);
+  scenario.initial_sigma = 1e4;
+  const ExperimentResult result = RunCircleExperiment(scenario);
+  const nlohmann::json json = nlohmann::json::parse(ExperimentJson(result));
+  for (const StrategyOutcome& strategy : result.strategies) {
+    EXPECT_TRUE(std::all_of(strategy.squared_errors.begin(), strategy.squared_errors.end(),
+                            [](double value) { return std::isfinite(value); }))
+        << strategy.name;
+    // The start: about 2 sigma^2 = 2e8 m^2 off, far above the 1 m^2 of
+    // the default start.
+    EXPECT_GT(strategy.squared_errors.front(), 1e4) << strategy.name;
+    EXPECT_TRUE(json["strategies"][strategy.name]["mse"].is_number()) << strategy.name;
+    EXPECT_TRUE(json["strategies"][strategy.name]["variance"].is_number()) << strategy.name;
+    // A fallback (no range fused) leaves the prediction the step was
+    // assigned on.
+    for (int step = 0; step < result.steps; ++step) {
+      for (int robot = 0; robot < result.num_targets; ++robot) {
+        const TargetStep& record = strategy.record(step, robot);
+        if (record.fallback) {
+          EXPECT_EQ(record.estimate, record.assigned_on);
+        }
+      }
+    }
+  }
+}
+
 TEST(CircleExperiment, SameSeedSameNumbersOtherSeedOtherNumbers) {
   const CircleScenario scenario = ShortCircle(150);
   const ExperimentResult first = RunCircleExperiment(scenario);
@@ -462,6 +501,56 @@ TEST(ExperimentScenarios, KeysOverrideTheDefaults) {
             }())
                 .num_targets,
             3);
+}
+
+TEST(ExperimentScenarios, RandomStartsAreKeyedByAttemptAndAxis) {
+  // The published figures rest on these starts: target t's start is the
+  // region's UniformPoint from the seed's uniforms keyed (attempt, start
+  // stream -2, t, axis), a box directly and the circle's disc by rejection
+  // from its bounding square.
+  const CommonRandomNumbers random(1);
+  const auto expected = [&random](const Region& region, int target) {
+    return region.UniformPoint([&random, target](int attempt, int axis) {
+      return random.Uniform(attempt, -2, target, axis);
+    });
+  };
+  const LineScenario line = ShortLine(1);
+  const ExperimentResult line_result = RunLineExperiment(line);
+  const CircleScenario circle = ShortCircle(1);
+  const ExperimentResult circle_result = RunCircleExperiment(circle);
+  const Region box = Region::Box(line.region_min, line.region_max);
+  const Region disc = Region::Circle(Vec2::Zero(), circle.region_radius);
+  for (int target = 0; target < line_result.num_targets; ++target) {
+    EXPECT_EQ(line_result.truth.position(0, target), expected(box, target)) << target;
+  }
+  for (int robot = 0; robot < circle_result.num_targets; ++robot) {
+    const Vec2 start = circle_result.truth.position(0, robot);
+    EXPECT_EQ(start, expected(disc, robot)) << robot;
+    EXPECT_LE(start.norm(), circle.region_radius);
+  }
+}
+
+TEST(ExperimentScenarios, SeedsCoverTheWholeUnsignedRange) {
+  // 2^64 - 1 = 18446744073709551615 and 2^63 - 1 (the largest signed one)
+  // both read back exactly; 2^64 is one past the end.
+  constexpr std::uint64_t kMax = std::numeric_limits<std::uint64_t>::max();
+  EXPECT_EQ(ParseLineScenario("seed: 18446744073709551615\n", "line.yaml").seed, kMax);
+  EXPECT_EQ(ParseCircleScenario("seed: 18446744073709551615\n", "circle.yaml").seed, kMax);
+  EXPECT_EQ(ParseLineScenario("seed: 9223372036854775807\n", "line.yaml").seed,
+            static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max()));
+  EXPECT_EQ(ParseLineScenario("seed: 0\n", "line.yaml").seed, 0u);
+  const std::string past =
+      ErrorOf([] { ParseLineScenario("seed: 18446744073709551616\n", "line.yaml"); });
+  EXPECT_EQ(past.rfind("line.yaml:1: /seed: ", 0), 0u) << past;
+  const std::string negative = ErrorOf([] { ParseCircleScenario("seed: -1\n", "circle.yaml"); });
+  EXPECT_EQ(negative.rfind("circle.yaml:1: /seed: ", 0), 0u) << negative;
+  // And a run on the largest seed is as reproducible as any other.
+  LineScenario scenario = ShortLine(20);
+  scenario.seed = kMax;
+  const ExperimentResult result = RunLineExperiment(scenario);
+  EXPECT_EQ(result.seed, kMax);
+  EXPECT_EQ(ExperimentJson(result), ExperimentJson(RunLineExperiment(scenario)));
+  EXPECT_NE(ExperimentJson(result).find("\"seed\":18446744073709551615"), std::string::npos);
 }
 
 TEST(ExperimentScenarios, ErrorsNameTheFileTheLineAndTheField) {
@@ -559,6 +648,17 @@ TEST(ExperimentOutput, SummaryCsvAndHistograms) {
 
   EXPECT_EQ(folder.contents("errors.png").substr(1, 3), "PNG");
   EXPECT_NE(folder.contents("errors.svg").find("<svg"), std::string::npos);
+}
+
+TEST(ExperimentOutput, ANonFiniteFigureIsABrokenInvariantNotANull) {
+  // nlohmann would write NaN as null; the writer refuses it instead.
+  ExperimentResult result = RunLineExperiment(ShortLine(5));
+  EXPECT_NO_THROW(ExperimentJson(result));
+  result.strategies[1].statistics.mean = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(ExperimentJson(result), InvariantError);
+  result.strategies[1].statistics.mean = 1.0;
+  result.strategies[1].statistics.variance = std::numeric_limits<double>::infinity();
+  EXPECT_THROW(ExperimentJson(result), InvariantError);
 }
 
 TEST(ExperimentReport, PutsThePapersFiguresBesideOurs) {

@@ -2,6 +2,7 @@
 // numbers, output folders and located YAML access.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -12,6 +13,7 @@
 #include "foa/input_error.h"
 #include "foa/simulation/common_random_numbers.h"
 #include "foa/simulation/output_folder.h"
+#include "foa/simulation/progress.h"
 #include "foa/simulation/region.h"
 #include "foa/simulation/trajectory.h"
 #include "internal/yaml_reader.h"
@@ -30,6 +32,29 @@ TEST(RegionTest, BoxAndDiscContainTheirEdges) {
   EXPECT_FALSE(disc.Contains({2.5, 2.5}));        // 1.5 sqrt 2 = 2.12 > 2
   EXPECT_EQ(disc.min, Vec2(-1, -1));              // the bounding box
   EXPECT_EQ(disc.max, Vec2(3, 3));
+}
+
+TEST(RegionTest, UniformPointsFillTheRegion) {
+  // A box takes its first draw, scaled: (0.25, 0.5) in [0, 10] x [2, 4]
+  // is (2.5, 3).
+  const Region box = Region::Box({0, 2}, {10, 4});
+  EXPECT_EQ(box.UniformPoint([](int, int axis) { return axis == 0 ? 0.25 : 0.5; }), Vec2(2.5, 3));
+  // A disc of radius 1 rejects a corner draw (0.99, 0.99) -> (0.98, 0.98),
+  // |.| = 1.39, and accepts the centre on the next attempt.
+  const Region disc = Region::Circle({0, 0}, 1);
+  EXPECT_EQ(disc.UniformPoint([](int attempt, int) { return attempt == 0 ? 0.99 : 0.5; }),
+            Vec2(0, 0));
+  // 20,000 points: the inner disc of half the area holds half of them,
+  // within 5 standard errors (sqrt(0.25 / 20000) = 0.0035).
+  const CommonRandomNumbers draws(9);
+  int inner = 0;
+  for (int i = 0; i < 20'000; ++i) {
+    const Vec2 point =
+        disc.UniformPoint([&](int attempt, int axis) { return draws.Uniform(i, 0, attempt, axis); });
+    ASSERT_TRUE(disc.Contains(point));
+    inner += point.squaredNorm() <= 0.5;
+  }
+  EXPECT_NEAR(inner / 20'000.0, 0.5, 5 * 0.0035);
 }
 
 TEST(RegionTest, InvalidRegionsSayWhy) {
@@ -210,10 +235,61 @@ TEST_F(OutputFolderTest, ADirectoryThatIsAFileIsAnInputError) {
   EXPECT_EQ(Read(scratch_.PathOf("taken")), "x");
 }
 
+TEST_F(OutputFolderTest, AFileThatCannotBeWrittenLeavesEveryOtherUntouched) {
+  // b.png is a directory: nothing may change, a.csv keeps its old contents
+  // and no staged temporary is left behind.
+  const std::string directory = scratch_.PathOf("out");
+  std::filesystem::create_directories(directory + "/b.png");
+  std::ofstream(directory + "/a.csv") << "old";
+  OutputFolder out;
+  out.Add("a.csv", "new");
+  out.Add("b.png", "picture");
+  try {
+    out.Write(directory);
+    FAIL() << "no error";
+  } catch (const InputError& error) {
+    EXPECT_EQ(error.source(), directory + "/b.png");
+  }
+  EXPECT_EQ(Read(directory + "/a.csv"), "old");
+  std::vector<std::string> entries;
+  for (const auto& entry : std::filesystem::directory_iterator(directory)) {
+    entries.push_back(entry.path().filename().string());
+  }
+  std::sort(entries.begin(), entries.end());
+  EXPECT_EQ(entries, (std::vector<std::string>{"a.csv", "b.png"}));
+  EXPECT_THROW(OutputFolder::CheckDirectory(directory + "/a.csv"), InputError);
+  EXPECT_NO_THROW(OutputFolder::CheckDirectory(directory));
+  EXPECT_NO_THROW(OutputFolder::CheckDirectory(scratch_.PathOf("not-yet")));
+}
+
 TEST_F(OutputFolderTest, NamesArePlainFileNames) {
   OutputFolder out;
   EXPECT_THROW(out.Add("a/b.csv", ""), InvariantError);
   EXPECT_THROW(out.Add("", ""), InvariantError);
+}
+
+TEST(ProgressMeterTest, ReportsEachHundredthOnceAndTheEnd) {
+  std::vector<long long> calls;
+  const ProgressCallback record = [&calls](long long done, long long total) {
+    EXPECT_EQ(total, 1000);
+    calls.push_back(done);
+  };
+  ProgressMeter meter(record, 1000);
+  for (int i = 0; i < 1000; ++i) meter.Advance();
+  meter.Finish();
+  // Every 10 units, 10 .. 990 (1000 is left to Finish): 99 calls, then 1000.
+  ASSERT_EQ(calls.size(), 100u);
+  EXPECT_EQ(calls.front(), 10);
+  EXPECT_EQ(calls[98], 990);
+  EXPECT_EQ(calls.back(), 1000);
+  // Advancing by several units at once still reports each crossing once.
+  calls.clear();
+  ProgressMeter coarse(record, 1000);
+  for (int i = 0; i < 40; ++i) coarse.Advance(25);
+  EXPECT_EQ(calls.size(), 39u);  // 25 .. 975, not 1000
+  ProgressMeter silent(ProgressCallback(), 10);  // no callback: nothing to call
+  silent.Advance(10);
+  silent.Finish();
 }
 
 using internal::YamlReader;
@@ -231,12 +307,12 @@ std::string ErrorOf(const Parse& parse) {
 
 TEST(YamlReaderTest, ReadsTypedFields) {
   const YamlReader root = YamlReader::Parse(
-      "steps: 20\nratio: 0.5\nname: walk\nflag: true\nat: [1, -2.5]\nlist: [3, 4]\n"
-      "far: .inf\n", "s.yaml");
+      "steps: 20\nratio: 0.5\nname: walk\nseed: 18446744073709551615\nat: [1, -2.5]\n"
+      "list: [3, 4]\nfar: .inf\n", "s.yaml");
   EXPECT_EQ(root.Child("steps").Integer(1, 100), 20);
   EXPECT_EQ(root.Child("ratio").Number(0, 1), 0.5);
   EXPECT_EQ(root.Child("name").Choice({"walk", "run"}), "walk");
-  EXPECT_TRUE(root.Child("flag").Boolean());
+  EXPECT_EQ(root.Child("seed").Seed(), 18446744073709551615ULL);
   EXPECT_EQ(root.Child("at").Point(), Vec2(1, -2.5));
   EXPECT_TRUE(std::isinf(root.Child("far").Number()));
   const std::vector<YamlReader> list = root.Child("list").Elements();
@@ -282,6 +358,13 @@ TEST(YamlReaderTest, RepeatedKeysAndNonDecimalIntegersAreErrors) {
   EXPECT_EQ(ErrorOf([&] { root.Child("hex").Integer(0, 100); }),
             "s.yaml:3: /hex: must be an integer (decimal digits), got '0x10'");
   EXPECT_EQ(YamlReader::Parse("n: -12\n", "s.yaml").Child("n").Integer(-20, 0), -12);
+  for (const char* seed : {"-1", "18446744073709551616", "+3", "0x10", "[1]"}) {
+    const YamlReader bad = YamlReader::Parse(std::string("seed: ") + seed + "\n", "s.yaml");
+    EXPECT_NE(ErrorOf([&] { bad.Child("seed").Seed(); })
+                  .find("s.yaml:1: /seed: must be an integer in [0, 18446744073709551615]"),
+              std::string::npos)
+        << seed;
+  }
   // A quoted key with a newline stays on one line in the message.
   const YamlReader quoted = YamlReader::Parse("\"a\\nb\": 1\n", "s.yaml");
   EXPECT_EQ(ErrorOf([&] { quoted.RejectUnknownKeys({"c"}); }),

@@ -19,6 +19,9 @@ using Mat2 = Eigen::Matrix2d;
 inline constexpr double kPi = 3.14159265358979323846;
 inline constexpr double kTwoPi = 2.0 * kPi;
 
+// Degrees to radians as d / 360 * 2 pi: exact for 360, 180, 90, 45, ...
+inline constexpr double Radians(double degrees) { return degrees / 360.0 * kTwoPi; }
+
 // z-component of the 3-D cross product: positive when b is counter-clockwise
 // of a. |Cross(a, b)| = |a| |b| sin(angle between them).
 inline double Cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }

@@ -27,10 +27,10 @@
 
 #include <functional>
 #include <map>
-#include <utility>
 #include <memory>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "foa/input_error.h"
@@ -78,7 +78,8 @@ class Registry {
   // A new instance; throws InputError naming the known names when `name` is
   // not registered, and warning 2's errors. `source` is where the name came
   // from (a file or "command line"), `location` the field or option that
-  // held it (or, for a bad parameter, that held the parameters).
+  // held it, `parameter_location` the one that held the parameters (empty:
+  // `location`).
   std::unique_ptr<Interface> Create(std::string_view name, const std::string& source = "registry",
                                     const std::string& location = "") const {
     return Create(name, Parameters{}, source, location);
@@ -86,8 +87,10 @@ class Registry {
 
   std::unique_ptr<Interface> Create(std::string_view name, const Parameters& parameters,
                                     const std::string& source = "registry",
-                                    const std::string& location = "") const {
+                                    const std::string& location = "",
+                                    const std::string& parameter_location = "") const {
     const Entry& entry = Find(name, source, location);
+    const std::string& at = parameter_location.empty() ? location : parameter_location;
     for (const auto& [parameter, unused] : parameters) {
       bool declared = false;
       std::string declared_names;
@@ -96,7 +99,7 @@ class Registry {
         declared_names += (declared_names.empty() ? "" : ", ") + info.name;
       }
       if (!declared) {
-        throw InputError(source, location,
+        throw InputError(source, at,
                          kind_ + " '" + std::string(name) + "' takes no parameter '" + parameter +
                              "'" +
                              (declared_names.empty() ? " (it takes none)"
@@ -106,7 +109,7 @@ class Registry {
     std::string why;
     std::unique_ptr<Interface> instance = entry.factory(parameters, &why);
     if (instance == nullptr) {
-      throw InputError(source, location, kind_ + " '" + std::string(name) + "': " + why);
+      throw InputError(source, at, kind_ + " '" + std::string(name) + "': " + why);
     }
     return instance;
   }

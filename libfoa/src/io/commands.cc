@@ -122,11 +122,11 @@ SolveOutcome Solve(const SolveOptions& options, const MetricRegistry& metrics,
   // Options first: a typo fails at once, not after reading a large file.
   CheckRanges(options);
   // A bad parameter is reported at its flag (--epsilon for "epsilon").
-  const std::string location = options.assigner_parameters.empty()
-                                   ? "--assigner"
-                                   : "--" + options.assigner_parameters.begin()->first;
-  const std::unique_ptr<Assigner> assigner =
-      assigners.Create(options.assigner, options.assigner_parameters, kCommandLine, location);
+  const std::string parameter_flag = options.assigner_parameters.empty()
+                                         ? ""
+                                         : "--" + options.assigner_parameters.begin()->first;
+  const std::unique_ptr<Assigner> assigner = assigners.Create(
+      options.assigner, options.assigner_parameters, kCommandLine, "--assigner", parameter_flag);
   const Objective objective = CheckObjective(options, *assigner, assigners);
   std::unique_ptr<ErrorMetric> override_metric;
   if (options.metric) override_metric = metrics.Create(*options.metric, kCommandLine, "--metric");
@@ -231,6 +231,12 @@ int ParseIntegerOption(std::string_view option, std::string_view text, int min, 
                            std::to_string(max) + "], got " + std::to_string(value));
   }
   return value;
+}
+
+std::string JoinNames(const std::vector<std::string>& names) {
+  std::string joined;
+  for (const std::string& name : names) joined += (joined.empty() ? "" : ", ") + name;
+  return joined;
 }
 
 std::uint64_t ParseSeedOption(std::string_view option, std::string_view text) {

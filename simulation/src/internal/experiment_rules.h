@@ -5,7 +5,6 @@
 #pragma once
 
 #include <chrono>
-
 #include <memory>
 #include <span>
 #include <string>
@@ -63,24 +62,13 @@ struct Strategy {
 // An outcome with its records sized for steps x num_targets.
 StrategyOutcome StartOutcome(std::string name, int steps, int num_targets);
 // Fills the per-step means, the reassignments, the fallbacks and the
-// statistics from outcome->records.
+// statistics from outcome->records. Every per-step squared error, the mse
+// and the variance must be finite (FOA_CHECK): the runs never produce NaN
+// or infinity, and the JSON would carry them as null.
 void FinishOutcome(StrategyOutcome* outcome);
 // Finishes every strategy's outcome, moves them into `result`, and sets its
 // wall time since `start`.
 void FinishRun(std::vector<Strategy>* strategies, std::chrono::steady_clock::time_point start,
                ExperimentResult* result);
-
-// Calls `progress` about a hundred times over `total` steps and once at the
-// end.
-class ProgressTicker {
- public:
-  ProgressTicker(const ProgressCallback& progress, long long total);
-  void StepDone(long long done);
-
- private:
-  const ProgressCallback& progress_;
-  long long total_;
-  long long every_;
-};
 
 }  // namespace foa::simulation::internal

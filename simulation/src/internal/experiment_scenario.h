@@ -21,20 +21,15 @@ inline constexpr int kStartStream = -2;            // random starts and headings
 inline constexpr int kOdometryStream = -3;         // circle: odometry noise
 inline constexpr int kInitialEstimateStream = -4;  // circle: the filters' starts
 
-// The shortest decimal text that reads back as `value`: 50, 0.25, 1e-06.
-std::string FormatNumber(double value);
-
 // `steps` in [1, kMaxExperimentSteps].
 int ReadSteps(const YamlReader& node);
-// `seed` in [0, 2^63 - 1] (YAML integers are signed).
-std::uint64_t ReadSeed(const YamlReader& node);
 // A list of `count` points inside `region`, or the error at the list (wrong
 // length) or at the point (outside).
 std::vector<Vec2> ReadStarts(const YamlReader& node, int count, const Region& region);
 
-// `count` positions uniform in `region` (rejection from its bounding box for
-// a disc), drawn from `seed` on kStartStream; or `explicit_starts` when
-// given. Velocities: `speed` m/s along a uniform heading.
+// `count` positions uniform in `region` (Region::UniformPoint), drawn from
+// `seed` on kStartStream; or `explicit_starts` when given. Velocities:
+// `speed` m/s along a uniform heading.
 std::vector<TargetStart> MakeStarts(const std::vector<Vec2>& explicit_starts, int count,
                                     const Region& region, double speed, std::uint64_t seed);
 

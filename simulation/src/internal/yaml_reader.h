@@ -22,6 +22,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cstdint>
 #include <initializer_list>
 #include <optional>
 #include <string>
@@ -31,6 +32,9 @@
 #include "foa/geometry.h"
 
 namespace foa::simulation::internal {
+
+// A number as messages show it: "0.31", "1e-06", "inf".
+std::string FormatNumber(double value);
 
 class YamlReader {
  public:
@@ -61,8 +65,9 @@ class YamlReader {
   // A number > 0 (and finite).
   double Positive() const;
   long long Integer(long long min, long long max) const;
+  // A seed: decimal digits, 0 to 2^64 - 1.
+  std::uint64_t Seed() const;
   std::string String() const;
-  bool Boolean() const;
   // A point [x, y] of two finite numbers.
   Vec2 Point() const;
   // One of `choices`; otherwise the error lists them.

@@ -27,6 +27,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "foa/assigner.h"
 #include "foa/registry.h"
@@ -89,6 +90,9 @@ int ParseIntegerOption(std::string_view option, std::string_view text, int min, 
 std::uint64_t ParseSeedOption(std::string_view option, std::string_view text);
 // trace, debug, info, warn, error, critical or off.
 spdlog::level::level_enum ParseLogLevel(std::string_view option, std::string_view text);
+
+// "a, b, c": names for a help text or a message.
+std::string JoinNames(const std::vector<std::string>& names);
 
 // `message` with control characters (newlines) escaped: one line of stderr.
 std::string OneLine(std::string_view message);

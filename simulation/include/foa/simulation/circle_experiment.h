@@ -36,7 +36,7 @@
 // below, which scenarios/circle.yaml repeats; unknown keys are errors):
 //
 //   steps: 10000                 # time steps, in [1, 1000000]
-//   seed: 1
+//   seed: 1                      # truth, starts and noise, 0 to 2^64 - 1
 //   dt: 1.0                      # s per step, > 0
 //   sensors:
 //     count: 16                  # a multiple of 4 in [4, 32]; sensor s at angle 2 pi s / count

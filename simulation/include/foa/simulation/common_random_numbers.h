@@ -17,9 +17,10 @@
 //  1. `channel` separates independent uses of the same indices (e.g. the two
 //     odometry axes); different channels are independent.
 //  2. Negative sensor indices are reserved for the world's own draws: -1
-//     the true trajectories (trajectory.h), -2 scattered cameras and -3
-//     scattered targets (demo_scenario.h). Measurement noise uses sensor
-//     indices >= 0.
+//     the true trajectories (trajectory.h); in the demo's scenarios -2
+//     scattered cameras and -3 scattered targets (demo_scenario.h); in the
+//     experiments' scenarios -2 and below their starts and odometry
+//     (experiment.h). Measurement noise uses sensor indices >= 0.
 #pragma once
 
 #include <cstdint>
@@ -34,8 +35,6 @@ class CommonRandomNumbers {
   double Normal(long long step, int sensor, int target, int channel = 0) const;
   // A uniform draw in (0, 1) for the same key.
   double Uniform(long long step, int sensor, int target, int channel = 0) const;
-
-  std::uint64_t seed() const { return seed_; }
 
  private:
   std::uint64_t seed_;

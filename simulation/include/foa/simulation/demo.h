@@ -12,9 +12,10 @@
 // the true trajectories are drawn once (GenerateTrajectories), every filter
 // of target k starts from the same seed in every world, and the bearing
 // noise of camera c on target k at step t is CommonRandomNumbers::Normal(t,
-// c, k) whoever assigned c. So the comparison of the worlds is paired, and
-// a strategy that chose exactly the same tracks as another at every step
-// would report bit-identical figures.
+// c, k) whoever assigned c (a range sensor's distance noise likewise). So
+// the comparison of the worlds is paired, and a strategy that chose exactly
+// the same tracks as another at every step would report bit-identical
+// figures.
 //
 // One step t = 1 .. steps of one world (step 0 is the prior; the first
 // assignment is made on the priors propagated one step):
@@ -24,11 +25,13 @@
 //      with greedy's tracks as its warm start (problem.initial), so 2-local
 //      starts from greedy as in the paper's Table 4, and `greedy_tracks` is
 //      greedy's count on the same candidates, for free;
-//   4. each assigned camera that sees its target's TRUE position measures
-//      its bearing: atan2 of the truth + sigma * noise (a camera whose view
-//      is blocked in truth measures nothing);
+//   4. each assigned sensor that sees its target's TRUE position measures
+//      it: a camera its bearing, atan2 of the truth + sigma * noise; a range
+//      sensor its distance, |truth - sensor| + sigma * noise (a sensor whose
+//      view is blocked in truth measures nothing);
 //   5. every filter updates with its measurements (none for an unassigned
-//      target: it keeps predicting, its covariance grows).
+//      target: it keeps predicting, its covariance grows); the RMSE reads
+//      the filters' means.
 // The README's "link foa into your tracker" walkthrough is this loop.
 //
 //   foa::simulation::DemoScenario scenario = foa::simulation::DefaultDemoScenario();
@@ -42,9 +45,11 @@
 // Warnings:
 //  1. Bad input — an unknown metric or strategy name, a strategy that cannot
 //     maximise the number of tracks, a strategy whose precondition the scene
-//     fails, bad options — throws foa::InputError naming the field
-//     ("<scenario source>: /strategies/1: ..." or "command line: --metric:
-//     ..."); nothing is returned, so nothing is written.
+//     fails, bad options, a run too large for memory (kMaxDemoBytes) —
+//     throws foa::InputError naming the field ("<file>:<line>: /strategies/1:
+//     ..." when the scenario was read from a file, "command line: --metric:
+//     ..."); nothing is allocated for the run, nothing is returned, so
+//     nothing is written.
 //  2. Results do not depend on num_threads: the worlds are independent and
 //     the candidate builder is deterministic for any thread count. Only the
 //     seconds differ from run to run.
@@ -83,6 +88,17 @@
 
 namespace foa::simulation {
 
+// The most memory a run may need, 8 GiB: RunDemo estimates, before
+// allocating, the truth ((steps + 1) x targets positions), the step records
+// and every world's particles (about 84 bytes a particle for a random walk,
+// 116 for constant velocity), and refuses a larger run with an InputError
+// naming the part that dominates ("/steps", "--steps" or
+// "/filter/particles"), rather than ending in std::bad_alloc. The allowed
+// ranges (10^8 steps, 10^7 particles a target, 10^6 scattered targets) would
+// otherwise reach terabytes. The candidate sets, which depend on the
+// beliefs, are not estimated.
+inline constexpr long long kMaxDemoBytes = 8LL << 30;
+
 struct DemoOptions {
   // Override the scenario's steps (>= 1), seed and metric name.
   std::optional<int> steps;
@@ -92,10 +108,13 @@ struct DemoOptions {
   // (foa::plugins::RegisterBuiltins). Registries must outlive the call.
   const MetricRegistry* metrics = nullptr;
   const AssignerRegistry* assigners = nullptr;
-  // Threads, >= 1: the worlds run side by side when there are threads for
-  // them; threads beyond one per world build the candidates.
+  // Threads, >= 1: min(num_threads, strategies) worlds run side by side,
+  // and each builds its candidates with num_threads / that many threads,
+  // rounded down (at least 1). 4 threads for 2 worlds: 2 builders each; 3
+  // threads for 2 worlds: 1 each, the third thread idle.
   int num_threads = 1;
-  // Called with (world-steps done, steps x strategies); see progress.h.
+  // Called with (world-steps done, steps x strategies), about a hundred
+  // times, possibly from a worker thread, one call at a time; see progress.h.
   ProgressCallback progress;
 
   bool IsValid(std::string* why) const;
@@ -188,7 +207,9 @@ DemoResult RunDemo(const DemoScenario& scenario, const DemoOptions& options = {}
 // "untracked_target_steps", "weight_collapses", "assign_seconds_per_step",
 // "seconds": {"filter",
 // "metric", "build", "assign"}}}, "improvement_percent",
-// "paired_improvement_percent" (null when undefined), "wall_seconds"}.
+// "paired_improvement_percent" (null when undefined), "wall_seconds"}. An
+// infinite threshold (`threshold: .inf`) is written as null: JSON has no
+// infinity.
 std::string DemoSummaryJson(const DemoResult& result);
 // steps.csv: one row per step and strategy, step-major, under the header
 // step,strategy,candidates,valid_tracks,greedy_tracks,tracked_targets,rmse,

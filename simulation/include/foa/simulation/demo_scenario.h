@@ -14,7 +14,7 @@
 //   steps: 200                     # time steps, >= 1
 //   seed: 1                        # of the truth, the noise and the filters
 //   dt: 1.0                        # s per step
-//   threshold: 25.0                # delta_0, in the metric's unit
+//   threshold: 0.3                 # delta_0, in the metric's unit
 //   metric: particle-expected      # a registered metric name
 //   strategies: [greedy, 2-local]  # assigner names, each its own tracker
 //   region: {min: [0, 0], max: [100, 100]}      # where targets move, m
@@ -36,7 +36,9 @@
 //   targets:                       # explicit initial states...
 //     - {position: [30, 40], velocity: [0.5, 0]}
 //   scatter_targets: {count: 10, speed: 0.5}
-//       # ...and/or targets drawn uniformly in the region, random headings
+//       # ...and/or targets drawn uniformly in the region, random headings;
+//       # velocity and speed matter under constant-velocity only (a random
+//       # walk ignores them)
 //
 // Warnings:
 //  1. Angles in the file are in degrees (`_deg` keys); DemoScenario holds
@@ -44,7 +46,11 @@
 //  2. A bad file throws foa::InputError whose what() is
 //     "<file>:<line>: /<field path>: <what is wrong>"; nothing is simulated.
 //  3. The metric and strategy names are checked against the registries by
-//     the demo (RunDemo), not here: plugins may add names.
+//     the demo (RunDemo), not here: plugins may add names. The parser keeps
+//     their lines (metric_line, strategy_lines) so that those errors still
+//     name "<file>:<line>"; code that changes `metric` or `strategies` after
+//     parsing should reset them (0, empty), or the errors point at the old
+//     lines.
 #pragma once
 
 #include <cstdint>
@@ -63,10 +69,10 @@ struct DemoScenario {
   // Where the scenario came from ("embedded default" or the file name), for
   // messages.
   std::string source = "embedded default";
-  int steps = 200;          // >= 1
+  int steps = 200;  // >= 1
   std::uint64_t seed = 1;
-  // Cameras (bearing sensors) and occluders. Scattered cameras are already
-  // expanded into scene.sensors.
+  // Sensors (bearing cameras, range sensors) and occluders. Scattered
+  // cameras are already expanded into scene.sensors.
   Scene scene;
   // Initial true states; scattered targets already expanded.
   std::vector<TargetStart> targets;
@@ -78,9 +84,13 @@ struct DemoScenario {
   // a constant-velocity filter's velocity at N(0, initial_sigma^2 I) m/s.
   double initial_sigma = 2.0;
   filters::ResamplingScheme resampling = filters::ResamplingScheme::kSystematic;
-  double threshold = 25.0;  // delta_0, >= 0, in the metric's unit
+  double threshold = 0.3;  // delta_0, >= 0, in the metric's unit
   std::string metric = "particle-expected";
   std::vector<std::string> strategies = {"greedy", "2-local"};  // distinct, >= 1
+  // The 1-based lines of `metric` and of each strategy in the file, for the
+  // demo's name errors (warning 3); 0 and empty when not read from a file.
+  int metric_line = 0;
+  std::vector<int> strategy_lines;
 };
 
 // The scenario in `text`; `source` names it in errors (a file name).

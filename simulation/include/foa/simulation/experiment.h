@@ -31,10 +31,11 @@
 //  * a reassignment is a (step, target), step >= 1, whose pair differs from
 //    the pair of the step before (becoming untracked counts); out of
 //    (steps - 1) x targets possible;
-//  * a fallback is a (step, target) whose estimate could not use the step's
-//    measurements (a degenerate triangulation, a rejected EKF update, or no
-//    pair): the estimate is then the previous one (line) or the prediction
-//    (circle), never NaN.
+//  * a fallback is a (step, target) whose estimate could use none of the
+//    step's measurements (a degenerate triangulation, an EKF update that
+//    rejected both ranges, or no pair): the estimate is then the previous
+//    one (line) or the odometry prediction (circle), never NaN. An update
+//    that rejected one range of two uses the other and is no fallback.
 //
 // Warnings:
 //  1. Bad input (a scenario file, an unknown experiment name) throws
@@ -43,6 +44,8 @@
 //  2. Everything is a function of the scenario and its seed: the same seed
 //     gives the same numbers, bit for bit, on one build.
 //  3. Memory: about 50 bytes per (step, target, strategy) plus the truth.
+//  4. Every figure is finite: a NaN or infinite squared error is a broken
+//     invariant (FOA_CHECK), never a null in the JSON.
 #pragma once
 
 #include <cstdint>
@@ -80,7 +83,7 @@ struct TargetStep {
   Vec2 estimate = Vec2::Zero();  // after the step's measurements, m
   SensorPair pair;
   double squared_error = 0.0;  // |estimate - truth|^2, m^2
-  bool fallback = false;       // the step's measurements were not used
+  bool fallback = false;       // none of the step's measurements was used
 };
 
 struct ErrorStatistics {

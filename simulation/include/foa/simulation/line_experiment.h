@@ -28,7 +28,7 @@
 // below, which scenarios/line.yaml repeats; unknown keys are errors):
 //
 //   steps: 10000                 # time steps, in [1, 1000000]
-//   seed: 1                      # truth and noise
+//   seed: 1                      # truth and noise, 0 to 2^64 - 1
 //   cameras:
 //     x: [0, 10, 20, 30, 40, 50, 60, 70, 80, 90]   # on y = 0, m, 2 to 32, distinct
 //     sigma_deg: 1.0             # bearing noise, degrees, >= 0

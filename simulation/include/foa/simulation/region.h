@@ -10,6 +10,7 @@
 //  1. Boundaries are inside: Contains() is true on the edge.
 #pragma once
 
+#include <functional>
 #include <string>
 
 #include "foa/geometry.h"
@@ -31,6 +32,10 @@ struct Region {
   static Region Circle(const Vec2& center, double radius);
 
   bool Contains(const Vec2& point) const;
+  // A point uniform in the region from uniform(attempt, axis) draws in
+  // (0, 1): directly in a box; in a disc by rejection from its bounding
+  // square (accepted with probability pi / 4, about 1.27 attempts a point).
+  Vec2 UniformPoint(const std::function<double(int attempt, int axis)>& uniform) const;
   // Finite corners with min < max on both axes, or a finite centre and a
   // finite radius > 0; otherwise why in *why.
   bool IsValid(std::string* why) const;
