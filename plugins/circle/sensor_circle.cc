@@ -24,8 +24,12 @@ std::optional<SensorCircle> FitSensorCircle(std::span<const Vec2> sensors, std::
   const int n = static_cast<int>(sensors.size());
   const std::string tolerance_text = "tolerance " + ShortNumber(tolerance) + " of the radius";
   if (n < 4 || n % 4 != 0) {
+    // Leaving spare sensors out cannot help: an equally spaced subset of n
+    // equally spaced points has n / d of them for a divisor d of n, which is
+    // a multiple of 4 only when n is.
     *why = "circle-1.42 needs 4n range sensors, n >= 1, for sensors a quarter turn apart; got " +
-           std::to_string(n);
+           std::to_string(n) + (n >= 4 ? ", and no equally spaced subset of them has 4n sensors"
+                                       : "");
     return std::nullopt;
   }
   SensorCircle circle;

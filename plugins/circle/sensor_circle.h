@@ -19,7 +19,10 @@
 //
 // Warnings:
 //  1. N must be a multiple of 4, at least 4: circle-1.42 pairs sensors a
-//     quarter turn apart.
+//     quarter turn apart. Spare sensors cannot be left out to get there:
+//     the equally spaced subsets of N equally spaced points have N / d
+//     points for the divisors d of N, a multiple of 4 only when N is. (More
+//     sensors than twice the targets is fine: the extra pairs idle.)
 //  2. Unequal spacing often moves the centroid off the circle's centre; the
 //     message then names a sensor off the circle about the centroid, which
 //     is what failed.

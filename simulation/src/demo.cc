@@ -172,19 +172,6 @@ void CheckMemory(const DemoScenario& scenario, const DemoOptions& options, int s
   throw InputError(scenario.source, "/steps", message);
 }
 
-// A filter's position mean. belief() would also copy a particle filter's
-// particles and weights; mean() only sums over them in place.
-Vec2 PositionMean(const filters::Filter& filter) {
-  using filters::ParticleFilter;
-  if (const auto* pf = dynamic_cast<const ParticleFilter<filters::RandomWalk>*>(&filter)) {
-    return pf->mean();
-  }
-  if (const auto* pf = dynamic_cast<const ParticleFilter<filters::ConstantVelocity>*>(&filter)) {
-    return pf->mean().head<2>();
-  }
-  return filter.belief().mean;
-}
-
 // One strategy's world: a particle filter per target, and the step of the
 // paper's 3.5.1 loop. It reads the truth and the noise, shared by every
 // world, and owns everything else.
@@ -308,7 +295,7 @@ class World {
         snapshot_.true_positions.push_back(truth);
         snapshot_.beliefs.push_back(std::move(posterior));
       } else {
-        squared_error += (PositionMean(*filters_[k]) - truth).squaredNorm();
+        squared_error += (filters_[k]->PositionMean() - truth).squaredNorm();
       }
     }
     record.seconds.filter += SecondsSince(start);

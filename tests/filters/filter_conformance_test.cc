@@ -172,6 +172,8 @@ TYPED_TEST(FilterConformanceTest, CovarianceStaysSymmetricPsd) {
     const TargetBelief belief = filter->belief();
     std::string why;
     ASSERT_TRUE(belief.IsValid(&why)) << why;
+    // The cheap accessor is the belief's mean, to the last bit.
+    EXPECT_EQ(filter->PositionMean(), belief.mean) << "step " << step;
   }
 }
 

@@ -64,7 +64,8 @@ TEST(SensorCircleTest, PreconditionsNameTheOffenderAndByHowMuch) {
   const GeometricInstance six = SensorsOnCircle(6, {});
   EXPECT_FALSE(FitSensorCircle(PositionsOf(six.scene), &why));
   EXPECT_EQ(why,
-            "circle-1.42 needs 4n range sensors, n >= 1, for sensors a quarter turn apart; got 6");
+            "circle-1.42 needs 4n range sensors, n >= 1, for sensors a quarter turn apart; got 6, "
+            "and no equally spaced subset of them has 4n sensors");
 
   // Sensors 0 and 4 (opposite) moved 0.3 m outward on a circle of radius
   // 10 about (1, 2): the centroid stays, the mean radius is

@@ -65,6 +65,10 @@ class Filter {
   // The current belief about the target's position: mean and covariance;
   // a particle filter also fills the weighted particles.
   virtual TargetBelief belief() const = 0;
+
+  // belief().mean without building the belief (a particle filter's
+  // belief() copies its particles): the position estimate, m.
+  virtual Vec2 PositionMean() const = 0;
 };
 
 }  // namespace foa::filters

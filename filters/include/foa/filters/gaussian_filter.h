@@ -34,6 +34,7 @@ class GaussianFilter : public Filter {
 
   void Predict(double dt) final;
   TargetBelief belief() const final;
+  Vec2 PositionMean() const final { return mean_.template head<2>(); }
 
   const State& mean() const { return mean_; }
   const StateMatrix& covariance() const { return covariance_; }

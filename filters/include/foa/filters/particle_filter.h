@@ -117,6 +117,7 @@ class ParticleFilter final : public Filter {
   void Predict(double dt) override;
   UpdateReport Update(std::span<const Measurement> measurements) override;
   TargetBelief belief() const override;
+  Vec2 PositionMean() const override { return mean().template head<2>(); }
 
   // Weighted mean and covariance of the full state, O(N) (warning 1).
   State mean() const;
