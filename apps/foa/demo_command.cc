@@ -10,6 +10,7 @@
 #include "foa/logger.h"
 #include "foa/simulation/demo.h"
 #include "foa/simulation/demo_scenario.h"
+#include "plugin_option.h"
 #include "progress_bar.h"
 
 namespace {
@@ -88,12 +89,7 @@ std::function<std::string()> AddDemoCommand(CLI::App* app, CLI::App** demo,
                                           "Error metric instead of the scenario's (default "
                                           "particle-expected); `foa metrics` lists them")
                              ->type_name("NAME");
-  (*demo)
-      ->add_option("--plugin", *plugin_paths,
-                   "Load the runtime plugin LIB (a shared library, docs/plugins.md) after the "
-                   "built-in metrics and assigners, so that its names can be used; repeatable")
-      ->type_name("LIB")
-      ->allow_extra_args(false);
+  AddPluginOption(*demo, plugin_paths);
 
   const foa::MetricRegistry* metric_registry = &metrics;
   const foa::AssignerRegistry* assigner_registry = &assigners;

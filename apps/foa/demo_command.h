@@ -3,11 +3,10 @@
 // the flags, draws the progress bar and prints.
 #pragma once
 
+#include <CLI/CLI.hpp>
 #include <functional>
 #include <string>
 #include <vector>
-
-#include <CLI/CLI.hpp>
 
 #include "foa/registry.h"
 

@@ -8,6 +8,7 @@
 #include "foa/input_error.h"
 #include "foa/io/commands.h"
 #include "foa/simulation/experiment.h"
+#include "plugin_option.h"
 #include "progress_bar.h"
 
 namespace {
@@ -21,18 +22,21 @@ struct ExperimentFlags {
   std::string steps;
   std::string seed;
   std::string out;
+  std::vector<std::string> strategies;
   bool json = false;
   CLI::Option* scenario_option = nullptr;
   CLI::Option* steps_option = nullptr;
   CLI::Option* seed_option = nullptr;
   CLI::Option* out_option = nullptr;
+  CLI::Option* strategies_option = nullptr;
 };
 
 [[noreturn]] void Fail(const std::string& option, const std::string& message) {
   throw foa::InputError("command line", option, message);
 }
 
-void AddFlags(ExperimentFlags* flags, const std::string& name) {
+void AddFlags(ExperimentFlags* flags, const std::string& name, const std::string& paper_strategy,
+              std::vector<std::string>* plugin_paths) {
   CLI::App* command = flags->command;
   flags->scenario_option =
       command
@@ -60,6 +64,16 @@ void AddFlags(ExperimentFlags* flags, const std::string& name) {
                        "row per step and strategy) and the histograms DIR/errors.png|svg; "
                        "created when missing, written only after a successful run")
           ->type_name("DIR");
+  flags->strategies_option =
+      command
+          ->add_option("--strategies", flags->strategies,
+                       "Comma-separated strategies to compare, in order: static, greedy, " +
+                           paper_strategy +
+                           " (the paper's, the default), or any assigner `foa assigners` lists, "
+                           "reassigning every step")
+          ->delimiter(',')
+          ->type_name("LIST");
+  AddPluginOption(command, plugin_paths);
   command->add_flag("--json", flags->json,
                     "Print one JSON object (experiment, steps, seed, strategies: mse, "
                     "variance, reassignments) instead of the table");
@@ -67,9 +81,9 @@ void AddFlags(ExperimentFlags* flags, const std::string& name) {
 
 }  // namespace
 
-std::function<std::string()> AddExperimentCommand(CLI::App* app, CLI::App** experiment) {
-  // The experiments run the paper's fixed strategies (docs/experiments.md),
-  // so no registry is consulted.
+std::function<std::string()> AddExperimentCommand(CLI::App* app, CLI::App** experiment,
+                                                  const foa::AssignerRegistry& assigners,
+                                                  std::vector<std::string>* plugin_paths) {
   *experiment = app->add_subcommand(
       "experiment",
       "The paper's tracking experiments: cameras on a line (3.2.3) and range sensors on a "
@@ -80,20 +94,26 @@ std::function<std::string()> AddExperimentCommand(CLI::App* app, CLI::App** expe
           "Per-step squared error: the mean over targets of |estimate - truth|^2, m^2; mse and "
           "variance\nare over the steps. Setup, units and results: docs/experiments.md.");
   auto all = std::make_shared<std::array<ExperimentFlags, 2>>();
-  const std::array<std::pair<const char*, const char*>, 2> kinds = {{
-      {"line",
+  struct Kind {
+    const char* name;
+    const char* paper_strategy;
+    const char* description;
+  };
+  const std::array<Kind, 2> kinds = {{
+      {"line", "line-2approx",
        "10 bearing cameras on a line, 5 random-walking targets, each estimate a triangulation: "
        "static, greedy, line-2approx (paper 3.2.3, Fig. 5)"},
-      {"circle",
+      {"circle", "circle-1.42",
        "16 range sensors on a circle, 8 robots localising with odometry and their pair's "
        "ranges: static, greedy, circle-1.42 (paper 3.3.1, Fig. 12)"},
   }};
   for (std::size_t i = 0; i < kinds.size(); ++i) {
-    (*all)[i].command = (*experiment)->add_subcommand(kinds[i].first, kinds[i].second);
-    AddFlags(&(*all)[i], kinds[i].first);
+    (*all)[i].command = (*experiment)->add_subcommand(kinds[i].name, kinds[i].description);
+    AddFlags(&(*all)[i], kinds[i].name, kinds[i].paper_strategy, plugin_paths);
   }
 
-  return [all]() -> std::string {
+  const foa::AssignerRegistry* registry = &assigners;
+  return [all, registry]() -> std::string {
     const ExperimentFlags* flags = nullptr;
     for (const ExperimentFlags& candidate : *all) {
       if (candidate.command->parsed()) flags = &candidate;
@@ -111,6 +131,13 @@ std::function<std::string()> AddExperimentCommand(CLI::App* app, CLI::App** expe
                                                   foa::simulation::kMaxExperimentSteps);
     if (flags->seed_option->count() > 0)
       request.seed = foa::io::ParseSeedOption("--seed", flags->seed);
+    if (flags->strategies_option->count() > 0) {
+      for (const std::string& name : flags->strategies) {
+        if (name.empty()) Fail("--strategies", "names an empty strategy");
+      }
+      request.strategies.names = flags->strategies;
+    }
+    request.strategies.assigners = registry;
     if (flags->out_option->count() > 0) {
       if (flags->out.empty()) Fail("--out", "needs a directory name");
       // A --out that can never be written fails now, not after the run.

@@ -4,13 +4,19 @@
 // progress bar and prints.
 #pragma once
 
+#include <CLI/CLI.hpp>
 #include <functional>
 #include <string>
+#include <vector>
 
-#include <CLI/CLI.hpp>
+#include "foa/registry.h"
 
-// Adds the `experiment` command and its subcommands to `app`. After
+// Adds the `experiment` command and its subcommands to `app`, their
+// --plugin paths collecting in `plugin_paths` (loaded by main before the
+// command runs); --strategies names are looked up in `assigners`. After
 // parsing, the returned function runs the chosen experiment, writes its
 // output folder when --out is given, and returns what goes to stdout; it is
 // only to be called when `experiment` was parsed.
-std::function<std::string()> AddExperimentCommand(CLI::App* app, CLI::App** experiment);
+std::function<std::string()> AddExperimentCommand(CLI::App* app, CLI::App** experiment,
+                                                  const foa::AssignerRegistry& assigners,
+                                                  std::vector<std::string>* plugin_paths);

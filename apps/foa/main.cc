@@ -21,22 +21,12 @@
 #include "foa/io/text_file.h"
 #include "foa/logger.h"
 #include "loader/plugin_loader.h"
+#include "plugin_option.h"
 
 namespace {
 
 constexpr int kExitBadInput = 2;
 constexpr int kExitInternalError = 1;
-
-// Adds `--plugin LIB`, repeatable, to a command that takes a metric or an
-// assigner name; the paths collect in `paths`, in command-line order.
-void AddPluginOption(CLI::App* command, std::vector<std::string>* paths) {
-  command
-      ->add_option("--plugin", *paths,
-                   "Load the runtime plugin LIB (a shared library, docs/plugins.md) after the "
-                   "built-in metrics and assigners, so that its names can be used; repeatable")
-      ->type_name("LIB")
-      ->allow_extra_args(false);
-}
 
 int Run(int argc, char** argv) {
   foa::MetricRegistry metrics;
@@ -61,7 +51,8 @@ int Run(int argc, char** argv) {
 
   std::vector<std::string> plugin_paths;  // of the one command that runs
   foa::io::SolveOptions options;
-  std::string threshold, time_limit, threads, metric, out, epsilon, gap, iterations, swap_size;
+  std::string threshold, time_limit, threads, metric, out, epsilon, gap, iterations, swap_size,
+      switch_cost;
   CLI::App* solve = app.add_subcommand(
       "solve", "Solve one instance and print the assignment JSON (or write it with --out)");
   solve->footer(
@@ -88,6 +79,12 @@ int Run(int argc, char** argv) {
                    "Warm start: an assignment JSON, e.g. a previous output; every track must be "
                    "a candidate, no two sharing a sensor or target")
       ->type_name("ASSIGNMENT.json");
+  CLI::Option* switch_cost_option = solve->add_option(
+      "--switch-cost", switch_cost,
+      "With --initial: a target keeping its track of the initial assignment costs C less, so "
+      "the answer reassigns only where that gains more than C (default 0); stats report "
+      "reassignments and penalized_error");
+  switch_cost_option->type_name("C");
   CLI::Option* threshold_option = solve->add_option(
       "--threshold", threshold,
       "Largest error of a candidate track, >= 0 (default inf). Scene form: the smaller of this "
@@ -143,7 +140,7 @@ int Run(int argc, char** argv) {
   CLI::App* demo = nullptr;
   const auto run_demo = AddDemoCommand(&app, &demo, metrics, assigners, &plugin_paths);
   CLI::App* experiment = nullptr;
-  const auto run_experiment = AddExperimentCommand(&app, &experiment);
+  const auto run_experiment = AddExperimentCommand(&app, &experiment, assigners, &plugin_paths);
   CLI::App* bench = nullptr;
   const auto run_bench = AddBenchCommands(&app, &bench, assigners);
 
@@ -180,6 +177,9 @@ int Run(int argc, char** argv) {
     if (swap_size_option->count() > 0) {
       options.assigner_parameters["swap-size"] =
           foa::io::ParseIntegerOption("--swap-size", swap_size, 3, 4);
+    }
+    if (switch_cost_option->count() > 0) {
+      options.switch_cost = foa::io::ParseNumberOption("--switch-cost", switch_cost);
     }
     if (time_limit_option->count() > 0) {
       options.time_limit_seconds = foa::io::ParseNumberOption("--time-limit", time_limit);

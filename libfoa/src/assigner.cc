@@ -121,6 +121,26 @@ Certificate Certify(const CandidateSet& candidates, Objective objective,
   return certificate;
 }
 
+int CountReassignments(std::span<const CandidateTrack> previous,
+                       std::span<const CandidateTrack> current) {
+  int num_targets = 0;
+  for (const CandidateTrack& track : previous)
+    num_targets = std::max(num_targets, track.target + 1);
+  std::vector<const CandidateTrack*> now(num_targets, nullptr);
+  for (const CandidateTrack& track : current) {
+    if (track.target < num_targets) now[track.target] = &track;
+  }
+  auto pair_of = [](const CandidateTrack& track) {
+    return std::minmax(track.sensor_a, track.sensor_b);
+  };
+  int reassignments = 0;
+  for (const CandidateTrack& track : previous) {
+    const CandidateTrack* next = now[track.target];
+    if (next == nullptr || pair_of(*next) != pair_of(track)) ++reassignments;
+  }
+  return reassignments;
+}
+
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -132,6 +152,19 @@ double SecondsSince(Clock::time_point start) {
 // A --bound certificate stops at this gap: far below what any answer here
 // reaches, so in practice the steps stop by stalling or the time limit.
 constexpr double kBoundGap = 1e-6;
+
+// The candidates with `switch_cost` added to the error of every one outside
+// `initial` (assigner.h, "Stable reassignment"); the ids are the same.
+CandidateSet WithSwitchCost(const CandidateSet& candidates, std::span<const int> initial,
+                            double switch_cost) {
+  std::vector<CandidateTrack> tracks(candidates.tracks().begin(), candidates.tracks().end());
+  std::vector<bool> kept(tracks.size(), false);
+  for (int id : initial) kept[id] = true;
+  for (std::size_t id = 0; id < tracks.size(); ++id) {
+    if (!kept[id]) tracks[id].error = std::min(tracks[id].error + switch_cost, kMaxTrackError);
+  }
+  return CandidateSet(candidates.num_sensors(), candidates.num_targets(), std::move(tracks));
+}
 
 void AddTo(std::optional<long long>* sum, const std::optional<long long>& part) {
   if (part) *sum = sum->value_or(0) + *part;
@@ -263,12 +296,24 @@ std::vector<int> Assigner::SolveByComponents(const AssignmentProblem& problem,
   return ids;
 }
 
+std::vector<int> Assigner::SolveChecked(const AssignmentProblem& problem,
+                                        AssignmentResult* result) const {
+  return traits().decomposable ? SolveByComponents(problem, result) : SolveWhole(problem, result);
+}
+
 AssignmentResult Assigner::Solve(const AssignmentProblem& problem) const {
   const auto start = Clock::now();
   AssignmentResult result;
   const AssignerTraits capabilities = traits();
   std::string why;
   FOA_CHECK(problem.num_threads >= 1) << "num_threads " << problem.num_threads;
+  FOA_CHECK(problem.switch_cost >= 0 && problem.switch_cost <= kMaxTrackError)
+      << "switch_cost " << problem.switch_cost;
+  const CandidateSet& candidates = problem.candidates;
+  // The errors the assigner minimizes: the candidates', or with a switch
+  // cost the penalized ones.
+  std::optional<CandidateSet> penalized;
+  bool assigned = false;
   if (!capabilities.Supports(problem.objective)) {
     result.status = SolveStatus::kUnsupportedObjective;
     result.message =
@@ -279,12 +324,27 @@ AssignmentResult Assigner::Solve(const AssignmentProblem& problem) const {
   } else if (!IsPacking(problem.candidates, problem.initial, &why)) {
     result.status = SolveStatus::kPreconditionFailed;
     result.message = "the initial assignment is not a packing: " + why;
+  } else if (problem.switch_cost > 0 && capabilities.needs_scene) {
+    result.status = SolveStatus::kPreconditionFailed;
+    result.message = "a switch cost needs an assigner that reads the candidates' errors";
+  } else if (problem.switch_cost > 0 && !problem.initial.empty()) {
+    penalized = WithSwitchCost(candidates, problem.initial, problem.switch_cost);
+    const AssignmentProblem stable{.candidates = *penalized,
+                                   .objective = problem.objective,
+                                   .scene = problem.scene,
+                                   .beliefs = problem.beliefs,
+                                   .initial = problem.initial,
+                                   .time_limit_seconds = problem.time_limit_seconds,
+                                   .bound = problem.bound,
+                                   .num_threads = problem.num_threads};
+    result.track_ids = SolveChecked(stable, &result);
+    assigned = true;
   } else {
-    result.track_ids = capabilities.decomposable ? SolveByComponents(problem, &result)
-                                                 : SolveWhole(problem, &result);
+    result.track_ids = SolveChecked(problem, &result);
+    assigned = true;
   }
+  const CandidateSet& scored = penalized ? *penalized : candidates;
 
-  const CandidateSet& candidates = problem.candidates;
   std::sort(result.track_ids.begin(), result.track_ids.end(),
             [&candidates](int x, int y) { return candidates[x].target < candidates[y].target; });
   std::vector<bool> tracked(candidates.num_targets(), false);
@@ -298,13 +358,24 @@ AssignmentResult Assigner::Solve(const AssignmentProblem& problem) const {
   for (int target = 0; target < candidates.num_targets(); ++target) {
     if (!tracked[target]) result.untracked_targets.push_back(target);
   }
+  if (assigned && !problem.initial.empty()) {
+    std::vector<CandidateTrack> before, after;
+    for (int id : problem.initial) before.push_back(candidates[id]);
+    for (int id : result.track_ids) after.push_back(candidates[id]);
+    result.stats.reassignments = CountReassignments(before, after);
+  }
+  double minimized_error = result.total_error;
+  if (penalized) {
+    minimized_error = 0.0;
+    for (int id : result.track_ids) minimized_error += scored[id].error;
+    result.stats.penalized_error = minimized_error;
+  }
   if (!result.certificate.count_prices.empty() || !result.certificate.error_prices.empty()) {
     const CertifiedBounds bounds =
-        EvaluateCertificate(candidates, result.certificate, result.num_tracks);
+        EvaluateCertificate(scored, result.certificate, result.num_tracks);
     result.stats.upper_bound = bounds.upper_bound;
     result.stats.lower_bound = bounds.lower_bound;
-    result.stats.gap =
-        RelativeGap(problem.objective, result.num_tracks, result.total_error, bounds);
+    result.stats.gap = RelativeGap(problem.objective, result.num_tracks, minimized_error, bounds);
   }
   result.seconds = SecondsSince(start);
   return result;

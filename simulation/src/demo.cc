@@ -12,7 +12,6 @@
 #include <utility>
 #include <vector>
 
-#include "builtins.h"
 #include "foa/assigner.h"
 #include "foa/check.h"
 #include "foa/error_metric.h"
@@ -24,6 +23,7 @@
 #include "foa/simulation/common_random_numbers.h"
 #include "foa/simulation/trajectory.h"
 #include "foa/valid_track_builder.h"
+#include "internal/builtin_registries.h"
 #include "internal/yaml_reader.h"
 
 namespace foa::simulation {
@@ -41,17 +41,6 @@ constexpr std::uint64_t kFilterSalt = 0x66696c7465727321ULL;  // "filters!"
 
 constexpr std::string_view kGreedy = "greedy";
 constexpr std::string_view kTwoLocal = "2-local";
-
-struct BuiltinRegistries {
-  BuiltinRegistries() { plugins::RegisterBuiltins(metrics, assigners); }
-  MetricRegistry metrics;
-  AssignerRegistry assigners;
-};
-
-const BuiltinRegistries& Builtins() {
-  static const BuiltinRegistries registries;
-  return registries;
-}
 
 // Times the metric it wraps, so that the builder's time splits into the
 // metric's and the rest. The sum is atomic: the builder calls a metric from
@@ -260,6 +249,10 @@ class World {
     }
     record.valid_tracks = assignment.num_tracks;
     record.total_error = assignment.total_error;
+    std::vector<CandidateTrack> tracks;
+    for (int id : assignment.track_ids) tracks.push_back(candidates[id]);
+    record.reassignments = CountReassignments(previous_tracks_, tracks);
+    previous_tracks_ = std::move(tracks);
 
     // 4. Each assigned sensor that truly sees its target measures it: its
     //    model h of the truth (a camera's bearing atan2, a range sensor's
@@ -344,6 +337,7 @@ class World {
   std::vector<std::unique_ptr<filters::Filter>> filters_;
   std::vector<TargetBelief> beliefs_;
   std::vector<std::vector<filters::Measurement>> measurements_;
+  std::vector<CandidateTrack> previous_tracks_;  // the last step's assignment
   double squared_error_ = 0.0;
   DemoSnapshot snapshot_;
 };
@@ -417,6 +411,7 @@ DemoStrategySummary Summarise(std::string name, std::span<const DemoStepRecord> 
     summary.mean_candidates += record.candidates;
     summary.untracked_target_steps += num_targets - record.tracked_targets;
     summary.weight_collapses += record.weight_collapses;
+    summary.reassignments += record.reassignments;
     summary.seconds += record.seconds;
   }
   const double steps = std::max<double>(1.0, static_cast<double>(records.size()));
@@ -436,8 +431,9 @@ DemoResult RunDemo(const DemoScenario& scenario, const DemoOptions& options) {
   std::string why;
   if (!options.IsValid(&why)) throw InputError("demo options", "", why);
   ValidateScenario(scenario);
-  const MetricRegistry& metrics = options.metrics ? *options.metrics : Builtins().metrics;
-  const AssignerRegistry& assigners = options.assigners ? *options.assigners : Builtins().assigners;
+  const MetricRegistry& metrics = options.metrics ? *options.metrics : internal::Builtins().metrics;
+  const AssignerRegistry& assigners =
+      options.assigners ? *options.assigners : internal::Builtins().assigners;
   const std::string metric = CheckNames(scenario, options, metrics, assigners);
   CheckMemory(scenario, options, options.steps.value_or(scenario.steps));
 

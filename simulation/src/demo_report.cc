@@ -63,6 +63,7 @@ std::string DemoSummaryJson(const DemoResult& result) {
         {"rmse", Checked(summary.rmse, "rmse")},
         {"untracked_target_steps", summary.untracked_target_steps},
         {"weight_collapses", summary.weight_collapses},
+        {"reassignments", summary.reassignments},
         {"assign_seconds_per_step", Checked(summary.assign_seconds_per_step(), "seconds")},
         {"seconds", TimingJson(summary.seconds)}};
   }
@@ -85,14 +86,14 @@ std::string DemoSummaryJson(const DemoResult& result) {
 std::string DemoStepsCsv(const DemoResult& result) {
   std::string csv =
       "step,strategy,candidates,valid_tracks,greedy_tracks,tracked_targets,rmse,assign_seconds,"
-      "filter_seconds,metric_seconds,build_seconds,weight_collapses,total_error\n";
+      "filter_seconds,metric_seconds,build_seconds,weight_collapses,total_error,reassignments\n";
   for (const DemoStepRecord& record : result.records) {
-    csv += Format("%d,%s,%d,%d,%d,%d,%.9g,%.9g,%.9g,%.9g,%.9g,%d,%.9g\n", record.step,
+    csv += Format("%d,%s,%d,%d,%d,%d,%.9g,%.9g,%.9g,%.9g,%.9g,%d,%.9g,%d\n", record.step,
                   CsvField(result.strategies[record.strategy].name).c_str(), record.candidates,
                   record.valid_tracks, record.greedy_tracks, record.tracked_targets,
                   Checked(record.rmse, "rmse"), record.seconds.assign, record.seconds.filter,
                   record.seconds.metric, record.seconds.build, record.weight_collapses,
-                  Checked(record.total_error, "total error"));
+                  Checked(record.total_error, "total error"), record.reassignments);
   }
   return csv;
 }
@@ -109,16 +110,16 @@ std::string DemoTable(const DemoResult& result) {
       result.scenario_name.c_str(), result.scene.num_sensors(), result.num_targets,
       result.particles_per_target, result.steps, static_cast<unsigned long long>(result.seed),
       result.metric.c_str(), result.threshold);
-  const char* const header = "%-*s  %12s  %15s  %10s  %12s  %8s  %9s\n";
+  const char* const header = "%-*s  %12s  %15s  %10s  %12s  %13s  %8s  %9s\n";
   table += Format(header, w, "strategy", "valid tracks", "greedy on the", "candidates", "untracked",
-                  "RMSE", "assign ms");
-  table += Format(header, w, "", "per step", "same candidates", "per step", "target-steps", "(m)",
-                  "per step");
+                  "reassignments", "RMSE", "assign ms");
+  table += Format(header, w, "", "per step", "same candidates", "per step", "target-steps", "",
+                  "(m)", "per step");
   for (const DemoStrategySummary& summary : result.strategies) {
-    table += Format("%-*s  %12.3f  %15.3f  %10.1f  %12lld  %8.3f  %9.3f\n", w, summary.name.c_str(),
-                    summary.mean_valid_tracks, summary.mean_greedy_tracks, summary.mean_candidates,
-                    summary.untracked_target_steps, summary.rmse,
-                    1e3 * summary.assign_seconds_per_step());
+    table += Format("%-*s  %12.3f  %15.3f  %10.1f  %12lld  %13lld  %8.3f  %9.3f\n", w,
+                    summary.name.c_str(), summary.mean_valid_tracks, summary.mean_greedy_tracks,
+                    summary.mean_candidates, summary.untracked_target_steps, summary.reassignments,
+                    summary.rmse, 1e3 * summary.assign_seconds_per_step());
   }
   // Notes under the table: the improvement, and any filter collapses.
   std::string notes;

@@ -93,12 +93,12 @@ ExperimentResult RunExperiment(const ExperimentRequest& request) {
   if (request.experiment == "line") {
     return RunLineExperiment(
         apply(from_file ? LoadLineScenario(request.scenario_path) : LineScenario{}),
-        request.progress);
+        request.progress, request.strategies);
   }
   if (request.experiment == "circle") {
     return RunCircleExperiment(
         apply(from_file ? LoadCircleScenario(request.scenario_path) : CircleScenario{}),
-        request.progress);
+        request.progress, request.strategies);
   }
   throw InputError("command line", "experiment",
                    "unknown experiment '" + request.experiment + "' (known: line, circle)");

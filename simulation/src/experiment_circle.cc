@@ -178,7 +178,8 @@ Scene CircleScene(const CircleScenario& scenario) {
 }
 
 ExperimentResult RunCircleExperiment(const CircleScenario& scenario,
-                                     const ProgressCallback& progress) {
+                                     const ProgressCallback& progress,
+                                     const StrategyChoice& choice) {
   std::string why;
   FOA_CHECK(scenario.IsValid(&why)) << why;
   const auto start_time = std::chrono::steady_clock::now();
@@ -221,14 +222,18 @@ ExperimentResult RunCircleExperiment(const CircleScenario& scenario,
   const plugins::RangeGdopMetric metric;
   const std::vector<SensorPair> optimum =
       internal::AssignPairs(plugins::ExactAssigner(), scene, start, metric);
-  std::vector<internal::Strategy> strategies;
-  strategies.push_back(
-      {internal::MakeStaticRule(optimum), internal::StartOutcome("static", steps, robots)});
-  strategies.push_back({internal::MakeReassignRule(
-                            scene, metric, std::make_unique<plugins::GreedyAssigner>(), optimum),
-                        internal::StartOutcome("greedy", steps, robots)});
-  strategies.push_back({internal::MakeCircleGroupRule(scene, optimum),
-                        internal::StartOutcome("circle-1.42", steps, robots)});
+  const internal::OwnStrategy own[] = {
+      {"static", [&] { return internal::MakeStaticRule(optimum); }},
+      {"greedy",
+       [&] {
+         return internal::MakeReassignRule(scene, metric,
+                                           std::make_unique<plugins::GreedyAssigner>(), optimum);
+       }},
+      {"circle-1.42", [&] { return internal::MakeCircleGroupRule(scene, optimum); }},
+  };
+  std::vector<internal::Strategy> strategies = internal::MakeStrategies(
+      choice, own, {.scene = scene, .metric = metric, .start = start, .first = optimum}, steps,
+      robots);
   std::vector<std::vector<TargetBelief>> filters(strategies.size(), start);
   const Mat2 odometry_noise = scenario.odometry_sigma * scenario.odometry_sigma * Mat2::Identity();
 

@@ -221,7 +221,8 @@ Scene LineScene(const LineScenario& scenario) {
   return scene;
 }
 
-ExperimentResult RunLineExperiment(const LineScenario& scenario, const ProgressCallback& progress) {
+ExperimentResult RunLineExperiment(const LineScenario& scenario, const ProgressCallback& progress,
+                                   const StrategyChoice& choice) {
   std::string why;
   FOA_CHECK(scenario.IsValid(&why)) << why;
   const auto start_time = std::chrono::steady_clock::now();
@@ -250,21 +251,26 @@ ExperimentResult RunLineExperiment(const LineScenario& scenario, const ProgressC
     start[target].mean = result.truth.position(0, target);
   }
   const plugins::StereoMetric metric(/*depth_power=*/1);
-  std::unique_ptr<Assigner> greedy;
-  if (scenario.greedy == LineScenario::Greedy::kLineGreedy) {
-    greedy = std::make_unique<plugins::LineGreedyAssigner>();
-  } else {
-    greedy = std::make_unique<plugins::GreedyAssigner>();
-  }
-  std::vector<internal::Strategy> strategies;
-  strategies.push_back({internal::MakeStaticRule(
-                            internal::AssignPairs(plugins::ExactAssigner(), scene, start, metric)),
-                        internal::StartOutcome("static", steps, targets)});
-  strategies.push_back({internal::MakeReassignRule(scene, metric, std::move(greedy)),
-                        internal::StartOutcome("greedy", steps, targets)});
-  strategies.push_back({internal::MakeReassignRule(
-                            scene, metric, std::make_unique<plugins::LineTwoApproxAssigner>()),
-                        internal::StartOutcome("line-2approx", steps, targets)});
+  const auto reassign = [&](std::unique_ptr<Assigner> each) {
+    return internal::MakeReassignRule(scene, metric, std::move(each));
+  };
+  const internal::OwnStrategy own[] = {
+      {"static",
+       [&] {
+         return internal::MakeStaticRule(
+             internal::AssignPairs(plugins::ExactAssigner(), scene, start, metric));
+       }},
+      {"greedy",
+       [&] {
+         return scenario.greedy == LineScenario::Greedy::kLineGreedy
+                    ? reassign(std::make_unique<plugins::LineGreedyAssigner>())
+                    : reassign(std::make_unique<plugins::GreedyAssigner>());
+       }},
+      {"line-2approx",
+       [&] { return reassign(std::make_unique<plugins::LineTwoApproxAssigner>()); }},
+  };
+  std::vector<internal::Strategy> strategies = internal::MakeStrategies(
+      choice, own, {.scene = scene, .metric = metric, .start = start, .first = {}}, steps, targets);
   std::vector<std::vector<TargetBelief>> estimates(strategies.size(), start);
 
   const CommonRandomNumbers noise(scenario.seed);

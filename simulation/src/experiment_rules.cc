@@ -3,23 +3,37 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <set>
 #include <utility>
 
 #include "circle/circle_assignment.h"
 #include "exact/exact_assigner.h"
 #include "foa/candidate_set.h"
 #include "foa/check.h"
+#include "foa/input_error.h"
 #include "foa/valid_track_builder.h"
+#include "internal/builtin_registries.h"
 #include "metrics/range_gdop_metric.h"
 
 namespace foa::simulation::internal {
 
+namespace {
+
+// `assigner` on `candidates`, minimizing the error where it can.
+AssignmentResult SolveForPairs(const Assigner& assigner, const CandidateSet& candidates,
+                               const Scene& scene, std::span<const TargetBelief> beliefs) {
+  return assigner.Solve({.candidates = candidates,
+                         .objective = assigner.traits().supports_min_error ? Objective::kMinError
+                                                                           : Objective::kMaxTracks,
+                         .scene = &scene,
+                         .beliefs = beliefs});
+}
+
+}  // namespace
+
 std::vector<SensorPair> AssignPairs(const Assigner& assigner, const CandidateSet& candidates,
                                     const Scene& scene, std::span<const TargetBelief> beliefs) {
-  const AssignmentResult result = assigner.Solve({.candidates = candidates,
-                                                  .objective = Objective::kMinError,
-                                                  .scene = &scene,
-                                                  .beliefs = beliefs});
+  const AssignmentResult result = SolveForPairs(assigner, candidates, scene, beliefs);
   FOA_CHECK(result.status == SolveStatus::kSolved)
       << SolveStatusName(result.status) << ": " << result.message;
   std::vector<SensorPair> pairs(beliefs.size());
@@ -185,6 +199,51 @@ std::unique_ptr<PairingRule> MakeReassignRule(const Scene& scene, const ErrorMet
 std::unique_ptr<PairingRule> MakeCircleGroupRule(const Scene& scene,
                                                  std::vector<SensorPair> first) {
   return std::make_unique<CircleGroupRule>(scene, std::move(first));
+}
+
+std::vector<Strategy> MakeStrategies(const StrategyChoice& choice, std::span<const OwnStrategy> own,
+                                     const RuleSetting& setting, int steps, int num_targets) {
+  const auto fail = [](const std::string& message) {
+    throw InputError("command line", "--strategies", message);
+  };
+  std::vector<std::string> names = choice.names;
+  if (names.empty()) {
+    for (const OwnStrategy& strategy : own) names.push_back(strategy.name);
+  }
+  const AssignerRegistry& assigners =
+      choice.assigners != nullptr ? *choice.assigners : Builtins().assigners;
+  const auto own_named = [own](const std::string& name) {
+    return std::find_if(own.begin(), own.end(),
+                        [&name](const OwnStrategy& strategy) { return strategy.name == name; });
+  };
+  std::vector<Strategy> strategies;
+  std::set<std::string> seen;
+  for (const std::string& name : names) {
+    if (!seen.insert(name).second) fail("'" + name + "' is named twice");
+    std::unique_ptr<PairingRule> rule;
+    if (const auto mine = own_named(name); mine != own.end()) {
+      rule = mine->make();
+    } else if (!assigners.Contains(name)) {
+      std::string known;
+      for (const OwnStrategy& strategy : own) known += strategy.name + ", ";
+      for (const std::string& assigner : assigners.names()) {
+        if (own_named(assigner) == own.end()) known += assigner + ", ";
+      }
+      fail("unknown strategy '" + name + "' (known: " + known.substr(0, known.size() - 2) + ")");
+    } else {
+      std::unique_ptr<Assigner> assigner = assigners.Create(name, "command line", "--strategies");
+      const CandidateSet candidates =
+          ValidTrackBuilder().Build(setting.scene, setting.start, setting.metric);
+      const AssignmentResult trial =
+          SolveForPairs(*assigner, candidates, setting.scene, setting.start);
+      if (trial.status != SolveStatus::kSolved) {
+        fail("assigner '" + name + "' cannot run here: " + trial.message);
+      }
+      rule = MakeReassignRule(setting.scene, setting.metric, std::move(assigner), setting.first);
+    }
+    strategies.push_back({std::move(rule), StartOutcome(name, steps, num_targets)});
+  }
+  return strategies;
 }
 
 StrategyOutcome StartOutcome(std::string name, int steps, int num_targets) {

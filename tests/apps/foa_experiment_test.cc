@@ -132,6 +132,17 @@ TEST_F(FoaTest, ExperimentOutOnAFileFailsBeforeRunning) {
                  file, "", "not a directory");
 }
 
+TEST_F(FoaTest, ExperimentStrategiesChooseWhatRuns) {
+  const Outcome line = Run({"experiment", "line", "--steps", "50", "--json", "--strategies",
+                            "static,lagrangian,2-local"});
+  ASSERT_EQ(line.exit_code, 0) << line.err;
+  ExpectContract(line.Json(), "line", 50, 1, {"static", "lagrangian", "2-local"});
+  ExpectBadInput({"experiment", "line", "--strategies", "static,nope"}, "command line",
+                 "--strategies", "unknown strategy 'nope'");
+  ExpectBadInput({"experiment", "circle", "--strategies", "line-greedy"}, "command line",
+                 "--strategies", "cannot run here");
+}
+
 TEST_F(FoaTest, ExperimentBadFlagsAreOneLineErrors) {
   ExpectBadInput({"experiment", "line", "--steps", "abc"}, "command line", "--steps", "");
   ExpectBadInput({"experiment", "line", "--steps", "0"}, "command line", "--steps", "[1, ");

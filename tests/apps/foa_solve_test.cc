@@ -44,10 +44,10 @@ TEST_F(FoaTest, HelpDocumentsEveryCommandAndFlag) {
   }
   const Outcome solve = Run({"solve", "--help"});
   EXPECT_EQ(solve.exit_code, 0);
-  for (const char* text : {"INSTANCE", "--assigner", "--objective", "--initial", "--threshold",
-                           "--time-limit", "--threads", "--out", "--metric", "--bound", "--gap",
-                           "--iterations", "--swap-size", "max-tracks", "min-error",
-                           "num_sensors", "sensors"}) {
+  for (const char* text :
+       {"INSTANCE", "--assigner", "--objective", "--initial", "--threshold", "--time-limit",
+        "--threads", "--out", "--metric", "--bound", "--gap", "--iterations", "--swap-size",
+        "--switch-cost", "max-tracks", "min-error", "num_sensors", "sensors"}) {
     EXPECT_NE(solve.out.find(text), std::string::npos) << text;
   }
   for (const std::string& name : Registered(/*assigners=*/true)) {
@@ -288,6 +288,38 @@ TEST_F(FoaTest, OutputIsAcceptedAsInitial) {
   ASSERT_EQ(again.exit_code, 0) << again.err;
   EXPECT_EQ(again.Json()["tracks"], outcome.Json()["tracks"]);
   EXPECT_EQ(again.Json()["stats"]["improving_swaps"], 0);
+}
+
+TEST_F(FoaTest, SwitchCostKeepsThePreviousPairUnlessASwitchGainsMore) {
+  // One target: its previous pair {0, 1} rates 1.0, the pair {2, 3} 0.6.
+  const std::string instance = Write("one_target.json", R"({"num_sensors": 4, "num_targets": 1,
+      "tracks": [[0, 1, 0, 1.0], [2, 3, 0, 0.6]]})");
+  const std::string previous =
+      Write("previous.json", R"({"tracks": [{"sensors": [0, 1], "target": 0}]})");
+  const auto solve = [&](const std::string& switch_cost) {
+    const Outcome outcome = Run({"solve", instance, "--assigner", "exact", "--objective",
+                                 "min-error", "--initial", previous, "--switch-cost", switch_cost});
+    EXPECT_EQ(outcome.exit_code, 0) << outcome.err;
+    return outcome.Json();
+  };
+  const nlohmann::json kept = solve("0.5");  // 1.0 against 0.6 + 0.5
+  EXPECT_EQ(kept["total_error"], 1.0);
+  EXPECT_EQ(kept["stats"]["reassignments"], 0);
+  EXPECT_EQ(kept["stats"]["penalized_error"], 1.0);
+  const nlohmann::json switched = solve("0.3");  // 1.0 against 0.6 + 0.3
+  EXPECT_EQ(switched["total_error"], 0.6);
+  EXPECT_EQ(switched["stats"]["reassignments"], 1);
+  EXPECT_DOUBLE_EQ(switched["stats"]["penalized_error"].get<double>(), 0.9);
+
+  ExpectBadInput({"solve", instance, "--switch-cost", "0.5"}, "command line", "--switch-cost",
+                 "needs --initial");
+  ExpectBadInput({"solve", instance, "--initial", previous, "--switch-cost", "-1"}, "command line",
+                 "--switch-cost", "[0, 1e300]");
+  ExpectBadInput({"solve", instance, "--initial", previous, "--switch-cost", "nan"}, "command line",
+                 "--switch-cost", "[0, 1e300]");
+  ExpectBadInput({"solve", instance, "--assigner", "line-2approx", "--objective", "min-error",
+                  "--initial", previous, "--switch-cost", "1"},
+                 "command line", "--switch-cost", "reads the scene");
 }
 
 TEST_F(FoaTest, BadInitialAssignments) {

@@ -62,8 +62,8 @@ TEST(AssignerTest, AnEmptyAnswerHasZeroErrorsAndEveryTargetUntracked) {
 
 TEST(AssignerTest, ReportsAnUnsupportedObjectiveWithoutRunning) {
   const CandidateSet candidates = Candidates();
-  const AssignmentResult result = ScriptedAssigner({0}).Solve(
-      {.candidates = candidates, .objective = Objective::kMinError});
+  const AssignmentResult result =
+      ScriptedAssigner({0}).Solve({.candidates = candidates, .objective = Objective::kMinError});
   EXPECT_EQ(result.status, SolveStatus::kUnsupportedObjective);
   EXPECT_NE(result.message.find("min-error"), std::string::npos);
   EXPECT_TRUE(result.track_ids.empty());
@@ -90,6 +90,51 @@ TEST(AssignerTest, AnAnswerThatIsNotAPackingIsABrokenInvariant) {
   const CandidateSet candidates = Candidates();
   EXPECT_THROW(ScriptedAssigner({0, 2}).Solve({.candidates = candidates}), InvariantError);
   EXPECT_THROW(ScriptedAssigner({7}).Solve({.candidates = candidates}), InvariantError);
+}
+
+TEST(AssignerTest, ASwitchCostPenalizesEveryTrackNotKept) {
+  const CandidateSet candidates = Candidates();
+  // The previous step tracked targets 2 (id 0) and 0 (id 1); this answer
+  // keeps target 2, drops target 0 and newly tracks target 1 (id 3).
+  const AssignmentResult result = ScriptedAssigner({0, 3}).Solve(
+      {.candidates = candidates, .initial = {0, 1}, .switch_cost = 0.5});
+  ASSERT_EQ(result.status, SolveStatus::kSolved) << result.message;
+  EXPECT_DOUBLE_EQ(result.total_error, 0.5 + 2.0);  // the true errors
+  ASSERT_TRUE(result.stats.penalized_error.has_value());
+  EXPECT_DOUBLE_EQ(*result.stats.penalized_error, 0.5 + (2.0 + 0.5));
+  ASSERT_TRUE(result.stats.reassignments.has_value());
+  EXPECT_EQ(*result.stats.reassignments, 1);  // target 0 lost its pair
+}
+
+TEST(AssignerTest, AWarmStartAloneCountsReassignmentsWithoutPenalty) {
+  const CandidateSet candidates = Candidates();
+  const AssignmentResult result =
+      ScriptedAssigner({2}).Solve({.candidates = candidates, .initial = {0, 1}});
+  EXPECT_EQ(*result.stats.reassignments, 2);  // both previous targets lost their pairs
+  EXPECT_FALSE(result.stats.penalized_error.has_value());
+  EXPECT_FALSE(
+      ScriptedAssigner({2}).Solve({.candidates = candidates}).stats.reassignments.has_value());
+}
+
+TEST(AssignerTest, AnAssignerReadingTheSceneRefusesASwitchCost) {
+  const CandidateSet candidates = Candidates();
+  const Scene scene;
+  const AssignmentResult result =
+      ScriptedAssigner({0}, /*needs_scene=*/true)
+          .Solve({.candidates = candidates, .scene = &scene, .initial = {0}, .switch_cost = 1.0});
+  EXPECT_EQ(result.status, SolveStatus::kPreconditionFailed);
+  EXPECT_NE(result.message.find("switch cost"), std::string::npos);
+  EXPECT_TRUE(result.track_ids.empty());
+}
+
+TEST(CountReassignmentsTest, ComparesPairsRegardlessOfOrderAndCountsDroppedTargets) {
+  const std::vector<CandidateTrack> previous = {{0, 1, 0, 0.5}, {2, 3, 1, 0.5}, {4, 5, 2, 0.5}};
+  // Target 0 keeps {0, 1}, target 1 moves to {2, 4}, target 2 is dropped,
+  // target 3 is new (not a reassignment).
+  const std::vector<CandidateTrack> current = {{1, 0, 0, 0.9}, {2, 4, 1, 0.1}, {3, 5, 3, 0.2}};
+  EXPECT_EQ(CountReassignments(previous, current), 2);
+  EXPECT_EQ(CountReassignments(previous, previous), 0);
+  EXPECT_EQ(CountReassignments({}, current), 0);
 }
 
 TEST(IsPackingTest, NamesTheFirstOffence) {

@@ -61,6 +61,7 @@ void ExpectSameRecords(const DemoResult& a, const DemoResult& b) {
     EXPECT_EQ(x.greedy_tracks, y.greedy_tracks) << i;
     EXPECT_EQ(x.tracked_targets, y.tracked_targets) << i;
     EXPECT_EQ(x.weight_collapses, y.weight_collapses) << i;
+    EXPECT_EQ(x.reassignments, y.reassignments) << i;
     EXPECT_EQ(x.rmse, y.rmse) << i;  // bit for bit
   }
   ASSERT_EQ(a.strategies.size(), b.strategies.size());
@@ -100,18 +101,25 @@ TEST(Demo, RecordsAreStepMajorAndSummariesAddUp) {
   ASSERT_EQ(result.records.size(), 25u * 2u);
   for (int s = 0; s < 2; ++s) {
     double valid = 0.0;
-    long long untracked = 0;
+    long long untracked = 0, reassignments = 0;
     for (int step = 1; step <= 25; ++step) {
       const DemoStepRecord& record = result.records[(step - 1) * 2 + s];
       EXPECT_EQ(record.step, step);
       EXPECT_EQ(record.strategy, s);
       EXPECT_LE(record.valid_tracks, record.candidates);
       EXPECT_LE(record.tracked_targets, record.valid_tracks) << "a target needs a track";
+      // Only a target tracked the step before can be reassigned.
+      const int tracked_before = step == 1 ? 0 : result.records[(step - 2) * 2 + s].valid_tracks;
+      EXPECT_LE(record.reassignments, tracked_before) << "step " << step;
       valid += record.valid_tracks;
       untracked += 4 - record.tracked_targets;
+      reassignments += record.reassignments;
     }
     EXPECT_DOUBLE_EQ(result.strategies[s].mean_valid_tracks, valid / 25);
     EXPECT_EQ(result.strategies[s].untracked_target_steps, untracked);
+    EXPECT_EQ(result.strategies[s].reassignments, reassignments);
+    // Four moving targets among eight cameras change pairs now and then.
+    EXPECT_GT(reassignments, 0) << result.strategies[s].name;
   }
 }
 
@@ -325,7 +333,7 @@ targets:
   EXPECT_EQ(line,
             "step,strategy,candidates,valid_tracks,greedy_tracks,tracked_targets,rmse,"
             "assign_seconds,filter_seconds,metric_seconds,build_seconds,weight_collapses,"
-            "total_error");
+            "total_error,reassignments");
   std::vector<std::string> rows;
   while (std::getline(csv, line)) rows.push_back(line);
   ASSERT_EQ(rows.size(), 24u);
@@ -349,6 +357,7 @@ targets:
     const nlohmann::json& strategy = json["strategies"][name];
     EXPECT_EQ(strategy["mean_valid_tracks"], 1.0) << name;
     EXPECT_EQ(strategy["untracked_target_steps"], 0) << name;
+    EXPECT_EQ(strategy["reassignments"], 0) << name << ": the one pair every step";
     EXPECT_GE(strategy["assign_seconds_per_step"].get<double>(), 0.0) << name;
     for (const char* part : {"filter", "metric", "build", "assign"}) {
       EXPECT_GE(strategy["seconds"][part].get<double>(), 0.0) << name << " " << part;

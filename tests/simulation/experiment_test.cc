@@ -619,6 +619,48 @@ TEST(RunExperiment, OverridesAndUnknownNames) {
             std::string::npos);
 }
 
+TEST(RunExperiment, StrategiesAreTheNamedOnesInOrderAndAnyAssignerJoins) {
+  ExperimentRequest request;
+  request.experiment = "circle";
+  request.steps = 60;
+  const ExperimentResult paper = RunExperiment(request);
+  request.strategies.names = {"lagrangian", "static", "exact"};
+  const ExperimentResult chosen = RunExperiment(request);
+  ASSERT_EQ(chosen.strategies.size(), 3u);
+  EXPECT_EQ(chosen.strategies[0].name, "lagrangian");
+  EXPECT_EQ(chosen.strategies[1].name, "static");
+  EXPECT_EQ(chosen.strategies[2].name, "exact");
+  // A strategy's numbers do not depend on the others run beside it (common
+  // random numbers): static is the same, bit for bit.
+  EXPECT_EQ(Find(chosen, "static").squared_errors, Find(paper, "static").squared_errors);
+  // exact reassigns each step to the least GDOP on its estimates; it starts,
+  // like every strategy, from the exact optimum, so step 0 agrees.
+  for (int target = 0; target < chosen.num_targets; ++target) {
+    EXPECT_EQ(Find(chosen, "exact").record(0, target).pair,
+              Find(paper, "static").record(0, target).pair);
+  }
+  EXPECT_GT(Find(chosen, "exact").reassignments, 0);
+}
+
+TEST(RunExperiment, BadStrategiesFailBeforeAnythingRuns) {
+  ExperimentRequest request;
+  request.experiment = "circle";
+  request.steps = 20;
+  bool ran = false;
+  request.progress = [&ran](long long, long long) { ran = true; };
+  const auto error = [&](std::vector<std::string> names) {
+    request.strategies.names = std::move(names);
+    return ErrorOf([&] { RunExperiment(request); });
+  };
+  EXPECT_EQ(error({"greedy", "greedy"}), "command line: --strategies: 'greedy' is named twice");
+  EXPECT_NE(error({"nope"}).find("unknown strategy 'nope' (known: static, greedy, circle-1.42, "),
+            std::string::npos);
+  // Cameras on a line are not range sensors on a circle.
+  EXPECT_NE(error({"line-2approx"}).find("assigner 'line-2approx' cannot run here: "),
+            std::string::npos);
+  EXPECT_FALSE(ran);
+}
+
 TEST(ExperimentOutput, SummaryCsvAndHistograms) {
   const ExperimentResult result = RunLineExperiment(ShortLine(30));
   const OutputFolder folder = ExperimentOutput(result);

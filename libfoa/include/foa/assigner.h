@@ -29,6 +29,13 @@
 // bound on the total error (assignment_bound.h); stats.gap is how far the
 // answer may be from the optimum.
 //
+// Stable reassignment: with problem.switch_cost C > 0 a target that keeps
+// its track of problem.initial (the previous step's assignment) costs C
+// less. Solve() adds C to the error of every other candidate, which ranks
+// packings of one count exactly as "C less per kept track" does and keeps
+// every error >= 0, so every assigner that reads the candidates' errors
+// takes it; stats.penalized_error is the objective it minimized.
+//
 // Components: when the traits say `decomposable`, Solve() splits the
 // candidates into connected components (candidate_components.h), solves
 // each alone, on problem.num_threads threads, and joins the answers. The
@@ -101,6 +108,9 @@ struct AssignmentProblem {
   bool bound = false;
   // Threads solving the components of a decomposable assigner, >= 1.
   int num_threads = 1;
+  // In [0, kMaxTrackError]: a target keeping its track of `initial` costs
+  // this much less (header). Needs an assigner without traits.needs_scene.
+  double switch_cost = 0.0;
 };
 
 enum class SolveStatus {
@@ -129,6 +139,11 @@ struct AssignerStats {
   std::optional<long long> iterations;   // dual search: price steps
   std::optional<int> components;         // connected components of the candidates
   std::optional<int> largest_component;  // targets in the largest component
+  // With a warm start: its targets whose track changed or was dropped.
+  std::optional<int> reassignments;
+  // With a switch cost: total_error + switch_cost x (tracks not in the warm
+  // start), the objective minimized; lower_bound and gap then refer to it.
+  std::optional<double> penalized_error;
 };
 
 struct AssignmentResult {
@@ -168,6 +183,13 @@ Certificate Certify(const CandidateSet& candidates, Objective objective,
 // and no target; otherwise the first offence in *why.
 bool IsPacking(const CandidateSet& candidates, std::span<const int> ids, std::string* why);
 
+// The targets tracked in `previous` whose pair in `current` differs, or
+// that `current` leaves untracked: the reassignments the paper counts
+// between time steps (4.2: 2,206 against greedy's 61,241). Both are
+// packings; candidates of different steps compare by sensors and target.
+int CountReassignments(std::span<const CandidateTrack> previous,
+                       std::span<const CandidateTrack> current);
+
 class Assigner {
  public:
   virtual ~Assigner() = default;
@@ -191,6 +213,8 @@ class Assigner {
   // SolveWhole() per connected component, on problem.num_threads threads.
   std::vector<int> SolveByComponents(const AssignmentProblem& problem,
                                      AssignmentResult* result) const;
+  // One of the two, by the traits.
+  std::vector<int> SolveChecked(const AssignmentProblem& problem, AssignmentResult* result) const;
 };
 
 }  // namespace foa

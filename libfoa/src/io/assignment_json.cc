@@ -47,6 +47,10 @@ std::string Stats(const AssignmentResult& result, const CandidateSet& candidates
   if (stats.largest_component) {
     members.emplace_back("largest_component", Scalar(*stats.largest_component));
   }
+  if (stats.reassignments) members.emplace_back("reassignments", Scalar(*stats.reassignments));
+  if (stats.penalized_error) {
+    members.emplace_back("penalized_error", Scalar(*stats.penalized_error));
+  }
   std::string text = "{\n";
   for (std::size_t i = 0; i < members.size(); ++i) {
     AppendMember(&text, "    ", members[i].first, members[i].second, i + 1 == members.size());

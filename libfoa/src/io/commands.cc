@@ -44,6 +44,13 @@ void CheckRanges(const SolveOptions& options) {
     FailOption("--threads", "must be an integer in [1, " + std::to_string(kMaxThreads) + "], got " +
                                 std::to_string(options.num_threads));
   }
+  if (!(options.switch_cost >= 0 && options.switch_cost <= kMaxTrackError)) {
+    FailOption("--switch-cost",
+               "must be a number in [0, 1e300], got " + Format(options.switch_cost));
+  }
+  if (options.switch_cost > 0 && options.initial_path.empty()) {
+    FailOption("--switch-cost", "needs --initial, the assignment whose tracks it keeps");
+  }
 }
 
 Objective CheckObjective(const SolveOptions& options, const Assigner& assigner,
@@ -122,12 +129,16 @@ SolveOutcome Solve(const SolveOptions& options, const MetricRegistry& metrics,
   // Options first: a typo fails at once, not after reading a large file.
   CheckRanges(options);
   // A bad parameter is reported at its flag (--epsilon for "epsilon").
-  const std::string parameter_flag = options.assigner_parameters.empty()
-                                         ? ""
-                                         : "--" + options.assigner_parameters.begin()->first;
+  const std::string parameter_flag =
+      options.assigner_parameters.empty() ? "" : "--" + options.assigner_parameters.begin()->first;
   const std::unique_ptr<Assigner> assigner = assigners.Create(
       options.assigner, options.assigner_parameters, kCommandLine, "--assigner", parameter_flag);
   const Objective objective = CheckObjective(options, *assigner, assigners);
+  if (options.switch_cost > 0 && assigner->traits().needs_scene) {
+    FailOption("--switch-cost", "assigner '" + options.assigner +
+                                    "' reads the scene, not the candidates' errors, so it cannot "
+                                    "weigh a switch cost");
+  }
   std::unique_ptr<ErrorMetric> override_metric;
   if (options.metric) override_metric = metrics.Create(*options.metric, kCommandLine, "--metric");
 
@@ -161,7 +172,8 @@ SolveOutcome Solve(const SolveOptions& options, const MetricRegistry& metrics,
                             .initial = {},
                             .time_limit_seconds = options.time_limit_seconds,
                             .bound = options.bound,
-                            .num_threads = options.num_threads};
+                            .num_threads = options.num_threads,
+                            .switch_cost = options.switch_cost};
   if (!options.initial_path.empty()) {
     problem.initial = ReadAssignment(options.initial_path, candidates);
   }

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <chrono>
+#include <functional>
 #include <memory>
 #include <span>
 #include <string>
@@ -18,7 +19,8 @@
 
 namespace foa::simulation::internal {
 
-// The pair of every target under `assigner` (objective kMinError) on the
+// The pair of every target under `assigner` (objective kMinError, or
+// kMaxTracks for an assigner without it) on the
 // candidates `metric` rates for `beliefs` (every pair of finite error);
 // untracked targets get {-1, -1}. The assigner must solve (kSolved): the
 // experiments build scenes that meet every precondition, so anything else
@@ -58,6 +60,29 @@ struct Strategy {
   std::unique_ptr<PairingRule> rule;
   StrategyOutcome outcome;
 };
+
+// A strategy an experiment defines itself: its name and its rule's maker.
+struct OwnStrategy {
+  std::string name;
+  std::function<std::unique_ptr<PairingRule>()> make;
+};
+
+// Where an assigner strategy runs: its scene and metric, the estimates of
+// step 0, and the pairs of step 0 (empty: assigned on those estimates).
+struct RuleSetting {
+  const Scene& scene;
+  const ErrorMetric& metric;
+  std::span<const TargetBelief> start;
+  std::vector<SensorPair> first;
+};
+
+// The strategies `choice` names (experiment.h; empty: every one of `own`),
+// sized for steps x num_targets. An assigner is tried on setting.start
+// first, so a name that is unknown or given twice, or an assigner whose
+// precondition the scene fails, is an InputError at --strategies before
+// anything runs.
+std::vector<Strategy> MakeStrategies(const StrategyChoice& choice, std::span<const OwnStrategy> own,
+                                     const RuleSetting& setting, int steps, int num_targets);
 
 // An outcome with its records sized for steps x num_targets.
 StrategyOutcome StartOutcome(std::string name, int steps, int num_targets);

@@ -60,6 +60,8 @@ struct SolveOptions {
   int num_threads = 1;
   // Prove how far the answer may be from the optimum (AssignmentProblem::bound).
   bool bound = false;
+  // AssignmentProblem::switch_cost, against the warm start of initial_path.
+  double switch_cost = 0.0;
 };
 
 struct SolveOutcome {

@@ -23,9 +23,10 @@ struct BruteForceOptimum {
 };
 
 // The lexicographic optimum: the most disjoint tracks, then the least total
-// error — the optimum of both objectives. Searches target by target: skip the
-// target, or give it any candidate whose sensors are still free.
-inline BruteForceOptimum SolveByBruteForce(const CandidateSet& candidates) {
+// cost(id) (in total_error), for any cost, negative too. Searches target by
+// target: skip the target, or give it any candidate whose sensors are free.
+inline BruteForceOptimum SolveByBruteForce(const CandidateSet& candidates,
+                                           const std::function<double(int)>& cost) {
   BruteForceOptimum best;
   best.total_error = std::numeric_limits<double>::infinity();
   std::vector<bool> busy(candidates.num_sensors(), false);
@@ -46,7 +47,7 @@ inline BruteForceOptimum SolveByBruteForce(const CandidateSet& candidates) {
       if (busy[track.sensor_a] || busy[track.sensor_b]) continue;
       busy[track.sensor_a] = busy[track.sensor_b] = true;
       chosen.push_back(id);
-      search(target + 1, error + track.error);
+      search(target + 1, error + cost(id));
       chosen.pop_back();
       busy[track.sensor_a] = busy[track.sensor_b] = false;
     }
@@ -54,6 +55,11 @@ inline BruteForceOptimum SolveByBruteForce(const CandidateSet& candidates) {
   };
   search(0, 0.0);
   return best;
+}
+
+// The optimum of both objectives: the most tracks, then the least total error.
+inline BruteForceOptimum SolveByBruteForce(const CandidateSet& candidates) {
+  return SolveByBruteForce(candidates, [&candidates](int id) { return candidates[id].error; });
 }
 
 // A 1-out-2-in improvement of `packing`: remove packing[out] and insert the
@@ -69,7 +75,8 @@ inline std::optional<Improvement> FindImprovementByBruteForce(const CandidateSet
                                                               std::span<const int> packing) {
   auto conflicts_with_packing_except = [&](int id, int except) {
     for (int p = 0; p < static_cast<int>(packing.size()); ++p) {
-      if (p != except && (packing[p] == id || candidates[packing[p]].ConflictsWith(candidates[id]))) {
+      if (p != except &&
+          (packing[p] == id || candidates[packing[p]].ConflictsWith(candidates[id]))) {
         return true;
       }
     }

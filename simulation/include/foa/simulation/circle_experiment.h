@@ -105,6 +105,7 @@ CircleScenario LoadCircleScenario(const std::string& path);
 Scene CircleScene(const CircleScenario& scenario);
 
 ExperimentResult RunCircleExperiment(const CircleScenario& scenario,
-                                     const ProgressCallback& progress = {});
+                                     const ProgressCallback& progress = {},
+                                     const StrategyChoice& strategies = {});
 
 }  // namespace foa::simulation

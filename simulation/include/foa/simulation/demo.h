@@ -141,8 +141,11 @@ struct DemoStepRecord {
   double total_error = 0.0;  // the assigned tracks' errors summed, in the metric's unit
   int tracked_targets = 0;   // targets whose filter fused >= 1 measurement
   int weight_collapses = 0;  // filters that re-spread their particles (filter.h)
-  double rmse = 0.0;         // sqrt(mean over targets |estimate - truth|^2), m
-  DemoTiming seconds;        // this step's time
+  // Targets of the previous step's assignment whose pair changed or that
+  // lost their pair (CountReassignments); 0 at step 1.
+  int reassignments = 0;
+  double rmse = 0.0;   // sqrt(mean over targets |estimate - truth|^2), m
+  DemoTiming seconds;  // this step's time
 };
 
 struct DemoStrategySummary {
@@ -158,6 +161,9 @@ struct DemoStrategySummary {
   // Updates whose particles all had zero likelihood, so the filter re-spread
   // them (UpdateReport::weight_collapse): a measurement far from the belief.
   long long weight_collapses = 0;
+  // Sum over steps of DemoStepRecord::reassignments: the paper's count
+  // (4.2: 2,206 for its algorithm against greedy's 61,241).
+  long long reassignments = 0;
   DemoTiming seconds;  // totals over the run
   double assign_seconds_per_step() const;
 };
@@ -204,7 +210,8 @@ DemoResult RunDemo(const DemoScenario& scenario, const DemoOptions& options = {}
 // summary.json: {"scenario", "steps", "seed", "metric", "threshold",
 // "cameras", "targets", "particles_per_target", "strategies": {name:
 // {"mean_valid_tracks", "mean_greedy_tracks", "mean_candidates", "rmse",
-// "untracked_target_steps", "weight_collapses", "assign_seconds_per_step",
+// "untracked_target_steps", "weight_collapses", "reassignments",
+// "assign_seconds_per_step",
 // "seconds": {"filter",
 // "metric", "build", "assign"}}}, "improvement_percent",
 // "paired_improvement_percent" (null when undefined), "wall_seconds"}. An
@@ -214,10 +221,11 @@ std::string DemoSummaryJson(const DemoResult& result);
 // steps.csv: one row per step and strategy, step-major, under the header
 // step,strategy,candidates,valid_tracks,greedy_tracks,tracked_targets,rmse,
 // assign_seconds,filter_seconds,metric_seconds,build_seconds,weight_collapses,
-// total_error.
+// total_error,reassignments.
 std::string DemoStepsCsv(const DemoResult& result);
 // The terminal table: per strategy the mean valid tracks per step, greedy's
-// on the same candidates, untracked target-steps, RMSE and assignment time,
+// on the same candidates, untracked target-steps, reassignments, RMSE and
+// assignment time,
 // then the improvement and where the time went.
 std::string DemoTable(const DemoResult& result);
 // steps.csv, summary.json, scene.png/.svg (the snapshot, like Fig. 14 left)

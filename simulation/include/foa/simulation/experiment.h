@@ -38,9 +38,11 @@
 //    that rejected one range of two uses the other and is no fallback.
 //
 // Warnings:
-//  1. Bad input (a scenario file, an unknown experiment name) throws
-//     foa::InputError before anything is simulated; "<file>:<line>:
-//     /<field>: <what>" for scenario files.
+//  1. Bad input (a scenario file, an unknown experiment name, a strategy
+//     name that is unknown, given twice, or an assigner whose precondition
+//     the scene fails) throws foa::InputError before anything is simulated;
+//     "<file>:<line>: /<field>: <what>" for scenario files, "command line:
+//     --strategies: <what>" for the strategies.
 //  2. Everything is a function of the scenario and its seed: the same seed
 //     gives the same numbers, bit for bit, on one build.
 //  3. Memory: about 50 bytes per (step, target, strategy) plus the truth.
@@ -55,6 +57,7 @@
 #include <vector>
 
 #include "foa/geometry.h"
+#include "foa/registry.h"
 #include "foa/simulation/output_folder.h"
 #include "foa/simulation/progress.h"
 #include "foa/simulation/trajectory.h"
@@ -142,6 +145,17 @@ struct PaperFigures {
 std::optional<PaperFigures> PaperFiguresOf(const std::string& experiment,
                                            const std::string& strategy);
 
+// Which strategies a run compares (--strategies), in order: the
+// experiment's own ("static", "greedy", and "line-2approx" or
+// "circle-1.42"), or any assigner of `assigners` by name, reassigning every
+// target every step on the experiment's metric (min-error where the
+// assigner supports it, else max-tracks) from the step's estimates; in the
+// circle experiment it starts, like the others, from the exact optimum.
+struct StrategyChoice {
+  std::vector<std::string> names;               // empty: the experiment's own three
+  const AssignerRegistry* assigners = nullptr;  // null: the built-in assigners
+};
+
 // What the command line asks.
 struct ExperimentRequest {
   std::string experiment;  // "line" or "circle"; anything else is an InputError
@@ -150,7 +164,8 @@ struct ExperimentRequest {
   std::string scenario_path;
   std::optional<int> steps;           // overrides the scenario's, in [1, kMaxExperimentSteps]
   std::optional<std::uint64_t> seed;  // overrides the scenario's
-  ProgressCallback progress;          // may be empty
+  StrategyChoice strategies;
+  ProgressCallback progress;  // may be empty
 };
 
 ExperimentResult RunExperiment(const ExperimentRequest& request);

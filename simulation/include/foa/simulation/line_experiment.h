@@ -101,6 +101,7 @@ LineScenario LoadLineScenario(const std::string& path);
 Scene LineScene(const LineScenario& scenario);
 
 ExperimentResult RunLineExperiment(const LineScenario& scenario,
-                                   const ProgressCallback& progress = {});
+                                   const ProgressCallback& progress = {},
+                                   const StrategyChoice& strategies = {});
 
 }  // namespace foa::simulation
