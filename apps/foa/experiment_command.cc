@@ -23,12 +23,14 @@ struct ExperimentFlags {
   std::string seed;
   std::string out;
   std::vector<std::string> strategies;
+  std::string switch_cost;
   bool json = false;
   CLI::Option* scenario_option = nullptr;
   CLI::Option* steps_option = nullptr;
   CLI::Option* seed_option = nullptr;
   CLI::Option* out_option = nullptr;
   CLI::Option* strategies_option = nullptr;
+  CLI::Option* switch_cost_option = nullptr;
 };
 
 [[noreturn]] void Fail(const std::string& option, const std::string& message) {
@@ -73,6 +75,13 @@ void AddFlags(ExperimentFlags* flags, const std::string& name, const std::string
                            "reassigning every step")
           ->delimiter(',')
           ->type_name("LIST");
+  flags->switch_cost_option =
+      command
+          ->add_option("--switch-cost", flags->switch_cost,
+                       "The --strategies assigners keep a target's pair of the step before C "
+                       "cheaper (in the metric's unit), so they reassign only where that "
+                       "gains more (default 0)")
+          ->type_name("C");
   AddPluginOption(command, plugin_paths);
   command->add_flag("--json", flags->json,
                     "Print one JSON object (experiment, steps, seed, strategies: mse, "
@@ -138,6 +147,10 @@ std::function<std::string()> AddExperimentCommand(CLI::App* app, CLI::App** expe
       request.strategies.names = flags->strategies;
     }
     request.strategies.assigners = registry;
+    if (flags->switch_cost_option->count() > 0) {
+      request.strategies.switch_cost =
+          foa::io::ParseNumberOption("--switch-cost", flags->switch_cost);
+    }
     if (flags->out_option->count() > 0) {
       if (flags->out.empty()) Fail("--out", "needs a directory name");
       // A --out that can never be written fails now, not after the run.

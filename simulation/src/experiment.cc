@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "foa/candidate_track.h"
 #include "foa/check.h"
 #include "foa/input_error.h"
 #include "foa/simulation/circle_experiment.h"
@@ -83,6 +84,11 @@ ExperimentResult RunExperiment(const ExperimentRequest& request) {
     throw InputError("command line", "--steps",
                      "must be in [1, " + std::to_string(kMaxExperimentSteps) + "], got " +
                          std::to_string(*request.steps));
+  }
+  const double switch_cost = request.strategies.switch_cost;
+  if (!(switch_cost >= 0 && switch_cost <= kMaxTrackError)) {
+    throw InputError("command line", "--switch-cost",
+                     "must be a number in [0, 1e300], got " + std::to_string(switch_cost));
   }
   const auto apply = [&request](auto scenario) {
     if (request.steps) scenario.steps = *request.steps;

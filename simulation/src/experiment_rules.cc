@@ -19,21 +19,36 @@ namespace foa::simulation::internal {
 
 namespace {
 
-// `assigner` on `candidates`, minimizing the error where it can.
+// `assigner` on `candidates`, minimizing the error where it can. With a
+// switch cost, the targets' `previous` pairs that are still candidates are
+// the warm start whose tracks it is cheaper to keep.
 AssignmentResult SolveForPairs(const Assigner& assigner, const CandidateSet& candidates,
-                               const Scene& scene, std::span<const TargetBelief> beliefs) {
+                               const Scene& scene, std::span<const TargetBelief> beliefs,
+                               std::span<const SensorPair> previous, double switch_cost) {
+  std::vector<int> initial;
+  if (switch_cost > 0) {
+    for (int target = 0; target < static_cast<int>(previous.size()); ++target) {
+      const SensorPair& pair = previous[target];
+      const int id = pair.tracked() ? candidates.Find(pair.sensor_a, pair.sensor_b, target) : -1;
+      if (id >= 0) initial.push_back(id);
+    }
+  }
   return assigner.Solve({.candidates = candidates,
                          .objective = assigner.traits().supports_min_error ? Objective::kMinError
                                                                            : Objective::kMaxTracks,
                          .scene = &scene,
-                         .beliefs = beliefs});
+                         .beliefs = beliefs,
+                         .initial = std::move(initial),
+                         .switch_cost = switch_cost});
 }
 
 }  // namespace
 
 std::vector<SensorPair> AssignPairs(const Assigner& assigner, const CandidateSet& candidates,
-                                    const Scene& scene, std::span<const TargetBelief> beliefs) {
-  const AssignmentResult result = SolveForPairs(assigner, candidates, scene, beliefs);
+                                    const Scene& scene, std::span<const TargetBelief> beliefs,
+                                    std::span<const SensorPair> previous, double switch_cost) {
+  const AssignmentResult result =
+      SolveForPairs(assigner, candidates, scene, beliefs, previous, switch_cost);
   FOA_CHECK(result.status == SolveStatus::kSolved)
       << SolveStatusName(result.status) << ": " << result.message;
   std::vector<SensorPair> pairs(beliefs.size());
@@ -46,9 +61,10 @@ std::vector<SensorPair> AssignPairs(const Assigner& assigner, const CandidateSet
 
 std::vector<SensorPair> AssignPairs(const Assigner& assigner, const Scene& scene,
                                     std::span<const TargetBelief> beliefs,
-                                    const ErrorMetric& metric) {
+                                    const ErrorMetric& metric, std::span<const SensorPair> previous,
+                                    double switch_cost) {
   const CandidateSet candidates = ValidTrackBuilder().Build(scene, beliefs, metric);
-  return AssignPairs(assigner, candidates, scene, beliefs);
+  return AssignPairs(assigner, candidates, scene, beliefs, previous, switch_cost);
 }
 
 namespace {
@@ -66,12 +82,18 @@ class StaticRule final : public PairingRule {
 class ReassignRule final : public PairingRule {
  public:
   ReassignRule(const Scene& scene, const ErrorMetric& metric, std::unique_ptr<Assigner> each,
-               std::vector<SensorPair> first)
-      : scene_(scene), metric_(metric), each_(std::move(each)), first_(std::move(first)) {}
+               std::vector<SensorPair> first, double switch_cost)
+      : scene_(scene),
+        metric_(metric),
+        each_(std::move(each)),
+        first_(std::move(first)),
+        switch_cost_(switch_cost) {}
 
   std::vector<SensorPair> Choose(int step, std::span<const TargetBelief> beliefs) override {
-    if (step == 0 && !first_.empty()) return first_;
-    return AssignPairs(*each_, scene_, beliefs, metric_);
+    previous_ = step == 0 && !first_.empty()
+                    ? first_
+                    : AssignPairs(*each_, scene_, beliefs, metric_, previous_, switch_cost_);
+    return previous_;
   }
 
  private:
@@ -79,6 +101,8 @@ class ReassignRule final : public PairingRule {
   const ErrorMetric& metric_;
   std::unique_ptr<Assigner> each_;
   std::vector<SensorPair> first_;
+  const double switch_cost_;
+  std::vector<SensorPair> previous_;  // the last step's pairs
 };
 
 // circle-1.42 with fixed groups and a warm start (experiment_rules.h).
@@ -192,8 +216,9 @@ std::unique_ptr<PairingRule> MakeStaticRule(std::vector<SensorPair> pairs) {
 
 std::unique_ptr<PairingRule> MakeReassignRule(const Scene& scene, const ErrorMetric& metric,
                                               std::unique_ptr<Assigner> each,
-                                              std::vector<SensorPair> first) {
-  return std::make_unique<ReassignRule>(scene, metric, std::move(each), std::move(first));
+                                              std::vector<SensorPair> first, double switch_cost) {
+  return std::make_unique<ReassignRule>(scene, metric, std::move(each), std::move(first),
+                                        switch_cost);
 }
 
 std::unique_ptr<PairingRule> MakeCircleGroupRule(const Scene& scene,
@@ -234,12 +259,13 @@ std::vector<Strategy> MakeStrategies(const StrategyChoice& choice, std::span<con
       std::unique_ptr<Assigner> assigner = assigners.Create(name, "command line", "--strategies");
       const CandidateSet candidates =
           ValidTrackBuilder().Build(setting.scene, setting.start, setting.metric);
-      const AssignmentResult trial =
-          SolveForPairs(*assigner, candidates, setting.scene, setting.start);
+      const AssignmentResult trial = SolveForPairs(*assigner, candidates, setting.scene,
+                                                   setting.start, {}, choice.switch_cost);
       if (trial.status != SolveStatus::kSolved) {
         fail("assigner '" + name + "' cannot run here: " + trial.message);
       }
-      rule = MakeReassignRule(setting.scene, setting.metric, std::move(assigner), setting.first);
+      rule = MakeReassignRule(setting.scene, setting.metric, std::move(assigner), setting.first,
+                              choice.switch_cost);
     }
     strategies.push_back({std::move(rule), StartOutcome(name, steps, num_targets)});
   }

@@ -642,6 +642,27 @@ TEST(RunExperiment, StrategiesAreTheNamedOnesInOrderAndAnyAssignerJoins) {
   EXPECT_GT(Find(chosen, "exact").reassignments, 0);
 }
 
+TEST(RunExperiment, ASwitchCostKeepsPairs) {
+  ExperimentRequest request;
+  request.experiment = "circle";
+  request.steps = 200;
+  request.strategies.names = {"exact"};
+  const long long free = RunExperiment(request).strategies[0].reassignments;
+  request.strategies.switch_cost = 0.5;
+  const long long costly = RunExperiment(request).strategies[0].reassignments;
+  EXPECT_LT(costly, free / 10) << "a switch costs more than most changes gain";
+  // Keeping all eight pairs keeps the most tracks, and a switch cost above
+  // any error saved makes exact keep them: no reassignment at all.
+  request.strategies.switch_cost = 1e6;
+  EXPECT_EQ(RunExperiment(request).strategies[0].reassignments, 0);
+  request.strategies.switch_cost = -1;
+  EXPECT_EQ(ErrorOf([&] { RunExperiment(request); }).rfind("command line: --switch-cost: ", 0), 0u);
+  // line-greedy reads the geometry, not the errors: it cannot weigh a switch.
+  request.experiment = "line";
+  request.strategies = {.names = {"line-greedy"}, .switch_cost = 1.0};
+  EXPECT_NE(ErrorOf([&] { RunExperiment(request); }).find("switch cost"), std::string::npos);
+}
+
 TEST(RunExperiment, BadStrategiesFailBeforeAnythingRuns) {
   ExperimentRequest request;
   request.experiment = "circle";

@@ -22,15 +22,20 @@ namespace foa::simulation::internal {
 // The pair of every target under `assigner` (objective kMinError, or
 // kMaxTracks for an assigner without it) on the
 // candidates `metric` rates for `beliefs` (every pair of finite error);
-// untracked targets get {-1, -1}. The assigner must solve (kSolved): the
-// experiments build scenes that meet every precondition, so anything else
-// is a broken invariant.
+// untracked targets get {-1, -1}. With switch_cost > 0 a target keeping its
+// `previous` pair costs that much less (AssignmentProblem::switch_cost). The assigner must solve
+// (kSolved): the experiments build scenes that meet every precondition, so anything else is a
+// broken invariant.
 std::vector<SensorPair> AssignPairs(const Assigner& assigner, const Scene& scene,
                                     std::span<const TargetBelief> beliefs,
-                                    const ErrorMetric& metric);
+                                    const ErrorMetric& metric,
+                                    std::span<const SensorPair> previous = {},
+                                    double switch_cost = 0.0);
 // The same on given candidates.
 std::vector<SensorPair> AssignPairs(const Assigner& assigner, const CandidateSet& candidates,
-                                    const Scene& scene, std::span<const TargetBelief> beliefs);
+                                    const Scene& scene, std::span<const TargetBelief> beliefs,
+                                    std::span<const SensorPair> previous = {},
+                                    double switch_cost = 0.0);
 
 class PairingRule {
  public:
@@ -42,11 +47,12 @@ class PairingRule {
 
 // static: `pairs` at every step.
 std::unique_ptr<PairingRule> MakeStaticRule(std::vector<SensorPair> pairs);
-// Reassigned every step by `each`; step 0 takes `first` instead when it is
-// not empty.
+// Reassigned every step by `each`, keeping the last step's pair of a target
+// `switch_cost` cheaper; step 0 takes `first` instead when it is not empty.
 std::unique_ptr<PairingRule> MakeReassignRule(const Scene& scene, const ErrorMetric& metric,
                                               std::unique_ptr<Assigner> each,
-                                              std::vector<SensorPair> first = {});
+                                              std::vector<SensorPair> first = {},
+                                              double switch_cost = 0.0);
 // circle-1.42 (circle_experiment.h): step 0 takes `first` (the exact
 // optimum); the groups are fixed then by the least-GDOP assignment on
 // quarter-turn pairs; from step 1 ResolveGroup() per group, warm-started at

@@ -151,9 +151,13 @@ std::optional<PaperFigures> PaperFiguresOf(const std::string& experiment,
 // target every step on the experiment's metric (min-error where the
 // assigner supports it, else max-tracks) from the step's estimates; in the
 // circle experiment it starts, like the others, from the exact optimum.
+// With switch_cost > 0 (--switch-cost) such an assigner keeps a target's
+// pair of the step before that much cheaper (AssignmentProblem::switch_cost,
+// in the metric's unit); the experiment's own strategies ignore it.
 struct StrategyChoice {
   std::vector<std::string> names;               // empty: the experiment's own three
   const AssignerRegistry* assigners = nullptr;  // null: the built-in assigners
+  double switch_cost = 0.0;                     // in [0, kMaxTrackError]
 };
 
 // What the command line asks.
