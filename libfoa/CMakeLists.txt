@@ -3,6 +3,7 @@
 # builder, and the JSON instance format.
 add_library(foa_core
   src/assigner.cc
+  src/attention_planner.cc
   src/assignment_bound.cc
   src/candidate_components.cc
   src/candidate_set.cc

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <exception>
 #include <mutex>
@@ -35,17 +36,22 @@ ValidTrackBuilder::ValidTrackBuilder(Options options) : options_(options) {
 }
 
 CandidateSet ValidTrackBuilder::Build(const Scene& scene, std::span<const TargetBelief> beliefs,
-                                      const ErrorMetric& metric) const {
+                                      const ErrorMetric& metric, Summary* summary) const {
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
   const int num_targets = static_cast<int>(beliefs.size());
   std::vector<std::vector<CandidateTrack>> per_target(num_targets);
   const double keep_up_to = std::min(options_.threshold, kMaxTrackError);
   std::atomic<long long> kept{0};
+  std::atomic<long long> pairs_rated{0};
+  std::atomic<long long> metric_nanoseconds{0};
   auto too_big = [](int target, const std::string& what) {
     return InputError("scene", "/targets/" + std::to_string(target), what);
   };
 
   // One target: its visible sensors, then all their pairs in one call.
-  auto build_target = [&](int target, std::vector<int>& visible, std::vector<double>& errors) {
+  auto build_target = [&](int target, std::vector<int>& visible, std::vector<double>& errors,
+                          long long* nanoseconds) {
     const TargetBelief& belief = beliefs[target];
     visible.clear();
     for (int sensor = 0; sensor < scene.num_sensors(); ++sensor) {
@@ -59,7 +65,10 @@ CandidateSet ValidTrackBuilder::Build(const Scene& scene, std::span<const Target
                                 " (ValidTrackBuilder::Options::max_pairs_per_target)");
     }
     errors.assign(static_cast<std::size_t>(pairs), 0.0);
+    const auto metric_start = Clock::now();
     metric.EvaluatePairs(scene, belief, visible, errors);
+    *nanoseconds += std::chrono::nanoseconds(Clock::now() - metric_start).count();
+    pairs_rated += pairs;
     std::vector<CandidateTrack>& out = per_target[target];
     std::size_t next = 0;
     for (std::size_t i = 0; i < visible.size(); ++i) {
@@ -85,10 +94,12 @@ CandidateSet ValidTrackBuilder::Build(const Scene& scene, std::span<const Target
   auto worker = [&] {
     std::vector<int> visible;
     std::vector<double> errors;
+    long long nanoseconds = 0;  // this thread's time in the metric
     try {
       for (int target = next_target++; target < num_targets; target = next_target++) {
-        build_target(target, visible, errors);
+        build_target(target, visible, errors, &nanoseconds);
       }
+      metric_nanoseconds += nanoseconds;
     } catch (...) {
       std::lock_guard<std::mutex> lock(failure_mutex);
       if (!failure) failure = std::current_exception();
@@ -111,7 +122,14 @@ CandidateSet ValidTrackBuilder::Build(const Scene& scene, std::span<const Target
   for (const auto& target_tracks : per_target) {
     tracks.insert(tracks.end(), target_tracks.begin(), target_tracks.end());
   }
-  return CandidateSet(scene.num_sensors(), num_targets, std::move(tracks));
+  CandidateSet candidates(scene.num_sensors(), num_targets, std::move(tracks));
+  if (summary != nullptr) {
+    summary->pairs_rated = pairs_rated;
+    summary->candidates = candidates.size();
+    summary->metric_seconds = 1e-9 * static_cast<double>(metric_nanoseconds);
+    summary->seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  }
+  return candidates;
 }
 
 }  // namespace foa

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "foa/assigner.h"
+#include "foa/attention_planner.h"
 #include "foa/check.h"
 #include "foa/error_metric.h"
 #include "foa/filters/filter_factory.h"
@@ -22,7 +23,6 @@
 #include "foa/io/commands.h"
 #include "foa/simulation/common_random_numbers.h"
 #include "foa/simulation/trajectory.h"
-#include "foa/valid_track_builder.h"
 #include "internal/builtin_registries.h"
 #include "internal/yaml_reader.h"
 
@@ -41,30 +41,6 @@ constexpr std::uint64_t kFilterSalt = 0x66696c7465727321ULL;  // "filters!"
 
 constexpr std::string_view kGreedy = "greedy";
 constexpr std::string_view kTwoLocal = "2-local";
-
-// Times the metric it wraps, so that the builder's time splits into the
-// metric's and the rest. The sum is atomic: the builder calls a metric from
-// several threads at once.
-class TimedMetric final : public ErrorMetric {
- public:
-  explicit TimedMetric(std::unique_ptr<ErrorMetric> metric) : metric_(std::move(metric)) {}
-
-  void EvaluatePairs(const Scene& scene, const TargetBelief& belief, std::span<const int> sensors,
-                     std::span<double> errors) const override {
-    const Clock::time_point start = Clock::now();
-    metric_->EvaluatePairs(scene, belief, sensors, errors);
-    nanoseconds_ +=
-        std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - start).count();
-  }
-
-  // The seconds spent inside the metric since the last call (summed over
-  // threads), and restarts the count.
-  double TakeSeconds() const { return 1e-9 * static_cast<double>(nanoseconds_.exchange(0)); }
-
- private:
-  std::unique_ptr<ErrorMetric> metric_;
-  mutable std::atomic<long long> nanoseconds_{0};
-};
 
 // "<source>:<line>" when the line is known (> 0), else the source alone.
 std::string Located(const std::string& source, int line) {
@@ -167,19 +143,15 @@ void CheckMemory(const DemoScenario& scenario, const DemoOptions& options, int s
 class World {
  public:
   World(const DemoScenario& scenario, const Trajectories& truth, const CommonRandomNumbers& noise,
-        std::uint64_t seed, std::unique_ptr<ErrorMetric> metric, std::unique_ptr<Assigner> greedy,
-        std::unique_ptr<Assigner> strategy, std::string strategy_source,
-        std::string strategy_location, int builder_threads)
+        std::uint64_t seed, const AttentionPlanner::Options& planning,
+        const MetricRegistry& metrics, const AssignerRegistry& assigners,
+        std::string strategy_source, std::string strategy_location)
       : scenario_(scenario),
         truth_(truth),
         noise_(noise),
-        metric_(std::make_unique<TimedMetric>(std::move(metric))),
-        greedy_(std::move(greedy)),
-        strategy_(std::move(strategy)),
+        planner_(planning, metrics, assigners),
         strategy_source_(std::move(strategy_source)),
         strategy_location_(std::move(strategy_location)),
-        builder_(BuilderOptions(scenario.threshold, builder_threads)),
-        builder_threads_(builder_threads),
         beliefs_(scenario.targets.size()),
         measurements_(scenario.targets.size()) {
     filters::FilterOptions filter;
@@ -224,43 +196,34 @@ class World {
     }
     record.seconds.filter = SecondsSince(start);
 
-    // 2. The valid tracks: pairs that see the estimate, with error <= delta_0.
-    start = Clock::now();
-    const CandidateSet candidates = builder_.Build(scene, beliefs_, *metric_);
-    const double build_wall = SecondsSince(start);
-    record.seconds.metric = metric_->TakeSeconds();
-    // With several builder threads the metric's seconds are summed over them.
-    record.seconds.build = std::max(0.0, build_wall - record.seconds.metric / builder_threads_);
-    record.candidates = candidates.size();
-
-    // 3. Greedy, then the strategy from greedy's tracks (Table 4 starts from
-    //    Table 3), both on the same candidates.
-    AssignmentProblem problem{.candidates = candidates,
-                              .objective = Objective::kMaxTracks,
-                              .scene = &scene,
-                              .beliefs = beliefs_};
-    AssignmentResult assignment = Solve(*greedy_, problem);
-    record.greedy_tracks = assignment.num_tracks;
-    record.seconds.assign = assignment.seconds;
-    if (strategy_ != nullptr) {
-      problem.initial = assignment.track_ids;
-      assignment = Solve(*strategy_, problem);
-      record.seconds.assign += assignment.seconds;
+    // 2-3. The plan: the valid tracks (pairs that see the estimate, error
+    //      <= delta_0), greedy on them, then the strategy from greedy's
+    //      tracks (Table 4 starts from Table 3).
+    const AttentionPlanner::Summary plan = planner_.Plan(scene, beliefs_);
+    const AssignmentResult& assignment = plan.assignment;
+    if (assignment.status == SolveStatus::kPreconditionFailed) {
+      throw InputError(strategy_source_, strategy_location_, assignment.message);
     }
+    FOA_CHECK(assignment.status == SolveStatus::kSolved)
+        << SolveStatusName(assignment.status) << ": " << assignment.message;
+    record.seconds.metric = plan.metric_seconds;
+    // With several builder threads the metric's seconds are summed over them.
+    record.seconds.build = std::max(
+        0.0, plan.build_seconds - plan.metric_seconds / planner_.options().builder.num_threads);
+    record.seconds.assign = plan.assign_seconds;
+    record.candidates = plan.num_candidates;
+    record.greedy_tracks = plan.warm_start_tracks;
     record.valid_tracks = assignment.num_tracks;
     record.total_error = assignment.total_error;
-    std::vector<CandidateTrack> tracks;
-    for (int id : assignment.track_ids) tracks.push_back(candidates[id]);
-    record.reassignments = CountReassignments(previous_tracks_, tracks);
-    previous_tracks_ = std::move(tracks);
+    record.reassignments = CountReassignments(previous_tracks_, plan.tracks);
+    previous_tracks_ = plan.tracks;
 
     // 4. Each assigned sensor that truly sees its target measures it: its
     //    model h of the truth (a camera's bearing atan2, a range sensor's
     //    distance; filters/measurement.h) + sigma * noise.
     start = Clock::now();
     for (std::vector<filters::Measurement>& measurements : measurements_) measurements.clear();
-    for (int id : assignment.track_ids) {
-      const CandidateTrack& track = candidates[id];
+    for (const CandidateTrack& track : plan.tracks) {
       const Vec2& truth = truth_.position(step, track.target);
       for (int sensor : {track.sensor_a, track.sensor_b}) {
         if (!scene.Sees(sensor, truth)) continue;  // occluded or out of view in truth
@@ -298,8 +261,7 @@ class World {
     record.rmse = num_targets() > 0 ? std::sqrt(squared_error / num_targets()) : 0.0;
     if (keep_snapshot) {
       snapshot_.step = step;
-      for (int id : assignment.track_ids) {
-        const CandidateTrack& track = candidates[id];
+      for (const CandidateTrack& track : plan.tracks) {
         snapshot_.tracks.push_back({track.sensor_a, track.sensor_b, track.target});
       }
     }
@@ -307,33 +269,12 @@ class World {
   }
 
  private:
-  static ValidTrackBuilder::Options BuilderOptions(double threshold, int threads) {
-    ValidTrackBuilder::Options options;
-    options.threshold = threshold;
-    options.num_threads = threads;
-    return options;
-  }
-
-  AssignmentResult Solve(const Assigner& assigner, const AssignmentProblem& problem) const {
-    AssignmentResult result = assigner.Solve(problem);
-    if (result.status == SolveStatus::kPreconditionFailed) {
-      throw InputError(strategy_source_, strategy_location_, result.message);
-    }
-    FOA_CHECK(result.status == SolveStatus::kSolved)
-        << SolveStatusName(result.status) << ": " << result.message;
-    return result;
-  }
-
   const DemoScenario& scenario_;
   const Trajectories& truth_;
   const CommonRandomNumbers& noise_;
-  std::unique_ptr<TimedMetric> metric_;
-  std::unique_ptr<Assigner> greedy_;
-  std::unique_ptr<Assigner> strategy_;  // null for greedy itself
-  std::string strategy_source_;         // "<file>:<line>" of the strategy, for errors
-  std::string strategy_location_;       // "/strategies/<i>", for errors
-  ValidTrackBuilder builder_;
-  int builder_threads_;
+  AttentionPlanner planner_;
+  std::string strategy_source_;    // "<file>:<line>" of the strategy, for errors
+  std::string strategy_location_;  // "/strategies/<i>", for errors
   std::vector<std::unique_ptr<filters::Filter>> filters_;
   std::vector<TargetBelief> beliefs_;
   std::vector<std::vector<filters::Measurement>> measurements_;
@@ -458,11 +399,14 @@ DemoResult RunDemo(const DemoScenario& scenario, const DemoOptions& options) {
   const int builder_threads = std::max(1, options.num_threads / lanes);
   std::vector<std::unique_ptr<World>> worlds;
   for (int s = 0; s < num_worlds; ++s) {
-    const std::string& name = scenario.strategies[s];
-    worlds.push_back(std::make_unique<World>(
-        scenario, truth, noise, result.seed, metrics.Create(metric), assigners.Create(kGreedy),
-        name == kGreedy ? nullptr : assigners.Create(name), StrategySource(scenario, s),
-        "/strategies/" + std::to_string(s), builder_threads));
+    AttentionPlanner::Options planning;
+    planning.metric = metric;
+    planning.assigner = scenario.strategies[s];
+    planning.builder.threshold = scenario.threshold;
+    planning.builder.num_threads = builder_threads;
+    worlds.push_back(std::make_unique<World>(scenario, truth, noise, result.seed, planning, metrics,
+                                             assigners, StrategySource(scenario, s),
+                                             "/strategies/" + std::to_string(s)));
   }
 
   // Lane l runs worlds l, l + lanes, ...; lane 0 on this thread. Every lane

@@ -53,3 +53,4 @@ foa_add_test(NAME circle_assigner_test SOURCES circle_assigner_test.cc
 foa_add_test(NAME lagrangian_assigner_test SOURCES lagrangian_assigner_test.cc
              LIBS foa_plugin_lagrangian foa_plugin_exact)
 foa_add_test(NAME switch_cost_test SOURCES switch_cost_test.cc LIBS foa::plugins)
+foa_add_test(NAME attention_planner_test SOURCES attention_planner_test.cc LIBS foa::plugins)

@@ -12,8 +12,9 @@
 //   foa::ValidTrackBuilder::Options options;
 //   options.threshold = 2.0;
 //   options.num_threads = 4;
+//   foa::ValidTrackBuilder::Summary summary;
 //   foa::CandidateSet candidates =
-//       foa::ValidTrackBuilder(options).Build(scene, beliefs, metric);
+//       foa::ValidTrackBuilder(options).Build(scene, beliefs, metric, &summary);
 //
 // Warnings:
 //  1. The output is deterministic: ordered by target, then by (a, b), the
@@ -56,11 +57,24 @@ class ValidTrackBuilder {
     bool IsValid(std::string* why) const;
   };
 
+  // What one Build() did, where the time went.
+  struct Summary {
+    long long pairs_rated = 0;  // pairs of visible sensors the metric rated
+    int candidates = 0;         // of them, those kept
+    // Inside the metric, summed over the threads: with n threads the wall
+    // time in the metric is about metric_seconds / n.
+    double metric_seconds = 0.0;
+    double seconds = 0.0;  // wall time of Build()
+  };
+
   ValidTrackBuilder() = default;
   explicit ValidTrackBuilder(Options options);
 
+  const Options& options() const { return options_; }
+
+  // The candidates; `summary`, when not null, receives the figures.
   CandidateSet Build(const Scene& scene, std::span<const TargetBelief> beliefs,
-                     const ErrorMetric& metric) const;
+                     const ErrorMetric& metric, Summary* summary = nullptr) const;
 
  private:
   Options options_;
