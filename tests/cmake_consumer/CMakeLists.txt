@@ -7,3 +7,7 @@ set(CMAKE_CXX_STANDARD 20)
 find_package(foa REQUIRED)
 add_executable(consumer main.cc)
 target_link_libraries(consumer PRIVATE foa::core foa::plugins foa::simulation)
+
+# The README's tracker program, extracted by run.sh.
+add_executable(tracker ${FOA_TRACKER_SOURCE})
+target_link_libraries(tracker PRIVATE foa::core foa::filters foa::plugins)
