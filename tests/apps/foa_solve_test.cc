@@ -161,6 +161,9 @@ TEST_F(FoaTest, ThresholdPrunesExplicitTracks) {
   ASSERT_EQ(outcome.exit_code, 0) << outcome.err;
   EXPECT_EQ(outcome.Json()["stats"]["num_candidates"], 3);
   EXPECT_EQ(outcome.Json()["num_tracks"], 1);
+  EXPECT_EQ(outcome.Json()["threshold"], 1.2);
+  EXPECT_FALSE(outcome.Json().contains("metric")) << "an explicit instance lists its errors";
+  EXPECT_FALSE(Run({"solve", kExplicit}).Json().contains("threshold"));
 }
 
 TEST_F(FoaTest, SolvesTheSceneFixture) {
@@ -173,6 +176,14 @@ TEST_F(FoaTest, SolvesTheSceneFixture) {
   EXPECT_TRUE(json["untracked_targets"].empty());
   // Target 1 is seen by cameras 2 and 3 only.
   EXPECT_EQ(json["tracks"][1]["sensors"], nlohmann::json({2, 3}));
+  // The metric that rated the candidates, and delta_0: the smaller of the
+  // file's and --threshold.
+  EXPECT_EQ(json["metric"], "posterior-det");
+  EXPECT_TRUE(json["threshold"].is_null()) << "no threshold anywhere: +inf, written as null";
+  const nlohmann::json pruned =
+      Run({"solve", kScene, "--threshold", "100", "--metric", "bearing-gdop"}).Json();
+  EXPECT_EQ(pruned["metric"], "bearing-gdop");
+  EXPECT_EQ(pruned["threshold"], 100.0);
 }
 
 TEST_F(FoaTest, BadFixturesNameFileAndPointer) {

@@ -87,7 +87,9 @@ ListedTrack ReadListedTrack(const JsonReader& reader, const Json& element,
 }  // namespace
 
 std::string FormatAssignment(const AssignmentResult& result, const CandidateSet& candidates,
-                             std::string_view assigner, Objective objective) {
+                             std::string_view assigner, Objective objective,
+                             std::optional<std::string_view> metric,
+                             std::optional<double> threshold) {
   std::string tracks = "[";
   for (std::size_t i = 0; i < result.track_ids.size(); ++i) {
     const CandidateTrack& track = candidates[result.track_ids[i]];
@@ -108,6 +110,8 @@ std::string FormatAssignment(const AssignmentResult& result, const CandidateSet&
   std::string text = "{\n";
   AppendMember(&text, "  ", "assigner", Scalar(assigner));
   AppendMember(&text, "  ", "objective", Scalar(ObjectiveName(objective)));
+  if (metric) AppendMember(&text, "  ", "metric", Scalar(*metric));
+  if (threshold) AppendMember(&text, "  ", "threshold", Scalar(*threshold));
   AppendMember(&text, "  ", "tracks", tracks);
   AppendMember(&text, "  ", "num_tracks", Scalar(result.num_tracks));
   AppendMember(&text, "  ", "total_error", Scalar(result.total_error));

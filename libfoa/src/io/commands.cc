@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <charconv>
+#include <cmath>
 #include <memory>
 #include <span>
 #include <sstream>
@@ -144,6 +145,8 @@ SolveOutcome Solve(const SolveOptions& options, const MetricRegistry& metrics,
 
   Instance instance = ReadInstance(options.instance_path);
   CandidateSet candidates;
+  std::optional<std::string> metric_name;
+  std::optional<double> threshold;
   const Scene* scene = nullptr;
   std::span<const TargetBelief> beliefs;
   if (auto* explicit_form = std::get_if<ExplicitInstance>(&instance.form)) {
@@ -152,9 +155,12 @@ SolveOutcome Solve(const SolveOptions& options, const MetricRegistry& metrics,
                                  " is in explicit form");
     }
     candidates = PruneTracks(*explicit_form, options.threshold);
+    if (std::isfinite(options.threshold)) threshold = options.threshold;
   } else {
     const SceneInstance& scene_form = std::get<SceneInstance>(instance.form);
     candidates = BuildTracks(scene_form, instance.source, override_metric.get(), options, metrics);
+    metric_name = options.metric.value_or(scene_form.metric.value_or(kDefaultMetric));
+    threshold = std::min(scene_form.threshold, options.threshold);
     scene = &scene_form.scene;
     beliefs = scene_form.beliefs;
   }
@@ -187,7 +193,8 @@ SolveOutcome Solve(const SolveOptions& options, const MetricRegistry& metrics,
   }
   outcome.num_candidates = candidates.size();
   logger()->info("{}: {}", options.assigner, outcome.result.BriefReport());
-  outcome.json = FormatAssignment(outcome.result, candidates, options.assigner, objective);
+  outcome.json = FormatAssignment(outcome.result, candidates, options.assigner, objective,
+                                  metric_name, threshold);
   return outcome;
 }
 

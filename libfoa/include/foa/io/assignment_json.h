@@ -5,6 +5,7 @@
 //   {
 //     "assigner": "2-local",
 //     "objective": "max-tracks",
+//     "metric": "posterior-det", "threshold": 2.5,    (when the instance has them)
 //     "tracks": [
 //       {"sensors": [0, 1], "target": 0, "error": 0.5}
 //     ],
@@ -28,6 +29,7 @@
 //     written as null: JSON has no infinity.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -38,9 +40,12 @@
 namespace foa::io {
 
 // The assignment JSON of `result`, solved by `assigner` over `candidates`
-// for `objective`; one track per line, ends with a newline.
+// for `objective`, with the metric that rated them and delta_0 when given;
+// one track per line, ends with a newline.
 std::string FormatAssignment(const AssignmentResult& result, const CandidateSet& candidates,
-                             std::string_view assigner, Objective objective);
+                             std::string_view assigner, Objective objective,
+                             std::optional<std::string_view> metric = std::nullopt,
+                             std::optional<double> threshold = std::nullopt);
 
 // The candidate ids of the tracks an assignment file lists, in file order:
 // a packing of `candidates`. `source` names the text in error messages.
