@@ -52,5 +52,6 @@ foa_add_test(NAME circle_assigner_test SOURCES circle_assigner_test.cc
              LIBS foa_plugin_circle foa_plugin_exact foa_plugin_metrics)
 foa_add_test(NAME lagrangian_assigner_test SOURCES lagrangian_assigner_test.cc
              LIBS foa_plugin_lagrangian foa_plugin_exact)
+foa_add_test(NAME lp_prices_test SOURCES lp_prices_test.cc LIBS foa_plugin_lagrangian)
 foa_add_test(NAME switch_cost_test SOURCES switch_cost_test.cc LIBS foa::plugins)
 foa_add_test(NAME attention_planner_test SOURCES attention_planner_test.cc LIBS foa::plugins)
