@@ -96,7 +96,7 @@ void RegisterBuiltinAssigners(AssignerRegistry& registry) {
                     [] { return std::make_unique<ExactAssigner>(); });
   registry.Register(
       "lagrangian",
-      "sensor-price Lagrangian dual with guided packings: near-optimal, with a proven gap",
+      "LP-dual sensor prices, LP diving and guided packings: near-optimal, with a proven gap",
       {{"gap", "in [0, 1): stop once the proven relative gap is at most this (default 1e-3)"},
        {"iterations", "integer >= 0: at most this many price steps of each kind (default 2000)"}},
       [](const Parameters& parameters, std::string* why) -> std::unique_ptr<Assigner> {

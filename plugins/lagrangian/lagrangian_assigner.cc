@@ -8,6 +8,7 @@
 #include "greedy/greedy_assigner.h"
 #include "lagrangian/ejection_chains.h"
 #include "lagrangian/error_descent.h"
+#include "lagrangian/lp_prices.h"
 #include "two_local/two_local_assigner.h"
 
 namespace foa::plugins {
@@ -18,6 +19,10 @@ using Clock = std::chrono::steady_clock;
 // Steps between two guided packings: each costs a few O(N) passes, a step
 // one, so guiding every few steps keeps the two halves in balance.
 constexpr int kStepsPerPacking = 5;
+
+// LP dives (SolveRelaxation): at the LP's most tracks, then at the count
+// reached if that is fewer.
+constexpr int kMaxDives = 2;
 
 // An answer: its packing and value.
 struct Answer {
@@ -54,11 +59,12 @@ class PrimalDualSearch {
     return answer;
   }
 
-  // The packing the prices of `ascent` suggest: targets in ascending order
+  // The packing the prices of `ascent` suggest: the candidates `first`, in
+  // their order, each where still free; then the targets in ascending order
   // of their least reduced cost, each taking its cheapest free candidate by
   // reduced cost (ties by error, then id). Maximal: a target that finds no
   // free candidate at its turn finds none later.
-  std::vector<int> Guided(const PriceAscent& ascent) {
+  std::vector<int> Guided(const PriceAscent& ascent, std::span<const int> first = {}) {
     const std::span<const int> cheapest = ascent.cheapest_of_target();
     order_.clear();
     for (int target = 0; target < candidates_.num_targets(); ++target) {
@@ -71,6 +77,7 @@ class PrimalDualSearch {
     });
     PackingOwners owners(candidates_);
     std::vector<int> packing;
+    ExtendGreedily(first, owners, &packing);
     for (int target : order_) {
       int best = -1;
       double best_cost = 0.0;
@@ -98,6 +105,98 @@ class PrimalDualSearch {
   std::vector<int> order_;
 };
 
+// The LP relaxation's sensor duals (lp_prices.h), where it gave them: the
+// best prices any certificate has, so no price step can improve on them.
+struct LpStart {
+  std::vector<double> count_prices;  // empty: none
+  bool count_optimal = false;        // count_prices (or 0) minimise U(y)
+  std::vector<double> error_prices;  // empty: none
+  int error_tracks = -1;             // error_prices maximise L_n(y) for this n
+};
+
+// The LP relaxation solved exactly, and its optimum rounded into a packing:
+//  1. the error program at `goal` tracks, the trivial bound (the targets
+//     with candidates, U(0), and half the sensors); a track short of it
+//     costs far more than any error (lp_prices.h), so the optimum holds the
+//     most tracks the LP allows, n, and is then solved again at n: the
+//     relaxation of the lexicographic objective;
+//  2. LP diving rounds that optimum; the targets it leaves out are guided by
+//     the reduced costs, and the packing is polished into *best if better;
+//  3. when the answer has fewer tracks than U(0), the count program, whose
+//     prices prove the count bound;
+//  4. for kMinError, the error program at the answer's count, for which the
+//     certificate speaks, unless that is n.
+// The LP gets half the time left, so that the price steps (the fallback)
+// have the rest if it does not finish.
+LpStart SolveRelaxation(const CandidateSet& candidates, Objective objective,
+                        PrimalDualSearch& search, Clock::time_point time_limit, Answer* best) {
+  LpStart start;
+  if (candidates.empty() || !search.in_time()) return start;
+  const auto now = Clock::now();
+  const Clock::time_point deadline =
+      time_limit == Clock::time_point::max() ? time_limit : now + (time_limit - now) / 2;
+  const std::vector<double> zero(candidates.num_sensors(), 0.0);
+  const long long targets = *EvaluateCertificate(candidates, {.count_prices = zero}, 0).upper_bound;
+  start.count_optimal = best->count() == targets;  // y = 0 proves it
+  int sensors = 0;
+  for (int s = 0; s < candidates.num_sensors(); ++s) sensors += !candidates.of_sensor(s).empty();
+  const int goal = static_cast<int>(std::min<long long>(targets, sensors / 2));
+  using Status = LpPrices::Status;
+  using Bound = PriceAscent::Bound;
+  LpPrices lp(candidates);
+  lp.AddColumns(best->packing);
+  const Status root = lp.Solve(Bound::kTotalError, goal, deadline);
+  if (root != Status::kOptimal) {
+    // Cut short, the master's prices still prove a bound (any prices do),
+    // often a better one than y = 0: then they start the steps.
+    const int count = best->count();
+    if (root == Status::kTimeLimitReached && objective == Objective::kMinError &&
+        PriceAscent(candidates, Bound::kTotalError, count, lp.prices()).value() >
+            PriceAscent(candidates, Bound::kTotalError, count).value()) {
+      start.error_prices = lp.prices();
+    }
+    return start;
+  }
+  int n = goal;
+  if (lp.shortfall() > LpPrices::kIntegral) {
+    n = static_cast<int>(std::floor(goal - lp.shortfall() + LpPrices::kIntegral));
+    if (lp.Solve(Bound::kTotalError, n, deadline) != Status::kOptimal) return start;
+  }
+  // Dive at n; if the answer falls short, dive again at its count (whose
+  // prices the certificate needs anyway).
+  std::vector<double> prices_at_n;
+  for (int dives = 0; dives < kMaxDives; ++dives) {
+    prices_at_n = lp.prices();
+    const PriceAscent at(candidates, Bound::kTotalError, n, prices_at_n);
+    const std::vector<int> dive = lp.Dive(deadline);
+    if (!search.in_time()) break;
+    const Answer rounded = search.Polish(search.Guided(at, dive));
+    if (rounded.IsBetterThan(*best)) *best = rounded;
+    if (best->count() == n || !search.in_time()) break;
+    n = best->count();
+    lp.AddColumns(best->packing);
+    if (lp.Solve(Bound::kTotalError, n, deadline) != Status::kOptimal) return start;
+  }
+  start.count_optimal = best->count() == targets;
+  if (!start.count_optimal && search.in_time() &&
+      lp.Solve(Bound::kTrackCount, 0, deadline) == Status::kOptimal) {
+    start.count_prices = lp.prices();
+    start.count_optimal = true;
+  }
+  if (objective != Objective::kMinError) return start;
+  if (best->count() != n) {
+    lp.AddColumns(best->packing);
+    if (!search.in_time() ||
+        lp.Solve(Bound::kTotalError, best->count(), deadline) != Status::kOptimal) {
+      return start;
+    }
+    prices_at_n = lp.prices();
+  }
+  start.error_prices = std::move(prices_at_n);
+  start.error_tracks = best->count();
+  return start;
+}
+
 }  // namespace
 
 bool LagrangianAssigner::Options::IsValid(std::string* why) const {
@@ -119,8 +218,9 @@ AssignerTraits LagrangianAssigner::traits() const {
   traits.max_tracks_ratio = 2.0;  // never below its 2-local start
   traits.decomposable = true;
   traits.summary =
-      "sensor-price Lagrangian dual with guided packings, 2-local and error descent: most "
-      "tracks then least error, each answer with a proven gap (stats.gap); O(N) per step";
+      "sensor prices from the LP relaxation's exact duals (Clp, column generation), LP diving, "
+      "guided packings, 2-local and error descent: most tracks then least error, each answer "
+      "with a proven gap (stats.gap)";
   return traits;
 }
 
@@ -156,13 +256,18 @@ std::vector<int> LagrangianAssigner::Assign(const AssignmentProblem& problem,
     }
   };
 
-  // 2. The count: steps on U(y) until its floor is the answer's count.
-  PriceAscent count(candidates, PriceAscent::Bound::kTrackCount, best.count());
+  // 2. The LP relaxation's exact duals (lp_prices.h): the best prices any
+  //    certificate has, and a near-integral optimum to round.
+  const LpStart lp = SolveRelaxation(candidates, problem.objective, search, deadline, &best);
+
+  // 3. The count: steps on U(y) until its floor is the answer's count.
+  PriceAscent count(candidates, PriceAscent::Bound::kTrackCount, best.count(), lp.count_prices);
   auto count_gap = [&] {
     const double most = std::floor(count.best_value() + 1e-9);
     return most > 0 ? (most - best.count()) / most : 0.0;
   };
-  while (count_gap() > options_.gap && count.iterations() < options_.max_iterations) {
+  while (!lp.count_optimal && count_gap() > options_.gap &&
+         count.iterations() < options_.max_iterations) {
     if (!search.in_time()) {
       stopped_by_time = true;
       break;
@@ -174,9 +279,9 @@ std::vector<int> LagrangianAssigner::Assign(const AssignmentProblem& problem,
   steps += count.iterations();
   result->certificate.count_prices = count.best_prices();
 
-  // 3. The error at the answer's count, restarted when the count grows.
+  // 4. The error at the answer's count, restarted when the count grows.
   if (problem.objective == Objective::kMinError && !stopped_by_time) {
-    std::vector<double> prices;
+    std::vector<double> prices = lp.error_prices;
     for (;;) {
       const int n = best.count();
       PriceAscent error(candidates, PriceAscent::Bound::kTotalError, n, prices);
@@ -184,7 +289,7 @@ std::vector<int> LagrangianAssigner::Assign(const AssignmentProblem& problem,
         return best.total_error > 0 ? (best.total_error - error.best_value()) / best.total_error
                                     : 0.0;
       };
-      while (best.count() == n && error_gap() > options_.gap &&
+      while (best.count() == n && n != lp.error_tracks && error_gap() > options_.gap &&
              error.iterations() < options_.max_iterations) {
         if (!search.in_time()) {
           stopped_by_time = true;
@@ -199,6 +304,9 @@ std::vector<int> LagrangianAssigner::Assign(const AssignmentProblem& problem,
       if (best.count() == n || stopped_by_time) break;
     }
     result->certificate.error_prices = std::move(prices);
+  }
+  if (problem.objective == Objective::kMinError && result->certificate.error_prices.empty()) {
+    result->certificate.error_prices = lp.error_prices;
   }
   result->stats.iterations = steps;
   if (stopped_by_time) {
