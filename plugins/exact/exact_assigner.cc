@@ -18,6 +18,7 @@
 #include "CoinPackedMatrix.hpp"
 #include "CoinPackedVector.hpp"
 #include "OsiClpSolverInterface.hpp"
+#include "exact/stop_at_deadline.h"
 #include "foa/check.h"
 #include "greedy/greedy_assigner.h"
 #include "two_local/two_local_assigner.h"
@@ -131,21 +132,6 @@ ClpSimplex* LpSolverOf(const CbcModel& model) {
   FOA_CHECK(solver != nullptr) << "CBC's model lost its Clp solver";
   return solver->getModelPtr();
 }
-
-// Stops the LP solver at `deadline`, checked after every simplex iteration
-// (its own wall-clock limit is checked too rarely: tens of seconds late on a
-// few hundred thousand columns).
-class StopAtDeadline : public ClpEventHandler {
- public:
-  explicit StopAtDeadline(Clock::time_point deadline) : deadline_(deadline) {}
-  int event(Event event) override {
-    return event == endOfIteration && Clock::now() >= deadline_ ? 0 : -1;  // 0: stop
-  }
-  ClpEventHandler* clone() const override { return new StopAtDeadline(*this); }
-
- private:
-  Clock::time_point deadline_;
-};
 
 // The deadline of the search the driver is running on this thread, for
 // DriverStage(), which the driver calls with no context of ours.

@@ -7,6 +7,7 @@
 #include "ClpEventHandler.hpp"
 #include "ClpSimplex.hpp"
 #include "CoinPackedMatrix.hpp"
+#include "exact/stop_at_deadline.h"
 
 namespace foa::plugins {
 namespace {
@@ -16,20 +17,6 @@ using Clock = std::chrono::steady_clock;
 // A reduced cost below minus this prices a candidate in: Clp's own dual
 // tolerance, so that a column Clp counts as optimal is not priced again.
 constexpr double kPricingTolerance = 1e-7;
-
-// Stops the simplex at the deadline, checked after every iteration (Clp's
-// own time limit is checked too rarely for a deadline of milliseconds).
-class StopAtDeadline : public ClpEventHandler {
- public:
-  explicit StopAtDeadline(Clock::time_point deadline) : deadline_(deadline) {}
-  int event(Event event) override {
-    return event == endOfIteration && Clock::now() >= deadline_ ? 0 : -1;  // 0: stop
-  }
-  ClpEventHandler* clone() const override { return new StopAtDeadline(*this); }
-
- private:
-  Clock::time_point deadline_;
-};
 
 // The median of the targets' least positive errors, or 1 without any: the
 // unit of the master's costs (header, warning 2).
