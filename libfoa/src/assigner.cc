@@ -162,14 +162,24 @@ std::vector<int> Assigner::SolveByComponents(const AssignmentProblem& problem,
                                              AssignmentResult* result) const {
   const auto start = Clock::now();
   const CandidateSet& candidates = problem.candidates;
-  std::vector<CandidateComponent> parts = SplitIntoComponents(candidates);
-  result->stats.components = static_cast<int>(parts.size());
-  int largest = 0;
-  for (const CandidateComponent& part : parts) {
-    largest = std::max(largest, static_cast<int>(part.targets.size()));
+  // The labels first: one component needs no copy of the candidates (on
+  // millions of them the copy and its release cost a second), and gets the
+  // time the labelling left.
+  std::vector<int> target_label;
+  const int count = LabelComponents(candidates, nullptr, &target_label);
+  std::vector<int> targets_in(count, 0);
+  for (int label : target_label) {
+    if (label >= 0) ++targets_in[label];
   }
-  result->stats.largest_component = largest;
-  if (parts.size() <= 1) return SolveWhole(problem, result);
+  result->stats.components = count;
+  result->stats.largest_component =
+      count > 0 ? *std::max_element(targets_in.begin(), targets_in.end()) : 0;
+  if (count <= 1) {
+    AssignmentProblem whole = problem;
+    whole.time_limit_seconds -= SecondsSince(start);
+    return SolveWhole(whole, result);
+  }
+  std::vector<CandidateComponent> parts = SplitIntoComponents(candidates);
 
   // The warm start, split: local ids of each part.
   std::vector<int> part_of(candidates.size()), local_id(candidates.size());

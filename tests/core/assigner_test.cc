@@ -62,8 +62,8 @@ TEST(AssignerTest, AnEmptyAnswerHasZeroErrorsAndEveryTargetUntracked) {
 
 TEST(AssignerTest, ReportsAnUnsupportedObjectiveWithoutRunning) {
   const CandidateSet candidates = Candidates();
-  const AssignmentResult result = ScriptedAssigner({0}).Solve(
-      {.candidates = candidates, .objective = Objective::kMinError});
+  const AssignmentResult result =
+      ScriptedAssigner({0}).Solve({.candidates = candidates, .objective = Objective::kMinError});
   EXPECT_EQ(result.status, SolveStatus::kUnsupportedObjective);
   EXPECT_NE(result.message.find("min-error"), std::string::npos);
   EXPECT_TRUE(result.track_ids.empty());
@@ -90,6 +90,51 @@ TEST(AssignerTest, AnAnswerThatIsNotAPackingIsABrokenInvariant) {
   const CandidateSet candidates = Candidates();
   EXPECT_THROW(ScriptedAssigner({0, 2}).Solve({.candidates = candidates}), InvariantError);
   EXPECT_THROW(ScriptedAssigner({7}).Solve({.candidates = candidates}), InvariantError);
+}
+
+// A decomposable assigner that records the problems Solve() hands it and
+// answers with nothing.
+class RecordingAssigner : public Assigner {
+ public:
+  AssignerTraits traits() const override {
+    AssignerTraits traits;
+    traits.supports_max_tracks = true;
+    traits.decomposable = true;
+    return traits;
+  }
+
+  mutable std::vector<const CandidateSet*> candidates_seen;
+  mutable std::vector<double> time_limits_seen;
+
+ protected:
+  std::vector<int> Assign(const AssignmentProblem& problem, AssignmentResult*) const override {
+    candidates_seen.push_back(&problem.candidates);
+    time_limits_seen.push_back(problem.time_limit_seconds);
+    return {};
+  }
+};
+
+TEST(AssignerTest, OneComponentIsSolvedWholeInTheTimeLeft) {
+  const CandidateSet candidates = Candidates();  // one component of 3 targets
+  const RecordingAssigner assigner;
+  const AssignmentResult result =
+      assigner.Solve({.candidates = candidates, .time_limit_seconds = 10.0});
+  ASSERT_EQ(assigner.candidates_seen.size(), 1u);
+  EXPECT_EQ(assigner.candidates_seen[0], &candidates);  // not a copy
+  EXPECT_LT(assigner.time_limits_seen[0], 10.0);        // less the labelling's time
+  EXPECT_EQ(result.stats.components, 1);
+  EXPECT_EQ(result.stats.largest_component, 3);
+}
+
+TEST(AssignerTest, ComponentsAreSolvedAlone) {
+  // Target 0 on sensors 0, 1; targets 1 and 2 on sensors 2, 3, 4.
+  const CandidateSet candidates(6, 4, {{0, 1, 0, 0.5}, {2, 3, 1, 1.0}, {2, 4, 2, 1.0}});
+  const RecordingAssigner assigner;
+  const AssignmentResult result = assigner.Solve({.candidates = candidates});
+  ASSERT_EQ(assigner.candidates_seen.size(), 2u);
+  EXPECT_NE(assigner.candidates_seen[0], &candidates);
+  EXPECT_EQ(result.stats.components, 2);
+  EXPECT_EQ(result.stats.largest_component, 2);
 }
 
 TEST(IsPackingTest, NamesTheFirstOffence) {
