@@ -1,6 +1,7 @@
 #include "lagrangian/ejection_chains.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cstdint>
 #include <limits>
 
@@ -9,19 +10,27 @@
 namespace foa::plugins {
 namespace {
 
+using Clock = std::chrono::steady_clock;
+
 constexpr int kFree = PackingOwners::kFree;
 constexpr int kMaxRelabels = 4;
 constexpr int kMaxChainLength = 8;
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
+// A search reads the clock once per this many targets it scans: a scan
+// (one target's candidates) costs far more than counting it, and 64 of them
+// are a small fraction of a pass.
+constexpr int kScansPerClockRead = 64;
 
-// The packing and the chain records shared by both searches: for each
-// target entered as ejected, the target that ejected it and the candidate
-// that did.
+// The packing, the deadline and the chain records shared by both searches:
+// for each target entered as ejected, the target that ejected it and the
+// candidate that did.
 class Chains {
  public:
-  Chains(const CandidateSet& candidates, const std::vector<int>& packing)
+  Chains(const CandidateSet& candidates, const std::vector<int>& packing,
+         Clock::time_point deadline)
       : candidates_(candidates),
         owners_(candidates),
+        deadline_(deadline),
         parent_(candidates.num_targets(), -1),
         via_(candidates.num_targets(), -1) {
     for (int id : packing) owners_.Take(id);
@@ -38,6 +47,16 @@ class Chains {
   }
 
  protected:
+  // True once the deadline has passed; called before each target a search
+  // scans, it reads the clock on the first call and every
+  // kScansPerClockRead-th after.
+  bool PastDeadline() {
+    if (!past_deadline_ && scans_++ % kScansPerClockRead == 0) {
+      past_deadline_ = Clock::now() >= deadline_;
+    }
+    return past_deadline_;
+  }
+
   static bool Uses(const CandidateTrack& track, int sensor) {
     return track.sensor_a == sensor || track.sensor_b == sensor;
   }
@@ -104,6 +123,9 @@ class Chains {
 
   const CandidateSet& candidates_;
   PackingOwners owners_;
+  Clock::time_point deadline_;
+  long long scans_ = 0;
+  bool past_deadline_ = false;
   std::vector<int> parent_;  // the target that ejected each, -1 for none
   std::vector<int> via_;     // the candidate that ejected each, -1 for none
   std::vector<Step> chain_;
@@ -127,14 +149,14 @@ class ShortestChains : public Chains {
   using Chains::Chains;
 
   // One search from the untracked `start`; applies the first chain that
-  // fits. True when a track was added.
+  // fits. True when a track was added; false also past the deadline.
   bool Augment(int start) {
     if (stamp_of_.empty()) stamp_of_.assign(candidates_.num_targets(), 0);
     if (stamp_of_[start] == stamp_) return false;  // entered by a failed search
     queue_.assign(1, start);
     stamp_of_[start] = stamp_;
     via_[start] = -1;
-    for (std::size_t head = 0; head < queue_.size(); ++head) {
+    for (std::size_t head = 0; head < queue_.size() && !PastDeadline(); ++head) {
       const int target = queue_[head];
       for (int id : candidates_.of_target(target)) {
         int ejected;
@@ -172,7 +194,8 @@ class ChainSearch : public Chains {
   // One search from every untracked target (augment) or every tracked one;
   // applies the chains found — any that adds a track, or any that lowers
   // the error — cheapest first, each touching no target an applied one
-  // touched.
+  // touched. Past the deadline it scans no more targets and applies the
+  // chains found so far.
   long long Search(bool augment) {
     const int num_targets = candidates_.num_targets();
     cost_.assign(num_targets, kInfinity);
@@ -184,10 +207,12 @@ class ChainSearch : public Chains {
     // Starts: each untracked target, or each tracked one moving of its own
     // accord, at cost 0.
     augment_ = augment;
-    for (int target = 0; target < num_targets; ++target) {
+    for (int target = 0; target < num_targets && !PastDeadline(); ++target) {
       if ((TrackOf(target) == kFree) == augment) Expand(target, /*start=*/true);
     }
-    for (std::size_t head = 0; head < queue_.size(); ++head) Expand(queue_[head], false);
+    for (std::size_t head = 0; head < queue_.size() && !PastDeadline(); ++head) {
+      Expand(queue_[head], false);
+    }
     queue_.clear();
 
     std::sort(ends_.begin(), ends_.end(),
@@ -272,16 +297,19 @@ class ChainSearch : public Chains {
 
 }  // namespace
 
-long long AugmentByChains(const CandidateSet& candidates, std::vector<int>* packing) {
+long long AugmentByChains(const CandidateSet& candidates, std::vector<int>* packing,
+                          Clock::time_point deadline) {
   long long added = 0;
-  for (bool grew = true; grew;) {
-    ChainSearch cheapest(candidates, *packing);
+  for (bool grew = true; grew && Clock::now() < deadline;) {
+    ChainSearch cheapest(candidates, *packing, deadline);
     long long made = 0;
-    for (long long round = 1; round > 0; made += round) round = cheapest.Search(/*augment=*/true);
+    for (long long round = 1; round > 0; made += round) {
+      round = Clock::now() < deadline ? cheapest.Search(/*augment=*/true) : 0;
+    }
     *packing = cheapest.packing();
     // Then the shortest chains, from each target still untracked.
-    ShortestChains shortest(candidates, *packing);
-    for (int target = 0; target < candidates.num_targets(); ++target) {
+    ShortestChains shortest(candidates, *packing, deadline);
+    for (int target = 0; target < candidates.num_targets() && Clock::now() < deadline; ++target) {
       if (shortest.TrackOf(target) == kFree && !candidates.of_target(target).empty() &&
           shortest.Augment(target)) {
         ++made;
@@ -295,10 +323,10 @@ long long AugmentByChains(const CandidateSet& candidates, std::vector<int>* pack
 }
 
 long long DescendByChains(const CandidateSet& candidates, std::vector<int>* packing,
-                          int max_searches) {
-  ChainSearch search(candidates, *packing);
+                          int max_searches, Clock::time_point deadline) {
+  ChainSearch search(candidates, *packing, deadline);
   long long applied = 0;
-  for (int round = 0; round < max_searches; ++round) {
+  for (int round = 0; round < max_searches && Clock::now() < deadline; ++round) {
     const long long made = search.Search(/*augment=*/false);
     if (made == 0) break;
     applied += made;

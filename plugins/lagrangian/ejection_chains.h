@@ -22,7 +22,10 @@
 // kMaxChainLength steps: O(N) per search. It applies every chain found
 // that touches no target an applied chain touched, cheapest first; a chain
 // whose steps would share a free sensor, or that no longer improves once
-// applied, is skipped. Searches repeat until one applies nothing.
+// applied, is skipped. Searches repeat until one applies nothing, or until
+// `deadline`: a search reads the clock every few dozen targets it scans and,
+// past the deadline, applies the chains it has found and stops, so that
+// little more than one pass over the candidates follows the deadline.
 //
 //   long long added = foa::plugins::AugmentByChains(candidates, &packing);
 //   long long moves = foa::plugins::DescendByChains(candidates, &packing);
@@ -33,19 +36,25 @@
 //  2. Deterministic: targets and candidates are tried in id order.
 #pragma once
 
+#include <chrono>
 #include <vector>
 
 #include "foa/candidate_set.h"
 
 namespace foa::plugins {
 
-// Adds chains to *packing until none is found from any untracked target;
-// returns the tracks added.
-long long AugmentByChains(const CandidateSet& candidates, std::vector<int>* packing);
+// Adds chains to *packing until none is found from any untracked target, or
+// the deadline; returns the tracks added.
+long long AugmentByChains(
+    const CandidateSet& candidates, std::vector<int>* packing,
+    std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max());
 
-// Applies improving count-keeping chains until a search finds none, or
-// `max_searches` searches ran; returns the chains applied.
-long long DescendByChains(const CandidateSet& candidates, std::vector<int>* packing,
-                          int max_searches = 1000);
+// Applies improving count-keeping chains until a search finds none,
+// `max_searches` searches ran, or the deadline; returns the chains applied.
+inline constexpr int kMaxDescentSearches = 1000;
+long long DescendByChains(
+    const CandidateSet& candidates, std::vector<int>* packing,
+    int max_searches = kMaxDescentSearches,
+    std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max());
 
 }  // namespace foa::plugins

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 #include "greedy/greedy_assigner.h"
@@ -41,14 +42,17 @@ class PrimalDualSearch {
   // The count searches from `packing` — 2-local's swaps and ejection
   // chains, in turn until neither adds a track — then DescendError.
   Answer Polish(std::vector<int> packing) const {
-    // Past the deadline only the O(N) steps run, so that a time limit holds
-    // to about one chain search.
+    // Every search stops at the deadline, so that past it only O(N) steps
+    // run: a 2-local pass, the chains a search under way has found, and
+    // DescendError.
     std::vector<int> ids = std::move(packing);
     do {
-      ids = two_local_.Solve({.candidates = candidates_, .initial = ids}).track_ids;
-    } while (in_time() && AugmentByChains(candidates_, &ids) > 0);
+      const AssignmentProblem count{
+          .candidates = candidates_, .initial = ids, .time_limit_seconds = SecondsLeft()};
+      ids = two_local_.Solve(count).track_ids;
+    } while (in_time() && AugmentByChains(candidates_, &ids, deadline_) > 0);
     DescendError(candidates_, &ids);
-    if (in_time()) DescendByChains(candidates_, &ids);
+    if (in_time()) DescendByChains(candidates_, &ids, kMaxDescentSearches, deadline_);
     Answer answer{std::move(ids)};
     for (int id : answer.packing) answer.total_error += candidates_[id].error;
     return answer;
@@ -92,6 +96,12 @@ class PrimalDualSearch {
   }
 
  private:
+  // The time to the deadline, s, >= 0; +inf without one.
+  double SecondsLeft() const {
+    if (deadline_ == Clock::time_point::max()) return std::numeric_limits<double>::infinity();
+    return std::max(0.0, std::chrono::duration<double>(deadline_ - Clock::now()).count());
+  }
+
   const CandidateSet& candidates_;
   Clock::time_point deadline_;
   TwoLocalAssigner two_local_;

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <string>
@@ -163,6 +164,31 @@ TEST(LagrangianAssignerTest, ATimeLimitKeepsTheGreedyStart) {
   EXPECT_GE(*answer.stats.upper_bound, answer.num_tracks);
 }
 
+TEST(LagrangianAssignerTest, ATimeLimitKeepsTheWarmStart) {
+  // A warm start better than greedy's (an unlimited run's answer) survives a
+  // limit that has passed before the first search: every search from it
+  // keeps its count and never raises its error at that count.
+  const CandidateSet candidates = testing::ScatteredCameraCandidates(
+      {.num_targets = 100, .num_cameras = 200, .threshold = 0.02}, 3);
+  const LagrangianAssigner lagrangian;
+  for (Objective objective : kObjectives) {
+    SCOPED_TRACE(ObjectiveName(objective));
+    const AssignmentResult warm =
+        lagrangian.Solve({.candidates = candidates, .objective = objective});
+    const AssignmentResult answer = lagrangian.Solve({.candidates = candidates,
+                                                      .objective = objective,
+                                                      .initial = warm.track_ids,
+                                                      .time_limit_seconds = 1e-9});
+    EXPECT_EQ(answer.status, SolveStatus::kTimeLimitReached);
+    std::string why;
+    EXPECT_TRUE(IsPacking(candidates, answer.track_ids, &why)) << why;
+    EXPECT_GE(answer.num_tracks, warm.num_tracks);
+    if (answer.num_tracks == warm.num_tracks) {
+      EXPECT_LE(answer.total_error, warm.total_error + 1e-12 * warm.total_error);
+    }
+  }
+}
+
 TEST(LagrangianAssignerTest, SpareSensorsUntrackableTargetsAndHugeErrors) {
   // Sensors 6, 7 see nothing; target 3 has no candidate; target 1 can only
   // use sensors 0 and 1, so target 0 must take its pair of the largest
@@ -260,6 +286,27 @@ TEST(EjectionChainsTest, RotationOfThreePairsLowersTheError) {
   EXPECT_EQ(DescendError(candidates, &two_track), 0);
   EXPECT_EQ(DescendByChains(candidates, &packing), 1);
   EXPECT_EQ(packing, (std::vector<int>{1, 3, 5}));
+}
+
+TEST(EjectionChainsTest, AnExpiredDeadlineStopsTheSearches) {
+  // The instances above, whose chains the searches find without a deadline
+  // (tests above), with one that has passed: no search runs.
+  const auto expired = std::chrono::steady_clock::now();
+  const CandidateSet augmentable(
+      6, 3, {{0, 1, 0, 1.0}, {2, 3, 0, 1.0}, {2, 3, 1, 1.0}, {4, 5, 1, 1.0}, {0, 1, 2, 1.0}});
+  std::vector<int> packing = {0, 2};
+  EXPECT_EQ(AugmentByChains(augmentable, &packing, expired), 0);
+  EXPECT_EQ(packing, (std::vector<int>{0, 2}));
+  const CandidateSet rotatable(6, 3,
+                               {{0, 1, 0, 2.0},
+                                {2, 3, 0, 1.0},
+                                {2, 3, 1, 2.0},
+                                {4, 5, 1, 1.0},
+                                {4, 5, 2, 2.0},
+                                {0, 1, 2, 1.0}});
+  packing = {0, 2, 4};
+  EXPECT_EQ(DescendByChains(rotatable, &packing, kMaxDescentSearches, expired), 0);
+  EXPECT_EQ(packing, (std::vector<int>{0, 2, 4}));
 }
 
 TEST(EjectionChainsTest, KeepTheInvariantsOnRandomInstances) {
