@@ -27,6 +27,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+constexpr char kCountNotProven[] = "time limit reached before the track count was proven optimal";
 constexpr char kTotalErrorNotProven[] =
     "time limit reached: the track count is proven optimal, the total error is not";
 
@@ -132,32 +133,36 @@ ClpSimplex* LpSolverOf(const CbcModel& model) {
   return solver->getModelPtr();
 }
 
-// Stops the LP solver at `deadline`, checked after every simplex iteration
+// The deadlines of the search the driver is running on this thread, for
+// DriverStage() and StopAtDeadline, which the driver calls with no context
+// of ours: the search's, and the one its LP solves stop at (the search's
+// until branch and bound begins, then none).
+thread_local Clock::time_point driver_deadline;
+thread_local Clock::time_point lp_deadline = Clock::time_point::max();
+
+// Stops the LP solver at lp_deadline, checked after every simplex iteration
 // (its own wall-clock limit is checked too rarely: tens of seconds late on a
-// few hundred thousand columns).
+// few hundred thousand columns). The driver copies it into every solver it
+// makes, which all read the one lp_deadline.
 class StopAtDeadline : public ClpEventHandler {
  public:
-  explicit StopAtDeadline(Clock::time_point deadline) : deadline_(deadline) {}
   int event(Event event) override {
-    return event == endOfIteration && Clock::now() >= deadline_ ? 0 : -1;  // 0: stop
+    return event == endOfIteration && Clock::now() >= lp_deadline ? 0 : -1;  // 0: stop
   }
   ClpEventHandler* clone() const override { return new StopAtDeadline(*this); }
-
- private:
-  Clock::time_point deadline_;
 };
-
-// The deadline of the search the driver is running on this thread, for
-// DriverStage(), which the driver calls with no context of ours.
-thread_local Clock::time_point driver_deadline;
 
 // The driver calls this at its stages: 1 after the LP relaxation, 2 after
 // preprocessing, 3 before branch and bound, 4 after it, 5 after
 // postprocessing; a nonzero return makes it give up at once.
-//  * After stage 1 the LP solver's stop at the deadline, meant for that
-//    first solve, is lifted: the branch and bound's LPs are stopped only by the search's
-//    own clock, which reports a stop as a stop (an LP cut short inside a
-//    node could otherwise prune the node).
+//  * Until stage 3 every LP solve stops at the deadline: the relaxation,
+//    the driver's second solve of it from scratch (which it makes after
+//    stage 1, and which on a few hundred thousand degenerate columns takes
+//    longer than the first) and preprocessing's. A solve cut short there
+//    proves nothing, as the search gives up at stage 2 or 3 past the
+//    deadline. From stage 3 on the LPs are stopped only by the search's own
+//    clock, which reports a stop as a stop (an LP cut short inside a node
+//    could otherwise prune the node).
 //  * At stage 2 a model marked finished means the preprocessing found no
 //    solution at all. Our programs are never infeasible (no track is a
 //    packing, phase 2's start is one), so that is the preprocessing running
@@ -167,12 +172,9 @@ thread_local Clock::time_point driver_deadline;
 //    search with no time.
 int DriverStage(CbcModel* model, int stage) {
   constexpr int kGiveUp = 1;
-  if (stage == 1) {
-    const ClpEventHandler carry_on;
-    LpSolverOf(*model)->passInEventHandler(&carry_on);
-  }
   if (stage == 2 && model->status() == 0) return kGiveUp;
   if ((stage == 2 || stage == 3) && Clock::now() >= driver_deadline) return kGiveUp;
+  if (stage == 3) lp_deadline = Clock::time_point::max();
   return 0;
 }
 
@@ -202,9 +204,9 @@ std::string Number(double value) {
 // incumbent must beat the last by `cutoff_increment`. When `start` is not
 // empty it is a feasible 0/1 vector the search starts from (a MIP start,
 // which the driver maps through its preprocessing). It stops at `deadline`:
-// the LP relaxation is solved within it, and the driver's own limit, which
-// it checks between root cut passes, heuristics and nodes, is what is left
-// after preprocessing. No output.
+// the LP solves before branch and bound stop there themselves, and the
+// driver's own limit, which it checks between preprocessing passes, root cut
+// passes, heuristics and nodes, is what is left when it starts. No output.
 SearchOutcome MinimiseWithCbcDriver(const OsiClpSolverInterface& solver,
                                     std::span<const double> start, double cutoff,
                                     double cutoff_increment, Clock::time_point deadline) {
@@ -215,8 +217,8 @@ SearchOutcome MinimiseWithCbcDriver(const OsiClpSolverInterface& solver,
   } else if (!lock.try_lock_until(deadline)) {
     return outcome;
   }
-  const double seconds = std::chrono::duration<double>(deadline - Clock::now()).count();
-  if (seconds <= 0.0) return outcome;
+  if (Clock::now() >= deadline) return outcome;
+  const bool limited = deadline != Clock::time_point::max();
 
   CbcModel model(solver);  // works on its own copy of the solver
   model.setLogLevel(0);
@@ -230,11 +232,14 @@ SearchOutcome MinimiseWithCbcDriver(const OsiClpSolverInterface& solver,
     }
     model.setMIPStart(mip_start);
   }
-  // The driver's first step, the LP relaxation, does not look at its time
-  // limit, and on tens of thousands of degenerate columns it can take
-  // seconds: the LP solver stops at the deadline itself, for that solve only.
-  if (std::isfinite(seconds)) {
-    const StopAtDeadline stop_at_deadline(deadline);
+  // The driver's steps before branch and bound, the LP solves above all, do
+  // not look at its time limit, and on tens of thousands of degenerate
+  // columns each can take seconds: the LP solver stops at the deadline
+  // itself until then (DriverStage).
+  driver_deadline = deadline;
+  lp_deadline = deadline;
+  if (limited) {
+    const StopAtDeadline stop_at_deadline;
     LpSolverOf(model)->passInEventHandler(&stop_at_deadline);  // cloned
   }
 
@@ -255,11 +260,15 @@ SearchOutcome MinimiseWithCbcDriver(const OsiClpSolverInterface& solver,
   set("-allowableGap", "0");    // nor an absolute one
   set("-increment", Number(cutoff_increment));
   set("-cutoff", Number(cutoff));
-  if (std::isfinite(seconds)) set("-seconds", Number(seconds));
+  // The driver's clock starts at "-solve": the time left after the copies
+  // above.
+  if (limited) {
+    const double seconds = std::chrono::duration<double>(deadline - Clock::now()).count();
+    set("-seconds", Number(std::max(0.0, seconds)));
+  }
   arguments.insert(arguments.end(), {"-solve", "-quit"});
   std::vector<const char*> argv;
   for (const std::string& argument : arguments) argv.push_back(argument.c_str());
-  driver_deadline = deadline;
   const int given_up =
       CbcMain1(static_cast<int>(argv.size()), argv.data(), model, DriverStage, settings);
 
@@ -311,6 +320,10 @@ std::vector<int> ExactAssigner::Assign(const AssignmentProblem& problem,
     result->stats.proven_optimal = false;
     return packing;
   };
+  auto proven = [&](std::vector<int> packing) {
+    result->stats.proven_optimal = true;
+    return packing;
+  };
 
   // The seed: the better of the warm start completed greedily and a 2-local
   // packing grown from it. Every answer, even after an early stop, is at
@@ -318,8 +331,10 @@ std::vector<int> ExactAssigner::Assign(const AssignmentProblem& problem,
   std::vector<int> seed =
       MaximalPackingByPreference(candidates, Indicator(num_candidates, problem.initial));
   {
+    const double seconds_left =
+        limit - std::chrono::duration<double>(Clock::now() - start_time).count();
     const AssignmentResult two_local = TwoLocalAssigner().Solve(
-        {.candidates = candidates, .initial = problem.initial, .time_limit_seconds = limit});
+        {.candidates = candidates, .initial = problem.initial, .time_limit_seconds = seconds_left});
     if (IsBetter(candidates, two_local.track_ids, seed)) seed = two_local.track_ids;
   }
 
@@ -332,10 +347,23 @@ std::vector<int> ExactAssigner::Assign(const AssignmentProblem& problem,
   // MIP start: with an incumbent the driver skips its feasibility pump,
   // which is what finds the larger packings here (measured: 3-8 times
   // slower with the start).
+  std::vector<int> packing = seed;
+  // A seed at the trivial bound needs no phase 1; with every error zero all
+  // maximum packings tie, and phase 2 is not needed either.
+  const bool count_proven = static_cast<int>(seed.size()) >= TrivialTrackBound(candidates);
+  double max_error = 0.0;
+  for (const CandidateTrack& track : candidates.tracks()) {
+    max_error = std::max(max_error, track.error);
+  }
+  if (count_proven && max_error == 0.0) return proven(packing);
+  // Past the deadline not even the program is built (a large part of a
+  // second on a few hundred thousand candidates).
+  if (Clock::now() >= deadline) {
+    return stop(packing, count_proven ? kTotalErrorNotProven : kCountNotProven);
+  }
   OsiClpSolverInterface solver;
   LoadPackingProgram(candidates, std::vector<double>(num_candidates, -1.0), &solver);
-  std::vector<int> packing = seed;
-  if (static_cast<int>(seed.size()) < TrivialTrackBound(candidates)) {
+  if (!count_proven) {
     const double seed_value = -static_cast<double>(seed.size());
     const SearchOutcome most_tracks =
         MinimiseWithCbcDriver(solver, /*start=*/{}, seed_value - 0.5, 1.0 - 1e-6, deadline);
@@ -344,22 +372,12 @@ std::vector<int> ExactAssigner::Assign(const AssignmentProblem& problem,
       const std::vector<int> found = MaximalPackingByPreference(candidates, most_tracks.solution);
       if (IsBetter(candidates, found, packing)) packing = found;
     }
-    if (!most_tracks.finished) {
-      return stop(packing, "time limit reached before the track count was proven optimal");
-    }
+    if (!most_tracks.finished) return stop(packing, kCountNotProven);
   }
 
   // Phase 2: fix the count, minimise the total error. Errors are divided by
-  // the largest so the LP sees coefficients in [0, 1]; with every error zero
-  // all maximum packings tie and phase 1's answer is already optimal.
-  double max_error = 0.0;
-  for (const CandidateTrack& track : candidates.tracks()) {
-    max_error = std::max(max_error, track.error);
-  }
-  if (max_error == 0.0) {
-    result->stats.proven_optimal = true;
-    return packing;
-  }
+  // the largest so the LP sees coefficients in [0, 1].
+  if (max_error == 0.0) return proven(packing);
   if (Clock::now() >= deadline) return stop(packing, kTotalErrorNotProven);
   for (int id = 0; id < num_candidates; ++id) {
     solver.setObjCoeff(id, candidates[id].error / max_error);
@@ -381,8 +399,7 @@ std::vector<int> ExactAssigner::Assign(const AssignmentProblem& problem,
     if (IsBetter(candidates, found, packing)) packing = found;
   }
   if (!least_error.finished) return stop(packing, kTotalErrorNotProven);
-  result->stats.proven_optimal = true;
-  return packing;
+  return proven(packing);
 }
 
 }  // namespace foa::plugins
