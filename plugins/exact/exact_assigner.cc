@@ -258,6 +258,12 @@ SearchOutcome MinimiseWithCbcDriver(const OsiClpSolverInterface& solver,
   set("-timeMode", "elapsed");  // wall time, not CPU time
   set("-ratioGap", "0");        // prove the optimum: no relative gap allowed
   set("-allowableGap", "0");    // nor an absolute one
+  // The dual simplex's bound on the slacks' infinite bounds: the value the
+  // driver picks itself for programs whose activities all lie within 1 of a
+  // bound, as ours do. Given, it spares the driver the extra solve of the
+  // relaxation it makes to pick it (seconds on the dense instance of
+  // docs/PERFORMANCE.md).
+  set("-dualBound", "1.0001e8");
   set("-increment", Number(cutoff_increment));
   set("-cutoff", Number(cutoff));
   // The driver's clock starts at "-solve": the time left after the copies
