@@ -15,6 +15,7 @@
 #include "CbcModel.hpp"
 #include "CbcSolver.hpp"
 #include "ClpEventHandler.hpp"
+#include "ClpSolve.hpp"
 #include "CoinPackedMatrix.hpp"
 #include "CoinPackedVector.hpp"
 #include "OsiClpSolverInterface.hpp"
@@ -126,11 +127,11 @@ std::timed_mutex& DriverMutex() {
   return mutex;
 }
 
-// The simplex solver under a model built on an OsiClpSolverInterface.
-ClpSimplex* LpSolverOf(const CbcModel& model) {
+// The solver of a model built on an OsiClpSolverInterface.
+OsiClpSolverInterface* ClpSolverOf(const CbcModel& model) {
   auto* solver = dynamic_cast<OsiClpSolverInterface*>(model.solver());
   FOA_CHECK(solver != nullptr) << "CBC's model lost its Clp solver";
-  return solver->getModelPtr();
+  return solver;
 }
 
 // The deadlines of the search the driver is running on this thread, for
@@ -155,6 +156,8 @@ class StopAtDeadline : public ClpEventHandler {
 // The driver calls this at its stages: 1 after the LP relaxation, 2 after
 // preprocessing, 3 before branch and bound, 4 after it, 5 after
 // postprocessing; a nonzero return makes it give up at once.
+//  * At stage 1 the LP solver's defaults return, for the solves after the
+//    relaxation (MinimiseWithCbcDriver).
 //  * Until stage 3 every LP solve stops at the deadline: the relaxation,
 //    the driver's second solve of it from scratch (which it makes after
 //    stage 1, and which on a few hundred thousand degenerate columns takes
@@ -172,6 +175,7 @@ class StopAtDeadline : public ClpEventHandler {
 //    search with no time.
 int DriverStage(CbcModel* model, int stage) {
   constexpr int kGiveUp = 1;
+  if (stage == 1) ClpSolverOf(*model)->setSolveOptions(ClpSolve());
   if (stage == 2 && model->status() == 0) return kGiveUp;
   if ((stage == 2 || stage == 3) && Clock::now() >= driver_deadline) return kGiveUp;
   if (stage == 3) lp_deadline = Clock::time_point::max();
@@ -240,8 +244,16 @@ SearchOutcome MinimiseWithCbcDriver(const OsiClpSolverInterface& solver,
   lp_deadline = deadline;
   if (limited) {
     const StopAtDeadline stop_at_deadline;
-    LpSolverOf(model)->passInEventHandler(&stop_at_deadline);  // cloned
+    ClpSolverOf(model)->getModelPtr()->passInEventHandler(&stop_at_deadline);  // cloned
   }
+  // The LP relaxation without the idiot crash that Clp picks for programs
+  // of many more columns than rows: it does not stop at the deadline, and
+  // the primal simplex it prepares for is faster without it here (measured
+  // 1.9 s against 1.0 s for the LP on 77,000 candidates, 8.8 s against
+  // 5.4 s on 293,000).
+  ClpSolve no_idiot;
+  no_idiot.setSpecialOption(1, 5);  // primal start-up: Clp's choice, less the idiot
+  ClpSolverOf(model)->setSolveOptions(no_idiot);
 
   CbcSolverUsefulData settings;
   CbcMain0(model, settings);
