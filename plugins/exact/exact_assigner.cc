@@ -134,21 +134,27 @@ OsiClpSolverInterface* ClpSolverOf(const CbcModel& model) {
   return solver;
 }
 
-// The deadlines of the search the driver is running on this thread, for
-// DriverStage() and StopAtDeadline, which the driver calls with no context
-// of ours: the search's, and the one its LP solves stop at (the search's
-// until branch and bound begins, then none).
+// The search the driver is running on this thread, for DriverStage() and
+// StopAtDeadline, which the driver calls with no context of ours: its
+// deadline, and whether an LP solve was cut short at it.
 thread_local Clock::time_point driver_deadline;
-thread_local Clock::time_point lp_deadline = Clock::time_point::max();
+thread_local bool lp_stopped = false;
 
-// Stops the LP solver at lp_deadline, checked after every simplex iteration
-// (its own wall-clock limit is checked too rarely: tens of seconds late on a
-// few hundred thousand columns). The driver copies it into every solver it
-// makes, which all read the one lp_deadline.
+// Stops the LP solver at driver_deadline, checked after every simplex
+// iteration (its own wall-clock limit is checked too rarely: tens of seconds
+// late on a few hundred thousand columns). The driver copies it into every
+// solver it makes, so that every LP solve of the search stops there: the
+// relaxation, the driver's second solve of it from scratch, preprocessing's,
+// those after each round of root cuts (seconds each on a few hundred
+// thousand columns) and the nodes'. An LP cut short may make the driver
+// prune a node it should not, so a search with one (lp_stopped) proves
+// nothing, whatever the driver reports.
 class StopAtDeadline : public ClpEventHandler {
  public:
   int event(Event event) override {
-    return event == endOfIteration && Clock::now() >= lp_deadline ? 0 : -1;  // 0: stop
+    if (event != endOfIteration || Clock::now() < driver_deadline) return -1;  // go on
+    lp_stopped = true;
+    return 0;  // stop
   }
   ClpEventHandler* clone() const override { return new StopAtDeadline(*this); }
 };
@@ -158,14 +164,6 @@ class StopAtDeadline : public ClpEventHandler {
 // postprocessing; a nonzero return makes it give up at once.
 //  * At stage 1 the LP solver's defaults return, for the solves after the
 //    relaxation (MinimiseWithCbcDriver).
-//  * Until stage 3 every LP solve stops at the deadline: the relaxation,
-//    the driver's second solve of it from scratch (which it makes after
-//    stage 1, and which on a few hundred thousand degenerate columns takes
-//    longer than the first) and preprocessing's. A solve cut short there
-//    proves nothing, as the search gives up at stage 2 or 3 past the
-//    deadline. From stage 3 on the LPs are stopped only by the search's own
-//    clock, which reports a stop as a stop (an LP cut short inside a node
-//    could otherwise prune the node).
 //  * At stage 2 a model marked finished means the preprocessing found no
 //    solution at all. Our programs are never infeasible (no track is a
 //    packing, phase 2's start is one), so that is the preprocessing running
@@ -178,7 +176,6 @@ int DriverStage(CbcModel* model, int stage) {
   if (stage == 1) ClpSolverOf(*model)->setSolveOptions(ClpSolve());
   if (stage == 2 && model->status() == 0) return kGiveUp;
   if ((stage == 2 || stage == 3) && Clock::now() >= driver_deadline) return kGiveUp;
-  if (stage == 3) lp_deadline = Clock::time_point::max();
   return 0;
 }
 
@@ -208,9 +205,9 @@ std::string Number(double value) {
 // incumbent must beat the last by `cutoff_increment`. When `start` is not
 // empty it is a feasible 0/1 vector the search starts from (a MIP start,
 // which the driver maps through its preprocessing). It stops at `deadline`:
-// the LP solves before branch and bound stop there themselves, and the
-// driver's own limit, which it checks between preprocessing passes, root cut
-// passes, heuristics and nodes, is what is left when it starts. No output.
+// its LP solves stop there themselves, and the driver's own limit, which it
+// checks between preprocessing passes, root cut passes, heuristics and
+// nodes, is what is left when it starts. No output.
 SearchOutcome MinimiseWithCbcDriver(const OsiClpSolverInterface& solver,
                                     std::span<const double> start, double cutoff,
                                     double cutoff_increment, Clock::time_point deadline) {
@@ -236,12 +233,11 @@ SearchOutcome MinimiseWithCbcDriver(const OsiClpSolverInterface& solver,
     }
     model.setMIPStart(mip_start);
   }
-  // The driver's steps before branch and bound, the LP solves above all, do
-  // not look at its time limit, and on tens of thousands of degenerate
-  // columns each can take seconds: the LP solver stops at the deadline
-  // itself until then (DriverStage).
+  // The driver looks at its time limit only between its steps, and on tens
+  // of thousands of degenerate columns an LP solve can take seconds: the LP
+  // solver stops at the deadline itself.
   driver_deadline = deadline;
-  lp_deadline = deadline;
+  lp_stopped = false;
   if (limited) {
     const StopAtDeadline stop_at_deadline;
     ClpSolverOf(model)->getModelPtr()->passInEventHandler(&stop_at_deadline);  // cloned
@@ -292,7 +288,7 @@ SearchOutcome MinimiseWithCbcDriver(const OsiClpSolverInterface& solver,
 
   // Status 0: the search finished, with an optimum or with none better than
   // the cutoff; 1 (stopped on time) or 2 (abandoned) otherwise.
-  outcome.finished = given_up == 0 && model.status() == 0;
+  outcome.finished = given_up == 0 && model.status() == 0 && !lp_stopped;
   outcome.nodes = model.getNodeCount();
   const double* best = model.bestSolution();
   if (best != nullptr && model.getMinimizationObjValue() < cutoff) {
