@@ -308,6 +308,32 @@ TEST(ExactAssignerTest, AStoppedSearchKeepsTheBestCheapAnswer) {
   }
 }
 
+TEST(ExactAssignerTest, AStoppedSearchClaimsNoProofItDidNotMake) {
+  // Every LP solve stops at the deadline, and one cut short may make CBC
+  // prune a node it should not, so such a search proves nothing. Stopped
+  // anywhere in either phase (limits at fractions of the time the proof
+  // takes), an answer claimed optimal is the optimum, and one whose count is
+  // claimed optimal has the optimum's count.
+  const CandidateSet candidates = testing::ScatteredCameraCandidates(
+      {.num_targets = 100, .num_cameras = 200, .threshold = 0.02}, /*seed=*/3);
+  const AssignmentResult optimum = SolveExactly(candidates, Objective::kMinError);
+  ExpectSolvedOptimally(optimum);
+  for (double fraction : {0.6, 0.9}) {
+    const double limit = fraction * optimum.seconds;
+    SCOPED_TRACE(::testing::Message() << "time limit " << limit << " s");
+    const AssignmentResult result = ExactAssigner().Solve(
+        {.candidates = candidates, .objective = Objective::kMinError, .time_limit_seconds = limit});
+    ExpectPacking(candidates, result);
+    ASSERT_TRUE(result.stats.proven_optimal.has_value());
+    if (*result.stats.proven_optimal) {
+      EXPECT_EQ(result.num_tracks, optimum.num_tracks);
+      EXPECT_NEAR(result.total_error, optimum.total_error, 1e-9 * optimum.total_error);
+    } else if (result.message.find("the track count is proven optimal") != std::string::npos) {
+      EXPECT_EQ(result.num_tracks, optimum.num_tracks);
+    }
+  }
+}
+
 TEST(ExactAssignerTest, AStoppedSearchKeepsAGoodWarmStart) {
   // A warm start better than anything cheap (here the optimum of a small
   // instance, as an earlier run would give) survives a stop at once.
