@@ -105,13 +105,14 @@ class Descent {
 
 }  // namespace
 
-long long DescendError(const CandidateSet& candidates, std::vector<int>* packing) {
+long long DescendError(const CandidateSet& candidates, std::vector<int>* packing,
+                       std::chrono::steady_clock::time_point deadline) {
   Descent descent(candidates, *packing);
   long long moves = 0;
   for (;;) {
     const long long made = descent.Pass();
-    if (made == 0) break;
     moves += made;
+    if (made == 0 || std::chrono::steady_clock::now() >= deadline) break;
   }
   *packing = descent.packing();
   return moves;

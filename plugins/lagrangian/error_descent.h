@@ -5,8 +5,9 @@
 //     sensors are free or its own (this replaces a sensor by a free one);
 //  2. target exchange: an untracked target takes a candidate that meets
 //     exactly one track, whose target is dropped, for less error.
-// Passes repeat until one applies no move; every move lowers the error, so
-// it ends. A pass is O(N). Moves among several tracks (swaps, re-pairings,
+// Passes repeat until one applies no move (every move lowers the error, so
+// it ends) or until the deadline, checked after each pass: past it one pass
+// runs. A pass is O(N). Moves among several tracks (swaps, re-pairings,
 // rotations) are DescendByChains' (ejection_chains.h).
 //
 //   std::vector<int> packing = ...;  // from greedy, 2-local, ...
@@ -18,6 +19,7 @@
 //  2. Deterministic: targets and candidates are scanned in id order.
 #pragma once
 
+#include <chrono>
 #include <vector>
 
 #include "foa/candidate_set.h"
@@ -25,6 +27,8 @@
 namespace foa::plugins {
 
 // Improves *packing in place; returns the number of moves applied.
-long long DescendError(const CandidateSet& candidates, std::vector<int>* packing);
+long long DescendError(
+    const CandidateSet& candidates, std::vector<int>* packing,
+    std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max());
 
 }  // namespace foa::plugins

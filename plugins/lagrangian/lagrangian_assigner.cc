@@ -43,15 +43,15 @@ class PrimalDualSearch {
   // chains, in turn until neither adds a track — then DescendError.
   Answer Polish(std::vector<int> packing) const {
     // Every search stops at the deadline, so that past it only O(N) steps
-    // run: a 2-local pass, the chains a search under way has found, and
-    // DescendError.
+    // run: a 2-local pass, the chains a search under way has found, and a
+    // DescendError pass.
     std::vector<int> ids = std::move(packing);
     do {
       const AssignmentProblem count{
           .candidates = candidates_, .initial = ids, .time_limit_seconds = SecondsLeft()};
       ids = two_local_.Solve(count).track_ids;
     } while (in_time() && AugmentByChains(candidates_, &ids, deadline_) > 0);
-    DescendError(candidates_, &ids);
+    DescendError(candidates_, &ids, deadline_);
     if (in_time()) DescendByChains(candidates_, &ids, kMaxDescentSearches, deadline_);
     Answer answer{std::move(ids)};
     for (int id : answer.packing) answer.total_error += candidates_[id].error;

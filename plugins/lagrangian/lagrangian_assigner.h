@@ -33,8 +33,11 @@
 // Warnings:
 //  1. Decomposable: Solve() runs it per connected component; the gap and
 //     the bounds are of the whole answer.
-//  2. Deterministic for a given problem; the time limit stops the steps
-//     (status kTimeLimitReached), never below the greedy start.
+//  2. Deterministic for a given problem; the time limit stops the steps and
+//     the searches (status kTimeLimitReached), never below the greedy start
+//     and with O(N) work past the deadline: the 2-local pass and the
+//     DescendError pass of the packing at hand, and Solve()'s check of the
+//     certificate.
 #pragma once
 
 #include <string>

@@ -258,6 +258,19 @@ TEST(ErrorDescentTest, KeepsTheCountAndLowersTheErrorToALocalOptimum) {
   }
 }
 
+TEST(ErrorDescentTest, PastTheDeadlineOnePassRuns) {
+  // Target 1's re-pick to (4, 5) frees sensor 2 for target 0's re-pick to
+  // (2, 3), which the second pass makes (target 0 is scanned first).
+  const CandidateSet candidates(6, 2,
+                                {{0, 1, 0, 2.0}, {2, 3, 0, 1.0}, {2, 4, 1, 2.0}, {4, 5, 1, 1.0}});
+  std::vector<int> packing = {0, 2};
+  EXPECT_EQ(DescendError(candidates, &packing), 2);
+  EXPECT_EQ(packing, (std::vector<int>{1, 3}));
+  packing = {0, 2};
+  EXPECT_EQ(DescendError(candidates, &packing, std::chrono::steady_clock::now()), 1);
+  EXPECT_EQ(packing, (std::vector<int>{0, 3}));
+}
+
 TEST(EjectionChainsTest, AugmentingChainThroughTwoTracks) {
   // Target 2 is untracked: its only candidate (0, 1) is held by target 0,
   // whose other candidate (2, 3) is held by target 1, whose other candidate
