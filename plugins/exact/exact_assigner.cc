@@ -135,25 +135,29 @@ OsiClpSolverInterface* ClpSolverOf(const CbcModel& model) {
 }
 
 // The search the driver is running on this thread, for DriverStage() and
-// StopAtDeadline, which the driver calls with no context of ours: its
-// deadline, and whether an LP solve was cut short at it.
-thread_local Clock::time_point driver_deadline;
-thread_local bool lp_stopped = false;
+// StopAtDeadline, which the driver calls with no context of ours.
+struct DriverSearch {
+  Clock::time_point start{};  // of the driver
+  Clock::time_point deadline;
+  Clock::duration relaxation_time{};  // from the start to stage 1
+  bool lp_stopped = false;            // an LP solve was cut short at the deadline
+};
+thread_local DriverSearch driver_search;
 
-// Stops the LP solver at driver_deadline, checked after every simplex
+// Stops the LP solver at the search's deadline, checked after every simplex
 // iteration (its own wall-clock limit is checked too rarely: tens of seconds
 // late on a few hundred thousand columns). The driver copies it into every
 // solver it makes, so that every LP solve of the search stops there: the
 // relaxation, the driver's second solve of it from scratch, preprocessing's,
 // those after each round of root cuts (seconds each on a few hundred
 // thousand columns) and the nodes'. An LP cut short may make the driver
-// prune a node it should not, so a search with one (lp_stopped) proves
-// nothing, whatever the driver reports.
+// prune a node it should not, so a search with one proves nothing, whatever
+// the driver reports.
 class StopAtDeadline : public ClpEventHandler {
  public:
   int event(Event event) override {
-    if (event != endOfIteration || Clock::now() < driver_deadline) return -1;  // go on
-    lp_stopped = true;
+    if (event != endOfIteration || Clock::now() < driver_search.deadline) return -1;  // go on
+    driver_search.lp_stopped = true;
     return 0;  // stop
   }
   ClpEventHandler* clone() const override { return new StopAtDeadline(*this); }
@@ -169,13 +173,21 @@ class StopAtDeadline : public ClpEventHandler {
 //    packing, phase 2's start is one), so that is the preprocessing running
 //    out of time, which CBC 2.10 reports as infeasibility: give up (not a
 //    proof).
-//  * At stages 2 and 3, past the deadline, give up rather than set up a
-//    search with no time.
+//  * At stage 2 give up when less time is left than the relaxation took:
+//    branch and bound begins with a solve of the preprocessed relaxation
+//    from scratch, which costs about as much, after setting up the cut
+//    generators, which no deadline stops (half a second on a few hundred
+//    thousand candidates). At stage 3, past the deadline, give up too.
 int DriverStage(CbcModel* model, int stage) {
   constexpr int kGiveUp = 1;
-  if (stage == 1) ClpSolverOf(*model)->setSolveOptions(ClpSolve());
+  const Clock::time_point now = Clock::now();
+  if (stage == 1) {
+    driver_search.relaxation_time = now - driver_search.start;
+    ClpSolverOf(*model)->setSolveOptions(ClpSolve());
+  }
   if (stage == 2 && model->status() == 0) return kGiveUp;
-  if ((stage == 2 || stage == 3) && Clock::now() >= driver_deadline) return kGiveUp;
+  if (stage == 2 && now + driver_search.relaxation_time >= driver_search.deadline) return kGiveUp;
+  if (stage == 3 && now >= driver_search.deadline) return kGiveUp;
   return 0;
 }
 
@@ -236,8 +248,7 @@ SearchOutcome MinimiseWithCbcDriver(const OsiClpSolverInterface& solver,
   // The driver looks at its time limit only between its steps, and on tens
   // of thousands of degenerate columns an LP solve can take seconds: the LP
   // solver stops at the deadline itself.
-  driver_deadline = deadline;
-  lp_stopped = false;
+  driver_search = {.deadline = deadline};
   if (limited) {
     const StopAtDeadline stop_at_deadline;
     ClpSolverOf(model)->getModelPtr()->passInEventHandler(&stop_at_deadline);  // cloned
@@ -283,12 +294,13 @@ SearchOutcome MinimiseWithCbcDriver(const OsiClpSolverInterface& solver,
   arguments.insert(arguments.end(), {"-solve", "-quit"});
   std::vector<const char*> argv;
   for (const std::string& argument : arguments) argv.push_back(argument.c_str());
+  driver_search.start = Clock::now();
   const int given_up =
       CbcMain1(static_cast<int>(argv.size()), argv.data(), model, DriverStage, settings);
 
   // Status 0: the search finished, with an optimum or with none better than
   // the cutoff; 1 (stopped on time) or 2 (abandoned) otherwise.
-  outcome.finished = given_up == 0 && model.status() == 0 && !lp_stopped;
+  outcome.finished = given_up == 0 && model.status() == 0 && !driver_search.lp_stopped;
   outcome.nodes = model.getNodeCount();
   const double* best = model.bestSolution();
   if (best != nullptr && model.getMinimizationObjValue() < cutoff) {
