@@ -191,6 +191,10 @@ int DriverStage(CbcModel* model, int stage) {
   return 0;
 }
 
+// The time left must be this many times the setup for the LP relaxation to
+// start with Clp's idiot crash (MinimiseWithCbcDriver).
+constexpr int kCrashRoom = 20;
+
 struct SearchOutcome {
   // CBC's best solution, empty when it found none (none better than the
   // start when the search finished).
@@ -219,10 +223,13 @@ std::string Number(double value) {
 // which the driver maps through its preprocessing). It stops at `deadline`:
 // its LP solves stop there themselves, and the driver's own limit, which it
 // checks between preprocessing passes, root cut passes, heuristics and
-// nodes, is what is left when it starts. No output.
+// nodes, is what is left when it starts. `setup_time` is what the caller's
+// passes over the candidates took (the seed and the program), a measure of
+// the steps of the driver that no deadline stops. No output.
 SearchOutcome MinimiseWithCbcDriver(const OsiClpSolverInterface& solver,
                                     std::span<const double> start, double cutoff,
-                                    double cutoff_increment, Clock::time_point deadline) {
+                                    double cutoff_increment, Clock::time_point deadline,
+                                    Clock::duration setup_time) {
   SearchOutcome outcome;
   std::unique_lock lock(DriverMutex(), std::defer_lock);
   if (deadline == Clock::time_point::max()) {
@@ -253,14 +260,17 @@ SearchOutcome MinimiseWithCbcDriver(const OsiClpSolverInterface& solver,
     const StopAtDeadline stop_at_deadline;
     ClpSolverOf(model)->getModelPtr()->passInEventHandler(&stop_at_deadline);  // cloned
   }
-  // The LP relaxation without the idiot crash that Clp picks for programs
-  // of many more columns than rows: it does not stop at the deadline, and
-  // the primal simplex it prepares for is faster without it here (measured
-  // 1.9 s against 1.0 s for the LP on 77,000 candidates, 8.8 s against
-  // 5.4 s on 293,000).
-  ClpSolve no_idiot;
-  no_idiot.setSpecialOption(1, 5);  // primal start-up: Clp's choice, less the idiot
-  ClpSolverOf(model)->setSolveOptions(no_idiot);
+  // Clp starts the LP relaxation of programs of many more columns than rows
+  // with its idiot crash, which no deadline stops and which costs 4 to 8
+  // times the setup (measured: 0.13 s on 11,000 candidates, 0.58 s on
+  // 77,000, 1.55 s on 293,000). Unless the time left is ample, the
+  // relaxation goes without it: to the same optimum by another path, which
+  // makes the search faster on some programs, slower on others.
+  if (limited && deadline - Clock::now() < kCrashRoom * setup_time) {
+    ClpSolve no_idiot;
+    no_idiot.setSpecialOption(1, 5);  // primal start-up: Clp's choice, less the idiot
+    ClpSolverOf(model)->setSolveOptions(no_idiot);
+  }
 
   CbcSolverUsefulData settings;
   CbcMain0(model, settings);
@@ -389,10 +399,11 @@ std::vector<int> ExactAssigner::Assign(const AssignmentProblem& problem,
   }
   OsiClpSolverInterface solver;
   LoadPackingProgram(candidates, std::vector<double>(num_candidates, -1.0), &solver);
+  const Clock::duration setup_time = Clock::now() - start_time;
   if (!count_proven) {
     const double seed_value = -static_cast<double>(seed.size());
-    const SearchOutcome most_tracks =
-        MinimiseWithCbcDriver(solver, /*start=*/{}, seed_value - 0.5, 1.0 - 1e-6, deadline);
+    const SearchOutcome most_tracks = MinimiseWithCbcDriver(solver, /*start=*/{}, seed_value - 0.5,
+                                                            1.0 - 1e-6, deadline, setup_time);
     result->stats.nodes = most_tracks.nodes;
     if (!most_tracks.solution.empty()) {
       const std::vector<int> found = MaximalPackingByPreference(candidates, most_tracks.solution);
@@ -416,9 +427,9 @@ std::vector<int> ExactAssigner::Assign(const AssignmentProblem& problem,
   // by at least 1e-9 of the largest error: far below any difference that
   // matters.
   const double packing_value = TotalError(candidates, packing) / max_error;
-  const SearchOutcome least_error =
-      MinimiseWithCbcDriver(solver, Indicator(num_candidates, packing),
-                            packing_value + 1e-9 * std::max(1.0, packing_value), 1e-9, deadline);
+  const SearchOutcome least_error = MinimiseWithCbcDriver(
+      solver, Indicator(num_candidates, packing),
+      packing_value + 1e-9 * std::max(1.0, packing_value), 1e-9, deadline, setup_time);
   *result->stats.nodes += least_error.nodes;
   if (!least_error.solution.empty()) {
     const std::vector<int> found = MaximalPackingByPreference(candidates, least_error.solution);
