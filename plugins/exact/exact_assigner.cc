@@ -15,6 +15,7 @@
 #include "CbcModel.hpp"
 #include "CbcSolver.hpp"
 #include "ClpEventHandler.hpp"
+#include "ClpSolve.hpp"
 #include "CoinPackedMatrix.hpp"
 #include "CoinPackedVector.hpp"
 #include "OsiClpSolverInterface.hpp"
@@ -28,6 +29,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+constexpr char kCountNotProven[] = "time limit reached before the track count was proven optimal";
 constexpr char kTotalErrorNotProven[] =
     "time limit reached: the track count is proven optimal, the total error is not";
 
@@ -126,41 +128,61 @@ std::timed_mutex& DriverMutex() {
   return mutex;
 }
 
-// The simplex solver under a model built on an OsiClpSolverInterface.
-ClpSimplex* LpSolverOf(const CbcModel& model) {
+// The solver of a model built on an OsiClpSolverInterface.
+OsiClpSolverInterface* ClpSolverOf(const CbcModel& model) {
   auto* solver = dynamic_cast<OsiClpSolverInterface*>(model.solver());
   FOA_CHECK(solver != nullptr) << "CBC's model lost its Clp solver";
-  return solver->getModelPtr();
+  return solver;
 }
 
-// The deadline of the search the driver is running on this thread, for
-// DriverStage(), which the driver calls with no context of ours.
-thread_local Clock::time_point driver_deadline;
+// The search the driver is running on this thread, for DriverStage(),
+// which the driver calls with no context of ours.
+//
+// Every LP solve of the search stops at the deadline (StopAtDeadline,
+// which the driver copies into every solver it makes): the relaxation, the
+// driver's second solve of it, preprocessing's, those after each round of
+// root cuts (seconds each on a few hundred thousand columns) and the
+// nodes'. An LP cut short may make the driver prune a node it should not,
+// so a search with one proves nothing, whatever the driver reports.
+struct DriverSearch {
+  Clock::time_point start{};  // of the driver
+  Clock::time_point deadline;
+  Clock::duration relaxation_time{};  // from the start to stage 1
+  bool lp_stopped = false;            // an LP solve was cut short at the deadline
+};
+thread_local DriverSearch driver_search;
 
 // The driver calls this at its stages: 1 after the LP relaxation, 2 after
 // preprocessing, 3 before branch and bound, 4 after it, 5 after
 // postprocessing; a nonzero return makes it give up at once.
-//  * After stage 1 the LP solver's stop at the deadline, meant for that
-//    first solve, is lifted: the branch and bound's LPs are stopped only by the search's
-//    own clock, which reports a stop as a stop (an LP cut short inside a
-//    node could otherwise prune the node).
+//  * At stage 1 the LP solver's defaults return, for the solves after the
+//    relaxation (MinimiseWithCbcDriver).
 //  * At stage 2 a model marked finished means the preprocessing found no
 //    solution at all. Our programs are never infeasible (no track is a
 //    packing, phase 2's start is one), so that is the preprocessing running
 //    out of time, which CBC 2.10 reports as infeasibility: give up (not a
 //    proof).
-//  * At stages 2 and 3, past the deadline, give up rather than set up a
-//    search with no time.
+//  * At stage 2 give up when less time is left than the relaxation took:
+//    branch and bound begins with a solve of the preprocessed relaxation
+//    from scratch, which costs about as much, after setting up the cut
+//    generators, which no deadline stops (half a second on a few hundred
+//    thousand candidates). At stage 3, past the deadline, give up too.
 int DriverStage(CbcModel* model, int stage) {
   constexpr int kGiveUp = 1;
+  const Clock::time_point now = Clock::now();
   if (stage == 1) {
-    const ClpEventHandler carry_on;
-    LpSolverOf(*model)->passInEventHandler(&carry_on);
+    driver_search.relaxation_time = now - driver_search.start;
+    ClpSolverOf(*model)->setSolveOptions(ClpSolve());
   }
   if (stage == 2 && model->status() == 0) return kGiveUp;
-  if ((stage == 2 || stage == 3) && Clock::now() >= driver_deadline) return kGiveUp;
+  if (stage == 2 && now + driver_search.relaxation_time >= driver_search.deadline) return kGiveUp;
+  if (stage == 3 && now >= driver_search.deadline) return kGiveUp;
   return 0;
 }
+
+// The time left must be this many times the setup for the LP relaxation to
+// start with Clp's idiot crash (MinimiseWithCbcDriver).
+constexpr int kCrashRoom = 20;
 
 struct SearchOutcome {
   // CBC's best solution, empty when it found none (none better than the
@@ -188,12 +210,15 @@ std::string Number(double value) {
 // incumbent must beat the last by `cutoff_increment`. When `start` is not
 // empty it is a feasible 0/1 vector the search starts from (a MIP start,
 // which the driver maps through its preprocessing). It stops at `deadline`:
-// the LP relaxation is solved within it, and the driver's own limit, which
-// it checks between root cut passes, heuristics and nodes, is what is left
-// after preprocessing. No output.
+// its LP solves stop there themselves, and the driver's own limit, which it
+// checks between preprocessing passes, root cut passes, heuristics and
+// nodes, is what is left when it starts. `setup_time` is what the caller's
+// passes over the candidates took (the seed and the program), a measure of
+// the steps of the driver that no deadline stops. No output.
 SearchOutcome MinimiseWithCbcDriver(const OsiClpSolverInterface& solver,
                                     std::span<const double> start, double cutoff,
-                                    double cutoff_increment, Clock::time_point deadline) {
+                                    double cutoff_increment, Clock::time_point deadline,
+                                    Clock::duration setup_time) {
   SearchOutcome outcome;
   std::unique_lock lock(DriverMutex(), std::defer_lock);
   if (deadline == Clock::time_point::max()) {
@@ -201,8 +226,8 @@ SearchOutcome MinimiseWithCbcDriver(const OsiClpSolverInterface& solver,
   } else if (!lock.try_lock_until(deadline)) {
     return outcome;
   }
-  const double seconds = std::chrono::duration<double>(deadline - Clock::now()).count();
-  if (seconds <= 0.0) return outcome;
+  if (Clock::now() >= deadline) return outcome;
+  const bool limited = deadline != Clock::time_point::max();
 
   CbcModel model(solver);  // works on its own copy of the solver
   model.setLogLevel(0);
@@ -216,12 +241,24 @@ SearchOutcome MinimiseWithCbcDriver(const OsiClpSolverInterface& solver,
     }
     model.setMIPStart(mip_start);
   }
-  // The driver's first step, the LP relaxation, does not look at its time
-  // limit, and on tens of thousands of degenerate columns it can take
-  // seconds: the LP solver stops at the deadline itself, for that solve only.
-  if (std::isfinite(seconds)) {
-    const StopAtDeadline stop_at_deadline(deadline);
-    LpSolverOf(model)->passInEventHandler(&stop_at_deadline);  // cloned
+  // The driver looks at its time limit only between its steps, and on tens
+  // of thousands of degenerate columns an LP solve can take seconds: the LP
+  // solver stops at the deadline itself.
+  driver_search = {.deadline = deadline};
+  if (limited) {
+    const StopAtDeadline stop_at_deadline(deadline, &driver_search.lp_stopped);
+    ClpSolverOf(model)->getModelPtr()->passInEventHandler(&stop_at_deadline);  // cloned
+  }
+  // Clp starts the LP relaxation of programs of many more columns than rows
+  // with its idiot crash, which no deadline stops and which costs 4 to 8
+  // times the setup (measured: 0.13 s on 11,000 candidates, 0.58 s on
+  // 77,000, 1.55 s on 293,000). Unless the time left is ample, the
+  // relaxation goes without it: to the same optimum by another path, which
+  // makes the search faster on some programs, slower on others.
+  if (limited && deadline - Clock::now() < kCrashRoom * setup_time) {
+    ClpSolve no_idiot;
+    no_idiot.setSpecialOption(1, 5);  // primal start-up: Clp's choice, less the idiot
+    ClpSolverOf(model)->setSolveOptions(no_idiot);
   }
 
   CbcSolverUsefulData settings;
@@ -239,19 +276,30 @@ SearchOutcome MinimiseWithCbcDriver(const OsiClpSolverInterface& solver,
   set("-timeMode", "elapsed");  // wall time, not CPU time
   set("-ratioGap", "0");        // prove the optimum: no relative gap allowed
   set("-allowableGap", "0");    // nor an absolute one
+  // The dual simplex's bound on the slacks' infinite bounds: the value the
+  // driver picks itself for programs whose activities all lie within 1 of a
+  // bound, as ours do. Given, it spares the driver the extra solve of the
+  // relaxation it makes to pick it (seconds on the dense instance of
+  // docs/PERFORMANCE.md).
+  set("-dualBound", "1.0001e8");
   set("-increment", Number(cutoff_increment));
   set("-cutoff", Number(cutoff));
-  if (std::isfinite(seconds)) set("-seconds", Number(seconds));
+  // The driver's clock starts at "-solve": the time left after the copies
+  // above.
+  if (limited) {
+    const double seconds = std::chrono::duration<double>(deadline - Clock::now()).count();
+    set("-seconds", Number(std::max(0.0, seconds)));
+  }
   arguments.insert(arguments.end(), {"-solve", "-quit"});
   std::vector<const char*> argv;
   for (const std::string& argument : arguments) argv.push_back(argument.c_str());
-  driver_deadline = deadline;
+  driver_search.start = Clock::now();
   const int given_up =
       CbcMain1(static_cast<int>(argv.size()), argv.data(), model, DriverStage, settings);
 
   // Status 0: the search finished, with an optimum or with none better than
   // the cutoff; 1 (stopped on time) or 2 (abandoned) otherwise.
-  outcome.finished = given_up == 0 && model.status() == 0;
+  outcome.finished = given_up == 0 && model.status() == 0 && !driver_search.lp_stopped;
   outcome.nodes = model.getNodeCount();
   const double* best = model.bestSolution();
   if (best != nullptr && model.getMinimizationObjValue() < cutoff) {
@@ -297,6 +345,10 @@ std::vector<int> ExactAssigner::Assign(const AssignmentProblem& problem,
     result->stats.proven_optimal = false;
     return packing;
   };
+  auto proven = [&](std::vector<int> packing) {
+    result->stats.proven_optimal = true;
+    return packing;
+  };
 
   // The seed: the better of the warm start completed greedily and a 2-local
   // packing grown from it. Every answer, even after an early stop, is at
@@ -304,8 +356,10 @@ std::vector<int> ExactAssigner::Assign(const AssignmentProblem& problem,
   std::vector<int> seed =
       MaximalPackingByPreference(candidates, Indicator(num_candidates, problem.initial));
   {
+    const double seconds_left =
+        limit - std::chrono::duration<double>(Clock::now() - start_time).count();
     const AssignmentResult two_local = TwoLocalAssigner().Solve(
-        {.candidates = candidates, .initial = problem.initial, .time_limit_seconds = limit});
+        {.candidates = candidates, .initial = problem.initial, .time_limit_seconds = seconds_left});
     if (IsBetter(candidates, two_local.track_ids, seed)) seed = two_local.track_ids;
   }
 
@@ -318,34 +372,38 @@ std::vector<int> ExactAssigner::Assign(const AssignmentProblem& problem,
   // MIP start: with an incumbent the driver skips its feasibility pump,
   // which is what finds the larger packings here (measured: 3-8 times
   // slower with the start).
+  std::vector<int> packing = seed;
+  // A seed at the trivial bound needs no phase 1; with every error zero all
+  // maximum packings tie, and phase 2 is not needed either.
+  const bool count_proven = static_cast<int>(seed.size()) >= TrivialTrackBound(candidates);
+  double max_error = 0.0;
+  for (const CandidateTrack& track : candidates.tracks()) {
+    max_error = std::max(max_error, track.error);
+  }
+  if (count_proven && max_error == 0.0) return proven(packing);
+  // Past the deadline not even the program is built (a large part of a
+  // second on a few hundred thousand candidates).
+  if (Clock::now() >= deadline) {
+    return stop(packing, count_proven ? kTotalErrorNotProven : kCountNotProven);
+  }
   OsiClpSolverInterface solver;
   LoadPackingProgram(candidates, std::vector<double>(num_candidates, -1.0), &solver);
-  std::vector<int> packing = seed;
-  if (static_cast<int>(seed.size()) < TrivialTrackBound(candidates)) {
+  const Clock::duration setup_time = Clock::now() - start_time;
+  if (!count_proven) {
     const double seed_value = -static_cast<double>(seed.size());
-    const SearchOutcome most_tracks =
-        MinimiseWithCbcDriver(solver, /*start=*/{}, seed_value - 0.5, 1.0 - 1e-6, deadline);
+    const SearchOutcome most_tracks = MinimiseWithCbcDriver(solver, /*start=*/{}, seed_value - 0.5,
+                                                            1.0 - 1e-6, deadline, setup_time);
     result->stats.nodes = most_tracks.nodes;
     if (!most_tracks.solution.empty()) {
       const std::vector<int> found = MaximalPackingByPreference(candidates, most_tracks.solution);
       if (IsBetter(candidates, found, packing)) packing = found;
     }
-    if (!most_tracks.finished) {
-      return stop(packing, "time limit reached before the track count was proven optimal");
-    }
+    if (!most_tracks.finished) return stop(packing, kCountNotProven);
   }
 
   // Phase 2: fix the count, minimise the total error. Errors are divided by
-  // the largest so the LP sees coefficients in [0, 1]; with every error zero
-  // all maximum packings tie and phase 1's answer is already optimal.
-  double max_error = 0.0;
-  for (const CandidateTrack& track : candidates.tracks()) {
-    max_error = std::max(max_error, track.error);
-  }
-  if (max_error == 0.0) {
-    result->stats.proven_optimal = true;
-    return packing;
-  }
+  // the largest so the LP sees coefficients in [0, 1].
+  if (max_error == 0.0) return proven(packing);
   if (Clock::now() >= deadline) return stop(packing, kTotalErrorNotProven);
   for (int id = 0; id < num_candidates; ++id) {
     solver.setObjCoeff(id, candidates[id].error / max_error);
@@ -358,17 +416,16 @@ std::vector<int> ExactAssigner::Assign(const AssignmentProblem& problem,
   // by at least 1e-9 of the largest error: far below any difference that
   // matters.
   const double packing_value = TotalError(candidates, packing) / max_error;
-  const SearchOutcome least_error =
-      MinimiseWithCbcDriver(solver, Indicator(num_candidates, packing),
-                            packing_value + 1e-9 * std::max(1.0, packing_value), 1e-9, deadline);
+  const SearchOutcome least_error = MinimiseWithCbcDriver(
+      solver, Indicator(num_candidates, packing),
+      packing_value + 1e-9 * std::max(1.0, packing_value), 1e-9, deadline, setup_time);
   *result->stats.nodes += least_error.nodes;
   if (!least_error.solution.empty()) {
     const std::vector<int> found = MaximalPackingByPreference(candidates, least_error.solution);
     if (IsBetter(candidates, found, packing)) packing = found;
   }
   if (!least_error.finished) return stop(packing, kTotalErrorNotProven);
-  result->stats.proven_optimal = true;
-  return packing;
+  return proven(packing);
 }
 
 }  // namespace foa::plugins

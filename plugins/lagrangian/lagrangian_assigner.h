@@ -43,9 +43,11 @@
 //  1. Decomposable: Solve() runs it per connected component; the gap and
 //     the bounds are of the whole answer.
 //  2. Deterministic for a given problem (Clp's simplex is); the time limit
-//     stops the LP and the steps (status kTimeLimitReached), never below the
-//     greedy start. Under a time limit the LP may stop first and leave
-//     weaker, still valid, prices.
+//     stops the LP, the steps and the searches (status kTimeLimitReached),
+//     never below the greedy start and with O(N) work past the deadline:
+//     the 2-local pass and the DescendError pass of the packing at hand,
+//     and Solve()'s check of the certificate. Under a time limit the LP may
+//     stop first and leave weaker, still valid, prices.
 #pragma once
 
 #include <string>

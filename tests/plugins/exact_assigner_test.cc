@@ -272,17 +272,17 @@ CandidateSet HardScatteredInstance() {
 
 TEST(ExactAssignerTest, TheTimeLimitHolds) {
   // A user-set time limit is a contract, so it is asserted, unlike speed.
-  // The margin is generous, 1 s over a 1 s limit: what the limit can
-  // legitimately overrun by is CBC finishing the step it is in when it
-  // checks the clock (the LP relaxation, which the LP solver checks coarsely,
-  // a preprocessing or root cut pass) plus copying out the answer, each under
-  // a second here even on a loaded machine; a broken limit overruns by the
-  // whole search, ten seconds or more.
+  // The margin is generous, 2 s over a 1 s limit: what the limit can
+  // legitimately overrun by is the work no deadline stops (building the
+  // model, CBC setting up its cut generators, copying out the answer), about
+  // 0.1 s alone here and twice that or more when the tests run side by side
+  // on two cores; a broken limit overruns by the whole search, ten seconds
+  // or more.
   const CandidateSet candidates = HardScatteredInstance();
   const AssignmentResult result =
       ExactAssigner().Solve({.candidates = candidates, .time_limit_seconds = 1.0});
   ExpectPacking(candidates, result);
-  EXPECT_LE(result.seconds, 2.0);
+  EXPECT_LE(result.seconds, 3.0);
   if (result.status == SolveStatus::kTimeLimitReached) {
     EXPECT_FALSE(*result.stats.proven_optimal);
   }
@@ -304,6 +304,32 @@ TEST(ExactAssignerTest, AStoppedSearchKeepsTheBestCheapAnswer) {
     EXPECT_GE(result.num_tracks, two_local.num_tracks);
     if (result.num_tracks == two_local.num_tracks) {
       EXPECT_LE(result.total_error, two_local.total_error);
+    }
+  }
+}
+
+TEST(ExactAssignerTest, AStoppedSearchClaimsNoProofItDidNotMake) {
+  // Every LP solve stops at the deadline, and one cut short may make CBC
+  // prune a node it should not, so such a search proves nothing. Stopped
+  // anywhere in either phase (limits at fractions of the time the proof
+  // takes), an answer claimed optimal is the optimum, and one whose count is
+  // claimed optimal has the optimum's count.
+  const CandidateSet candidates = testing::ScatteredCameraCandidates(
+      {.num_targets = 100, .num_cameras = 200, .threshold = 0.02}, /*seed=*/3);
+  const AssignmentResult optimum = SolveExactly(candidates, Objective::kMinError);
+  ExpectSolvedOptimally(optimum);
+  for (double fraction : {0.6, 0.9}) {
+    const double limit = fraction * optimum.seconds;
+    SCOPED_TRACE(::testing::Message() << "time limit " << limit << " s");
+    const AssignmentResult result = ExactAssigner().Solve(
+        {.candidates = candidates, .objective = Objective::kMinError, .time_limit_seconds = limit});
+    ExpectPacking(candidates, result);
+    ASSERT_TRUE(result.stats.proven_optimal.has_value());
+    if (*result.stats.proven_optimal) {
+      EXPECT_EQ(result.num_tracks, optimum.num_tracks);
+      EXPECT_NEAR(result.total_error, optimum.total_error, 1e-9 * optimum.total_error);
+    } else if (result.message.find("the track count is proven optimal") != std::string::npos) {
+      EXPECT_EQ(result.num_tracks, optimum.num_tracks);
     }
   }
 }
