@@ -11,23 +11,14 @@
 #include <string>
 #include <vector>
 
-#include "builtins.h"
+#include "builtin_registries.h"
 #include "foa/input_error.h"
 #include "foa/testing/random_instances.h"
 
 namespace foa {
 namespace {
 
-struct Registries {
-  Registries() { plugins::RegisterBuiltins(metrics, assigners); }
-  MetricRegistry metrics;
-  AssignerRegistry assigners;
-};
-
-const Registries& Builtins() {
-  static const Registries registries;
-  return registries;
-}
+using test_support::Builtins;
 
 // Omnidirectional cameras and targets uniform in a 100 m square, beliefs
 // with a 1 m standard deviation: many pairs per target, competition for
@@ -139,7 +130,7 @@ TEST(AttentionPlannerTest, GreedyFromGreedyRunsOnce) {
 TEST(AttentionPlannerTest, ThePreviousStepWithASwitchCostKeepsItsPairs) {
   AttentionPlanner::Options options = OptionsFor("exact", Objective::kMinError);
   options.warm_start = AttentionPlanner::WarmStart::kPrevious;
-  options.switch_cost = 1e6;  // above any error a switch could save
+  options.switch_cost = 1e6;                   // above any error a switch could save
   options.builder.threshold = kInfiniteError;  // every pair stays a candidate
   AttentionPlanner planner(options, Builtins().metrics, Builtins().assigners);
   Step step = RandomStep(12, 6, 5);

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "builtins.h"
+#include "builtin_registries.h"
 #include "foa/assigner.h"
 #include "foa/registry.h"
 #include "foa/testing/assigner_conformance.h"
@@ -21,14 +21,7 @@
 namespace foa {
 namespace {
 
-const AssignerRegistry& Builtins() {
-  static const AssignerRegistry registry = [] {
-    AssignerRegistry filled;
-    plugins::RegisterBuiltinAssigners(filled);
-    return filled;
-  }();
-  return registry;
-}
+const AssignerRegistry& Builtins() { return test_support::Builtins().assigners; }
 
 // A previous step's answer: the optimum under random costs, so a packing
 // that this step's errors would mostly not choose.
