@@ -66,6 +66,15 @@ TEST_F(FoaTest, SolveUsesThePluginAssigner) {
   EXPECT_EQ(json["untracked_targets"], nlohmann::json({2}));
 }
 
+TEST_F(FoaTest, ExperimentsRunThePluginAssigner) {
+  const Outcome outcome = Run({"experiment", "line", "--steps", "20", "--json", "--strategies",
+                               "static,first-fit", "--plugin", kExample});
+  ASSERT_EQ(outcome.exit_code, 0) << outcome.err;
+  const nlohmann::json strategies = outcome.Json()["strategies"];
+  EXPECT_TRUE(strategies.contains("first-fit"));
+  EXPECT_GE(strategies["first-fit"]["mse"].get<double>(), 0.0);
+}
+
 TEST_F(FoaTest, ListingsShowThePluginNamesOnlyWithThePlugin) {
   const Outcome metrics = Run({"metrics", "--plugin", kExample});
   ASSERT_EQ(metrics.exit_code, 0) << metrics.err;
@@ -101,8 +110,10 @@ TEST_F(FoaTest, WithoutThePluginItsNamesAreUnknown) {
 
 TEST_F(FoaTest, EveryCommandRefusesAMissingPlugin) {
   const std::string missing = PathOf("libabsent.so");
-  for (const std::vector<std::string>& command :
-       {std::vector<std::string>{"solve", kExplicit}, {"metrics"}, {"assigners"}}) {
+  for (const std::vector<std::string>& command : {std::vector<std::string>{"solve", kExplicit},
+                                                  {"metrics"},
+                                                  {"assigners"},
+                                                  {"experiment", "line", "--steps", "2"}}) {
     std::vector<std::string> arguments = command;
     arguments.insert(arguments.end(), {"--plugin", missing});
     ExpectBadInput(arguments, missing, "--plugin", "no such file");
