@@ -5,6 +5,7 @@ add_library(foa_filters
   # models and filters
   src/extended_kalman_filter.cc
   src/filter.cc
+  src/filter_bank.cc
   src/filter_factory.cc
   src/gaussian_filter.cc
   src/internal/random.cc

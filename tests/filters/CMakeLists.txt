@@ -18,3 +18,4 @@ endforeach()
 
 # triangulation
 foa_add_test(NAME triangulation_test SOURCES triangulation_test.cc LIBS foa::filters)
+foa_add_test(NAME filter_bank_test SOURCES filter_bank_test.cc LIBS foa::filters)

@@ -1,0 +1,87 @@
+// FilterBank: one filter per target, stepped together — the tracker's side
+// of the focus-of-attention loop, whose beliefs feed AttentionPlanner:
+//
+//   foa::filters::FilterBank bank(options, /*num_threads=*/2);
+//   for (const foa::TargetBelief& prior : priors) bank.Add(prior);
+//   for (;;) {
+//     bank.Predict(dt);
+//     const std::vector<foa::TargetBelief> beliefs = bank.Beliefs();
+//     foa::AttentionPlanner::Summary plan = planner.Plan(scene, beliefs);
+//     ...  // measurements[k] from the pair of the target at position k
+//     bank.Update(measurements);
+//   }
+//
+// Targets come and go between steps: Add() appends one, Remove() deletes
+// one and moves the later ones up a position. Each has an id that is never
+// reused, so a tracker can follow its tracks across removals (ids(),
+// PositionOf()).
+//
+// Warnings:
+//  1. Deterministic for any thread count: the filters step independently,
+//     and target id i's particle filter draws from its own stream, seeded
+//     from (options.particle.seed, i).
+//  2. Every filter is built by MakeFilter(options, prior): any of the four
+//     kinds. Options and priors are checked there (FOA_CHECK).
+//  3. Not thread-safe: one caller at a time; the bank parallelises inside.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "foa/filters/filter.h"
+#include "foa/filters/filter_factory.h"
+#include "foa/target_belief.h"
+
+namespace foa::filters {
+
+namespace internal {
+class ThreadPool;
+}
+
+class FilterBank {
+ public:
+  using TargetId = long long;
+
+  // num_threads >= 1 threads step the filters, the caller's included.
+  explicit FilterBank(FilterOptions options, int num_threads = 1);
+  ~FilterBank();
+  FilterBank(FilterBank&&) noexcept;
+  FilterBank& operator=(FilterBank&&) noexcept;
+
+  // A new target at the last position, with its prior; returns its id.
+  TargetId Add(const TargetBelief& prior);
+  // Removes the target `id` (FOA_CHECK that it is here).
+  void Remove(TargetId id);
+
+  int size() const { return static_cast<int>(filters_.size()); }
+  // The id of the target at each position.
+  std::span<const TargetId> ids() const { return ids_; }
+  // The position of target `id`, or -1 when it is not (or no longer) here.
+  int PositionOf(TargetId id) const;
+
+  // Every filter predicts dt >= 0 seconds ahead.
+  void Predict(double dt);
+  // Every filter fuses its measurements, measurements[k] for position k
+  // (size() entries; an empty one for a target nothing measured).
+  std::vector<UpdateReport> Update(std::span<const std::vector<Measurement>> measurements);
+  // The filter at `position`, e.g. to update one target alone.
+  Filter& filter(int position) { return *filters_[position]; }
+
+  // Every filter's belief, by position: the planner's input.
+  std::vector<TargetBelief> Beliefs() const;
+
+ private:
+  // task(k) for every position on the pool; the first exception a task
+  // throws is rethrown here, after all have run.
+  void ForEachTarget(const std::function<void(int)>& task) const;
+
+  FilterOptions options_;
+  std::unique_ptr<internal::ThreadPool> pool_;
+  std::vector<std::unique_ptr<Filter>> filters_;
+  std::vector<TargetId> ids_;
+  TargetId next_id_ = 0;
+};
+
+}  // namespace foa::filters
