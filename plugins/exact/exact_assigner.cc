@@ -386,7 +386,8 @@ std::vector<int> ExactAssigner::Assign(const AssignmentProblem& problem,
   std::vector<int> packing = seed;
   // A seed at the trivial bound needs no phase 1; with every error zero all
   // maximum packings tie, and phase 2 is not needed either.
-  const bool count_proven = static_cast<int>(seed.size()) >= TrivialTrackBound(candidates);
+  const int trivial_bound = TrivialTrackBound(candidates);
+  const bool count_proven = static_cast<int>(seed.size()) >= trivial_bound;
   double max_error = 0.0;
   for (const CandidateTrack& track : candidates.tracks()) {
     max_error = std::max(max_error, track.error);
@@ -409,7 +410,11 @@ std::vector<int> ExactAssigner::Assign(const AssignmentProblem& problem,
       const std::vector<int> found = MaximalPackingByPreference(candidates, most_tracks.solution);
       if (IsBetter(candidates, found, packing)) packing = found;
     }
-    if (!most_tracks.finished) return stop(packing, kCountNotProven);
+    if (!most_tracks.finished) {
+      // A packing found at the trivial bound has the most tracks all the same.
+      const bool at_bound = static_cast<int>(packing.size()) >= trivial_bound;
+      return stop(packing, at_bound ? kTotalErrorNotProven : kCountNotProven);
+    }
   }
 
   // Phase 2: fix the count, minimise the total error. Errors are divided by
