@@ -191,8 +191,13 @@ int DriverStage(CbcModel* model, int stage) {
   return 0;
 }
 
-// The time left must be this many times the setup for the LP relaxation to
-// start with Clp's idiot crash (MinimiseWithCbcDriver).
+// The time left, in setups (the seed and the program, MinimiseWithCbcDriver),
+// that a search needs to be started at all: its LP relaxation alone takes
+// more than 5 (measured 6.5 on 77,000 candidates, 6 to 13 on 293,000), and
+// the driver finds nothing before it.
+constexpr int kSearchRoom = 4;
+// The time left, in setups, for the LP relaxation to start with Clp's idiot
+// crash.
 constexpr int kCrashRoom = 20;
 
 struct SearchOutcome {
@@ -225,7 +230,8 @@ std::string Number(double value) {
 // checks between preprocessing passes, root cut passes, heuristics and
 // nodes, is what is left when it starts. `setup_time` is what the caller's
 // passes over the candidates took (the seed and the program), a measure of
-// the steps of the driver that no deadline stops. No output.
+// the steps of the driver that no deadline stops; with too little time left
+// the driver is not started. No output.
 SearchOutcome MinimiseWithCbcDriver(const OsiClpSolverInterface& solver,
                                     std::span<const double> start, double cutoff,
                                     double cutoff_increment, Clock::time_point deadline,
@@ -237,8 +243,8 @@ SearchOutcome MinimiseWithCbcDriver(const OsiClpSolverInterface& solver,
   } else if (!lock.try_lock_until(deadline)) {
     return outcome;
   }
-  if (Clock::now() >= deadline) return outcome;
   const bool limited = deadline != Clock::time_point::max();
+  if (limited && deadline - Clock::now() < kSearchRoom * setup_time) return outcome;
 
   CbcModel model(solver);  // works on its own copy of the solver
   model.setLogLevel(0);
