@@ -94,12 +94,16 @@ int TrivialTrackBound(const CandidateSet& candidates) {
 void LoadPackingProgram(const CandidateSet& candidates, std::span<const double> objective,
                         OsiClpSolverInterface* solver) {
   const int num_columns = candidates.size();
-  CoinPackedMatrix rows(/*colordered=*/false, 0.0, 0.0);
-  rows.setDimensions(0, num_columns);
-  auto add_row = [&rows](std::span<const std::int32_t> ids) {
+  // The rows one after another, built in one go (appended one at a time,
+  // CoinPackedMatrix may copy all of them at each).
+  std::vector<int> indices;
+  std::vector<CoinBigIndex> starts = {0};
+  std::vector<int> lengths;
+  auto add_row = [&](std::span<const std::int32_t> ids) {
     if (ids.size() < 2) return;
-    const std::vector<double> ones(ids.size(), 1.0);
-    rows.appendRow(static_cast<int>(ids.size()), ids.data(), ones.data());
+    indices.insert(indices.end(), ids.begin(), ids.end());
+    starts.push_back(static_cast<CoinBigIndex>(indices.size()));
+    lengths.push_back(static_cast<int>(ids.size()));
   };
   for (int sensor = 0; sensor < candidates.num_sensors(); ++sensor) {
     add_row(candidates.of_sensor(sensor));
@@ -107,6 +111,10 @@ void LoadPackingProgram(const CandidateSet& candidates, std::span<const double> 
   for (int target = 0; target < candidates.num_targets(); ++target) {
     add_row(candidates.of_target(target));
   }
+  const std::vector<double> ones(indices.size(), 1.0);
+  const CoinPackedMatrix rows(/*colordered=*/false, num_columns, static_cast<int>(lengths.size()),
+                              static_cast<CoinBigIndex>(indices.size()), ones.data(),
+                              indices.data(), starts.data(), lengths.data());
   const std::vector<double> column_lower(num_columns, 0.0);
   const std::vector<double> column_upper(num_columns, 1.0);
   const std::vector<double> row_lower(rows.getNumRows(), -solver->getInfinity());
@@ -192,13 +200,13 @@ int DriverStage(CbcModel* model, int stage) {
 }
 
 // The time left, in setups (the seed and the program, MinimiseWithCbcDriver),
-// that a search needs to be started at all: its LP relaxation alone takes
-// more than 5 (measured 6.5 on 77,000 candidates, 6 to 13 on 293,000), and
-// the driver finds nothing before it.
-constexpr int kSearchRoom = 4;
+// that a search needs to be started at all: its LP relaxation alone takes 3
+// to 10 (measured on 11,000 to 293,000 candidates), and the driver finds
+// nothing before it.
+constexpr int kSearchRoom = 2;
 // The time left, in setups, for the LP relaxation to start with Clp's idiot
-// crash.
-constexpr int kCrashRoom = 20;
+// crash, which takes 5 to 14 of them: at most half the time left.
+constexpr int kCrashRoom = 30;
 
 struct SearchOutcome {
   // CBC's best solution, empty when it found none (none better than the
@@ -267,10 +275,9 @@ SearchOutcome MinimiseWithCbcDriver(const OsiClpSolverInterface& solver,
     ClpSolverOf(model)->getModelPtr()->passInEventHandler(&stop_at_deadline);  // cloned
   }
   // Clp starts the LP relaxation of programs of many more columns than rows
-  // with its idiot crash, which no deadline stops and which costs 4 to 8
-  // times the setup (measured: 0.13 s on 11,000 candidates, 0.58 s on
-  // 77,000, 1.55 s on 293,000). Unless the time left is ample, the
-  // relaxation goes without it: to the same optimum by another path, which
+  // with its idiot crash, which no deadline stops (1.55 s on 293,000
+  // candidates). Unless the time left is ample, the relaxation goes without
+  // it: 3 to 6 times faster here, to the same optimum by another path, which
   // makes the search faster on some programs, slower on others.
   if (limited && deadline - Clock::now() < kCrashRoom * setup_time) {
     ClpSolve no_idiot;
