@@ -186,6 +186,11 @@ class StopAtDeadline : public ClpEventHandler {
 //    from scratch, which costs about as much, after setting up the cut
 //    generators, which no deadline stops (half a second on a few hundred
 //    thousand candidates). At stage 3, past the deadline, give up too.
+//  * At stage 3 the limit of branch and bound is set to end at the
+//    deadline: the driver takes the time of its preprocessing off that
+//    limit although its clock, which started before, counts it too (on
+//    the dense instance of docs/PERFORMANCE.md that ended a 20 s search
+//    3 s early).
 int DriverStage(CbcModel* model, int stage) {
   constexpr int kGiveUp = 1;
   const Clock::time_point now = Clock::now();
@@ -195,7 +200,11 @@ int DriverStage(CbcModel* model, int stage) {
   }
   if (stage == 2 && model->status() == 0) return kGiveUp;
   if (stage == 2 && now + driver_search.relaxation_time >= driver_search.deadline) return kGiveUp;
-  if (stage == 3 && now >= driver_search.deadline) return kGiveUp;
+  if (stage == 3 && driver_search.deadline != Clock::time_point::max()) {
+    if (now >= driver_search.deadline) return kGiveUp;
+    model->setMaximumSeconds(model->getCurrentSeconds() +
+                             std::chrono::duration<double>(driver_search.deadline - now).count());
+  }
   return 0;
 }
 
