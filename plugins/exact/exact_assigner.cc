@@ -95,12 +95,16 @@ int TrivialTrackBound(const CandidateSet& candidates) {
 void LoadPackingProgram(const CandidateSet& candidates, std::span<const double> objective,
                         OsiClpSolverInterface* solver) {
   const int num_columns = candidates.size();
-  CoinPackedMatrix rows(/*colordered=*/false, 0.0, 0.0);
-  rows.setDimensions(0, num_columns);
-  auto add_row = [&rows](std::span<const std::int32_t> ids) {
+  // The rows one after another, built in one go (appended one at a time,
+  // CoinPackedMatrix may copy all of them at each).
+  std::vector<int> indices;
+  std::vector<CoinBigIndex> starts = {0};
+  std::vector<int> lengths;
+  auto add_row = [&](std::span<const std::int32_t> ids) {
     if (ids.size() < 2) return;
-    const std::vector<double> ones(ids.size(), 1.0);
-    rows.appendRow(static_cast<int>(ids.size()), ids.data(), ones.data());
+    indices.insert(indices.end(), ids.begin(), ids.end());
+    starts.push_back(static_cast<CoinBigIndex>(indices.size()));
+    lengths.push_back(static_cast<int>(ids.size()));
   };
   for (int sensor = 0; sensor < candidates.num_sensors(); ++sensor) {
     add_row(candidates.of_sensor(sensor));
@@ -108,6 +112,10 @@ void LoadPackingProgram(const CandidateSet& candidates, std::span<const double> 
   for (int target = 0; target < candidates.num_targets(); ++target) {
     add_row(candidates.of_target(target));
   }
+  const std::vector<double> ones(indices.size(), 1.0);
+  const CoinPackedMatrix rows(/*colordered=*/false, num_columns, static_cast<int>(lengths.size()),
+                              static_cast<CoinBigIndex>(indices.size()), ones.data(),
+                              indices.data(), starts.data(), lengths.data());
   const std::vector<double> column_lower(num_columns, 0.0);
   const std::vector<double> column_upper(num_columns, 1.0);
   const std::vector<double> row_lower(rows.getNumRows(), -solver->getInfinity());
@@ -167,6 +175,11 @@ thread_local DriverSearch driver_search;
 //    from scratch, which costs about as much, after setting up the cut
 //    generators, which no deadline stops (half a second on a few hundred
 //    thousand candidates). At stage 3, past the deadline, give up too.
+//  * At stage 3 the limit of branch and bound is set to end at the
+//    deadline: the driver takes the time of its preprocessing off that
+//    limit although its clock, which started before, counts it too (on
+//    the dense instance of docs/PERFORMANCE.md that ended a 20 s search
+//    3 s early).
 int DriverStage(CbcModel* model, int stage) {
   constexpr int kGiveUp = 1;
   const Clock::time_point now = Clock::now();
@@ -176,13 +189,22 @@ int DriverStage(CbcModel* model, int stage) {
   }
   if (stage == 2 && model->status() == 0) return kGiveUp;
   if (stage == 2 && now + driver_search.relaxation_time >= driver_search.deadline) return kGiveUp;
-  if (stage == 3 && now >= driver_search.deadline) return kGiveUp;
+  if (stage == 3 && driver_search.deadline != Clock::time_point::max()) {
+    if (now >= driver_search.deadline) return kGiveUp;
+    model->setMaximumSeconds(model->getCurrentSeconds() +
+                             std::chrono::duration<double>(driver_search.deadline - now).count());
+  }
   return 0;
 }
 
-// The time left must be this many times the setup for the LP relaxation to
-// start with Clp's idiot crash (MinimiseWithCbcDriver).
-constexpr int kCrashRoom = 20;
+// The time left, in setups (the seed and the program, MinimiseWithCbcDriver),
+// that a search needs to be started at all: its LP relaxation alone takes 3
+// to 10 (measured on 11,000 to 293,000 candidates), and the driver finds
+// nothing before it.
+constexpr int kSearchRoom = 2;
+// The time left, in setups, for the LP relaxation to start with Clp's idiot
+// crash, which takes 5 to 14 of them: at most half the time left.
+constexpr int kCrashRoom = 30;
 
 struct SearchOutcome {
   // CBC's best solution, empty when it found none (none better than the
@@ -214,7 +236,8 @@ std::string Number(double value) {
 // checks between preprocessing passes, root cut passes, heuristics and
 // nodes, is what is left when it starts. `setup_time` is what the caller's
 // passes over the candidates took (the seed and the program), a measure of
-// the steps of the driver that no deadline stops. No output.
+// the steps of the driver that no deadline stops; with too little time left
+// the driver is not started. No output.
 SearchOutcome MinimiseWithCbcDriver(const OsiClpSolverInterface& solver,
                                     std::span<const double> start, double cutoff,
                                     double cutoff_increment, Clock::time_point deadline,
@@ -226,8 +249,8 @@ SearchOutcome MinimiseWithCbcDriver(const OsiClpSolverInterface& solver,
   } else if (!lock.try_lock_until(deadline)) {
     return outcome;
   }
-  if (Clock::now() >= deadline) return outcome;
   const bool limited = deadline != Clock::time_point::max();
+  if (limited && deadline - Clock::now() < kSearchRoom * setup_time) return outcome;
 
   CbcModel model(solver);  // works on its own copy of the solver
   model.setLogLevel(0);
@@ -250,10 +273,9 @@ SearchOutcome MinimiseWithCbcDriver(const OsiClpSolverInterface& solver,
     ClpSolverOf(model)->getModelPtr()->passInEventHandler(&stop_at_deadline);  // cloned
   }
   // Clp starts the LP relaxation of programs of many more columns than rows
-  // with its idiot crash, which no deadline stops and which costs 4 to 8
-  // times the setup (measured: 0.13 s on 11,000 candidates, 0.58 s on
-  // 77,000, 1.55 s on 293,000). Unless the time left is ample, the
-  // relaxation goes without it: to the same optimum by another path, which
+  // with its idiot crash, which no deadline stops (1.55 s on 293,000
+  // candidates). Unless the time left is ample, the relaxation goes without
+  // it: 3 to 6 times faster here, to the same optimum by another path, which
   // makes the search faster on some programs, slower on others.
   if (limited && deadline - Clock::now() < kCrashRoom * setup_time) {
     ClpSolve no_idiot;
@@ -375,7 +397,8 @@ std::vector<int> ExactAssigner::Assign(const AssignmentProblem& problem,
   std::vector<int> packing = seed;
   // A seed at the trivial bound needs no phase 1; with every error zero all
   // maximum packings tie, and phase 2 is not needed either.
-  const bool count_proven = static_cast<int>(seed.size()) >= TrivialTrackBound(candidates);
+  const int trivial_bound = TrivialTrackBound(candidates);
+  const bool count_proven = static_cast<int>(seed.size()) >= trivial_bound;
   double max_error = 0.0;
   for (const CandidateTrack& track : candidates.tracks()) {
     max_error = std::max(max_error, track.error);
@@ -398,7 +421,11 @@ std::vector<int> ExactAssigner::Assign(const AssignmentProblem& problem,
       const std::vector<int> found = MaximalPackingByPreference(candidates, most_tracks.solution);
       if (IsBetter(candidates, found, packing)) packing = found;
     }
-    if (!most_tracks.finished) return stop(packing, kCountNotProven);
+    if (!most_tracks.finished) {
+      // A packing found at the trivial bound has the most tracks all the same.
+      const bool at_bound = static_cast<int>(packing.size()) >= trivial_bound;
+      return stop(packing, at_bound ? kTotalErrorNotProven : kCountNotProven);
+    }
   }
 
   // Phase 2: fix the count, minimise the total error. Errors are divided by
