@@ -142,11 +142,21 @@ OsiClpSolverInterface* ClpSolverOf(const CbcModel& model) {
   return solver;
 }
 
+// The time left, in setups (the seed and the program, MinimiseWithCbcDriver),
+// that a search needs to be started at all: its LP relaxation alone takes 3
+// to 10 (measured on 11,000 to 293,000 candidates), and the driver finds
+// nothing before it.
+constexpr int kSearchRoom = 2;
+// The time left, in setups, for the LP relaxation to start with Clp's idiot
+// crash, which takes 5 to 14 of them: at most half the time left.
+constexpr int kCrashRoom = 30;
+
 // The search the driver is running on this thread, for DriverStage() and
 // StopAtDeadline, which the driver calls with no context of ours.
 struct DriverSearch {
   Clock::time_point start{};  // of the driver
   Clock::time_point deadline;
+  Clock::duration setup_time{};       // MinimiseWithCbcDriver's
   Clock::duration relaxation_time{};  // from the start to stage 1
   bool lp_stopped = false;            // an LP solve was cut short at the deadline
 };
@@ -181,11 +191,17 @@ class StopAtDeadline : public ClpEventHandler {
 //    packing, phase 2's start is one), so that is the preprocessing running
 //    out of time, which CBC 2.10 reports as infeasibility: give up (not a
 //    proof).
-//  * At stage 2 give up when less time is left than the relaxation took:
-//    branch and bound begins with a solve of the preprocessed relaxation
-//    from scratch, which costs about as much, after setting up the cut
+//  * At stage 2 give up when less time is left than the relaxation took
+//    and kSearchRoom setups: branch and bound begins by setting up the cut
 //    generators, which no deadline stops (half a second on a few hundred
-//    thousand candidates). At stage 3, past the deadline, give up too.
+//    thousand candidates, about two setups), then solves the preprocessed
+//    relaxation from scratch, which costs about as much as the first, and
+//    only then finds anything. At stage 3, past the deadline, give up too.
+//    The driver then ends branch and bound early by about its
+//    preprocessing's time (it takes that off its limit, though its clock
+//    counts it too): left so, as room for the steps at the root that no
+//    deadline stops (a cut pass, a heuristic; up to 2 s on the dense
+//    instance of docs/PERFORMANCE.md).
 int DriverStage(CbcModel* model, int stage) {
   constexpr int kGiveUp = 1;
   const Clock::time_point now = Clock::now();
@@ -194,19 +210,12 @@ int DriverStage(CbcModel* model, int stage) {
     ClpSolverOf(*model)->setSolveOptions(ClpSolve());
   }
   if (stage == 2 && model->status() == 0) return kGiveUp;
-  if (stage == 2 && now + driver_search.relaxation_time >= driver_search.deadline) return kGiveUp;
+  const Clock::duration branch_and_bound_start =
+      driver_search.relaxation_time + kSearchRoom * driver_search.setup_time;
+  if (stage == 2 && now + branch_and_bound_start >= driver_search.deadline) return kGiveUp;
   if (stage == 3 && now >= driver_search.deadline) return kGiveUp;
   return 0;
 }
-
-// The time left, in setups (the seed and the program, MinimiseWithCbcDriver),
-// that a search needs to be started at all: its LP relaxation alone takes 3
-// to 10 (measured on 11,000 to 293,000 candidates), and the driver finds
-// nothing before it.
-constexpr int kSearchRoom = 2;
-// The time left, in setups, for the LP relaxation to start with Clp's idiot
-// crash, which takes 5 to 14 of them: at most half the time left.
-constexpr int kCrashRoom = 30;
 
 struct SearchOutcome {
   // CBC's best solution, empty when it found none (none better than the
@@ -269,7 +278,7 @@ SearchOutcome MinimiseWithCbcDriver(const OsiClpSolverInterface& solver,
   // The driver looks at its time limit only between its steps, and on tens
   // of thousands of degenerate columns an LP solve can take seconds: the LP
   // solver stops at the deadline itself.
-  driver_search = {.deadline = deadline};
+  driver_search = {.deadline = deadline, .setup_time = setup_time};
   if (limited) {
     const StopAtDeadline stop_at_deadline;
     ClpSolverOf(model)->getModelPtr()->passInEventHandler(&stop_at_deadline);  // cloned
