@@ -54,11 +54,13 @@
 //     Solve(), shared by the seed and both phases (phase 2 gets what phase 1
 //     left). When it runs out the answer is the better of CBC's incumbent
 //     and the seed, status kTimeLimitReached, stats.proven_optimal false.
-//     CBC checks the clock between its steps, so a step under way finishes
-//     first: a preprocessing pass, a root cut pass or heuristic, the LP
-//     solver's presolve (the LP relaxation itself stops after any simplex
-//     iteration past the deadline). Measured (docs/PERFORMANCE.md): 0.1 to
-//     0.4 s over on 77,000 candidates, 11 s over a 20 s limit on 293,000.
+//     Every LP solve stops after the first simplex iteration past the
+//     deadline (and a search with one cut short proves nothing); CBC
+//     checks the clock between its other steps, so one under way that is
+//     no simplex iteration finishes first: the seed's first 2-local pass,
+//     the LP solver's presolve, a preprocessing pass, a cut generator.
+//     Measured (docs/PERFORMANCE.md): at most 0.07 s over on 77,000
+//     candidates, 0.9 s over 20 s on 293,000.
 //  2. One search at a time per process: CBC's driver keeps its command
 //     reader and printing switch in globals, so concurrent Solve() calls
 //     queue for it, and the wait counts against their time limits.

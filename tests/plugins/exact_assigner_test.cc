@@ -273,11 +273,11 @@ CandidateSet HardScatteredInstance() {
 TEST(ExactAssignerTest, TheTimeLimitHolds) {
   // A user-set time limit is a contract, so it is asserted, unlike speed.
   // The margin is generous, 1 s over a 1 s limit: what the limit can
-  // legitimately overrun by is CBC finishing the step it is in when it
-  // checks the clock (the LP relaxation, which the LP solver checks coarsely,
-  // a preprocessing or root cut pass) plus copying out the answer, each under
-  // a second here even on a loaded machine; a broken limit overruns by the
-  // whole search, ten seconds or more.
+  // legitimately overrun by is CBC finishing a step under way that is no
+  // simplex iteration (the LP solver's presolve, a preprocessing pass, a cut
+  // generator; the LP solves stop at the deadline) plus copying out the
+  // answer, each under a second here even on a loaded machine; a broken
+  // limit overruns by the whole search, ten seconds or more.
   const CandidateSet candidates = HardScatteredInstance();
   const AssignmentResult result =
       ExactAssigner().Solve({.candidates = candidates, .time_limit_seconds = 1.0});
