@@ -273,11 +273,12 @@ CandidateSet HardScatteredInstance() {
 TEST(ExactAssignerTest, TheTimeLimitHolds) {
   // A user-set time limit is a contract, so it is asserted, unlike speed.
   // The margin is generous, 2 s over a 1 s limit: what the limit can
-  // legitimately overrun by is the work no deadline stops (building the
-  // model, CBC setting up its cut generators, copying out the answer), about
-  // 0.1 s alone here and twice that or more when the tests run side by side
-  // on two cores; a broken limit overruns by the whole search, ten seconds
-  // or more.
+  // legitimately overrun by is CBC finishing a step under way that is no
+  // simplex iteration (the LP solver's presolve, a preprocessing pass, a cut
+  // generator; the LP solves stop at the deadline) plus copying out the
+  // answer, each well under a second here, more when the tests run side by
+  // side on two cores; a broken limit overruns by the whole search, ten
+  // seconds or more.
   const CandidateSet candidates = HardScatteredInstance();
   const AssignmentResult result =
       ExactAssigner().Solve({.candidates = candidates, .time_limit_seconds = 1.0});
