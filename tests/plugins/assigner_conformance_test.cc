@@ -1,6 +1,7 @@
 // The conformance kit (foa/testing/assigner_conformance.h) over every
 // built-in assigner, one case per registered name: AssignerConformance.*/greedy,
-// AssignerConformance.*/2_local, ...
+// AssignerConformance.*/2_local, ... The geometric assigners, which need a
+// scene, take the same checks on scenes whose geometry they are made for.
 #include "foa/testing/assigner_conformance.h"
 
 #include <gtest/gtest.h>
@@ -8,13 +9,16 @@
 #include <cctype>
 #include <cstdint>
 #include <memory>
+#include <random>
 #include <string>
 #include <vector>
 
 #include "builtin_registries.h"
 #include "foa/assigner.h"
+#include "foa/geometry.h"
 #include "foa/registry.h"
 #include "foa/testing/random_instances.h"
+#include "geometric_instances.h"
 
 namespace foa {
 namespace {
@@ -102,6 +106,74 @@ TEST_P(AssignerConformance, RejectsAWarmStartThatIsNotAPacking) {
   EXPECT_NE(result.status, SolveStatus::kSolved);
   EXPECT_FALSE(result.message.empty());
   EXPECT_TRUE(result.track_ids.empty());
+}
+
+TEST_P(AssignerConformance, WarmStartsFromGreedysAnswer) {
+  // A packing as warm start: the kit's checks hold, and the answer's
+  // reassignments count what it does not keep of it.
+  const std::unique_ptr<Assigner> greedy = Builtins().Create("greedy");
+  for (std::uint64_t seed = 300; seed < 315; ++seed) {
+    const CandidateSet candidates = testing::RandomCandidates(7, 3, 0.4, seed);
+    for (Objective objective : kObjectives) {
+      SCOPED_TRACE("seed " + std::to_string(seed));
+      const AssignmentResult start = greedy->Solve({.candidates = candidates});
+      testing::ExpectAssignerConformance(
+          *assigner_,
+          {.candidates = candidates, .objective = objective, .initial = start.track_ids});
+    }
+  }
+}
+
+TEST_P(AssignerConformance, AnswersAreRepeatable) {
+  for (std::uint64_t seed = 400; seed < 405; ++seed) {
+    const CandidateSet candidates = testing::RandomCandidates(12, 6, 0.3, seed);
+    for (Objective objective : kObjectives) {
+      SCOPED_TRACE("seed " + std::to_string(seed));
+      testing::ExpectRepeatable(*assigner_, {.candidates = candidates, .objective = objective});
+    }
+  }
+}
+
+// Scenes of the two geometries the paper solves, small enough for the
+// kit's brute force: equidistant cameras on a line (which every line
+// assigner takes) rated by Z / b, and 4 or 8 range sensors equally spaced
+// on a circle, targets inside, rated by 1 / sin.
+std::vector<plugins::testing::GeometricInstance> SceneInstances() {
+  std::vector<plugins::testing::GeometricInstance> instances;
+  for (std::uint64_t seed = 500; seed < 506; ++seed) {
+    const int cameras = 4 + static_cast<int>(seed % 4);  // 4..7
+    const int targets = 2 + static_cast<int>(seed % 3);  // 2..4
+    instances.push_back(plugins::testing::RandomEquidistantInstance(cameras, targets, seed));
+    std::mt19937_64 rng(seed);
+    const Vec2 centre(3 * testing::Uniform01(rng), 3 * testing::Uniform01(rng));
+    instances.push_back(plugins::testing::SensorsOnCircle(
+        seed % 2 == 0 ? 4 : 8, plugins::testing::RandomPointsInDisc(targets, 1.8, centre, rng),
+        /*radius=*/2.0, centre, /*start=*/testing::Uniform01(rng)));
+  }
+  return instances;
+}
+
+TEST_P(AssignerConformance, SceneInstances) {
+  // Every assigner takes the kit's checks on every scene, except that an
+  // assigner made for one geometry refuses the other's scenes (its own
+  // tests check those refusals); it must accept some.
+  const bool geometric = assigner_->traits().needs_scene;
+  int accepted = 0;
+  for (const plugins::testing::GeometricInstance& instance : SceneInstances()) {
+    SCOPED_TRACE(::testing::Message() << instance.scene.sensors.size() << " sensors, "
+                                      << instance.beliefs.size() << " targets");
+    AssignmentProblem problem = instance.Problem();
+    if (geometric && assigner_->Solve(problem).status == SolveStatus::kPreconditionFailed) {
+      continue;
+    }
+    ++accepted;
+    for (Objective objective : kObjectives) {
+      problem.objective = objective;
+      testing::ExpectAssignerConformance(*assigner_, problem);
+      testing::ExpectRepeatable(*assigner_, problem);
+    }
+  }
+  EXPECT_GT(accepted, 0) << "the assigner refused every scene";
 }
 
 TEST_P(AssignerConformance, TraitsAreCoherent) {

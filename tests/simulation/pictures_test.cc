@@ -15,11 +15,12 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 // The private style header (colours, layout, ticks) by its path in the tree.
-#include "internal/picture_style.h"
 #include "foa/check.h"
+#include "internal/picture_style.h"
 
 namespace foa::simulation {
 namespace {
@@ -94,13 +95,6 @@ testing::AssertionResult HasColour(const DecodedPng& image, double x, double y, 
 // Plot rectangle [64, 900 - 170] x [44, 700 - 52] = [64, 730] x [44, 648]:
 // 666 wide, 604 high, centre (397, 346).
 constexpr double kPlotLeft = 64.0, kPlotTop = 44.0, kPlotWidth = 666.0, kPlotHeight = 604.0;
-
-TEST(PictureStyleTest, LayoutConstantsMatchTheHandComputedPlot) {
-  EXPECT_EQ(internal::kPlotLeft, kPlotLeft);
-  EXPECT_EQ(internal::kPlotTop, kPlotTop);
-  EXPECT_EQ(900 - internal::kPlotLeft - internal::kPlotRight, kPlotWidth);
-  EXPECT_EQ(700 - internal::kPlotTop - internal::kPlotBottom, kPlotHeight);
-}
 
 // ---- Nice ticks ----
 
@@ -333,6 +327,27 @@ TEST(LineChartTest, ConstantSeriesIsDrawnAtItsRowAndBreaksAtNonFiniteValues) {
   EXPECT_TRUE(HasColour(image, ChartU(5.5), kFlatRow, internal::kBackgroundColour));
   // "falling" crosses y = 2.5 at step 6.5 in its own colour.
   EXPECT_TRUE(HasColour(image, ChartU(6.5), kFlatRow, internal::PaletteColour(1)));
+}
+
+TEST(LineChartTest, TheFrameIsTheHandComputedPlotRectangle) {
+  // The frame is stroked one pixel wide on pixel centres: columns 64 and
+  // 64 + 666 = 730, rows 44 and 44 + 604 = 648, in the axis colour, with
+  // background on both sides. The probes avoid the grid and both series
+  // (at row 80 "falling" is near u = 104, "flat" runs along row 480).
+  const DecodedPng image(RenderLineChart(GappyChart(), ImageFormat::kPng));
+  ASSERT_TRUE(image.ok());
+  const Rgb axis = internal::kAxisColour, paper = internal::kBackgroundColour;
+  const double right = kPlotLeft + kPlotWidth, bottom = kPlotTop + kPlotHeight;
+  for (const auto& [x, y] : {std::pair{kPlotLeft, 80.0}, std::pair{right, 300.0}}) {
+    EXPECT_TRUE(HasColour(image, x, y, axis));
+    EXPECT_TRUE(HasColour(image, x - 1, y, paper));
+    EXPECT_TRUE(HasColour(image, x + 1, y, paper));
+  }
+  for (const auto& [x, y] : {std::pair{300.0, kPlotTop}, std::pair{100.0, bottom}}) {
+    EXPECT_TRUE(HasColour(image, x, y, axis));
+    EXPECT_TRUE(HasColour(image, x, y - 1, paper));
+    EXPECT_TRUE(HasColour(image, x, y + 1, paper));
+  }
 }
 
 TEST(LineChartTest, EmptyChartsDrawAxesOnly) {

@@ -27,7 +27,11 @@
 //    optimality and matches the optimal count and total error; an
 //    approximate one stays within its declared max_tracks_ratio (kMaxTracks)
 //    or, tracking as many targets as the optimum, its min_error_ratio
-//    (kMinError).
+//    (kMinError);
+//  * with a warm start, stats.reassignments counts its tracks the answer
+//    does not keep.
+// ExpectRepeatable() checks that the answer does not change from one call
+// to the next, nor (for a decomposable assigner) with the thread count.
 //
 // Warnings:
 //  1. ExpectAssignerConformance() runs the exponential brute force
@@ -116,6 +120,15 @@ inline void ExpectAssignerConformance(const Assigner& assigner, const Assignment
   }
 
   const AssignerStats& stats = result.stats;
+  if (result.status == SolveStatus::kSolved && !problem.initial.empty()) {
+    const int kept =
+        static_cast<int>(std::count_if(problem.initial.begin(), problem.initial.end(), [&](int id) {
+          return std::find(result.track_ids.begin(), result.track_ids.end(), id) !=
+                 result.track_ids.end();
+        }));
+    EXPECT_EQ(stats.reassignments, static_cast<int>(problem.initial.size()) - kept)
+        << "reassignments must count the warm start's tracks the answer drops or changes";
+  }
   const bool bounded = stats.upper_bound || stats.lower_bound || stats.gap;
   // A stopped search promises nothing more than its bounds.
   if (result.status != SolveStatus::kSolved && !bounded) return;
@@ -156,6 +169,21 @@ inline void ExpectAssignerConformance(const Assigner& assigner, const Assignment
               *traits.min_error_ratio * optimum.total_error + ErrorSlack(optimum.total_error))
         << "optimum error " << optimum.total_error << ", declared ratio "
         << *traits.min_error_ratio;
+  }
+}
+
+// Solves `problem` twice, and for a decomposable assigner also on 4 threads:
+// the same tracks every time. Any size.
+inline void ExpectRepeatable(const Assigner& assigner, const AssignmentProblem& problem) {
+  const AssignmentResult first = assigner.Solve(problem);
+  const AssignmentResult again = assigner.Solve(problem);
+  EXPECT_EQ(first.status, again.status);
+  EXPECT_EQ(first.track_ids, again.track_ids) << "two calls on one problem gave different tracks";
+  if (assigner.traits().decomposable) {
+    AssignmentProblem threaded = problem;
+    threaded.num_threads = 4;
+    EXPECT_EQ(assigner.Solve(threaded).track_ids, first.track_ids)
+        << "4 threads gave other tracks than 1";
   }
 }
 
