@@ -24,8 +24,9 @@ const CandidateSet& Instance(int num_targets) {
   static std::map<int, CandidateSet> cache;
   auto found = cache.find(num_targets);
   if (found == cache.end()) {
-    found = cache.emplace(num_targets,
-                          testing::NearestSensorCandidates(num_targets, kNearest, /*seed=*/1))
+    found = cache
+                .emplace(num_targets,
+                         testing::NearestSensorCandidates(num_targets, kNearest, /*seed=*/1))
                 .first;
   }
   return found->second;
@@ -48,15 +49,17 @@ void Report(benchmark::State& state, const CandidateSet& candidates, int num_tra
 }
 
 // Times Assigner::Solve(), whose `seconds` includes any greedy start.
-void BM_Assign(benchmark::State& state, const char* name, const Parameters& parameters = {}) {
+void BM_Assign(benchmark::State& state, const char* name, const Parameters& parameters = {},
+               Objective objective = Objective::kMaxTracks) {
   const CandidateSet& candidates = Instance(static_cast<int>(state.range(0)));
   const std::unique_ptr<Assigner> assigner = Assigners().Create(name, parameters);
   AssignmentResult result;
   for (auto _ : state) {
-    result = assigner->Solve({.candidates = candidates});
+    result = assigner->Solve({.candidates = candidates, .objective = objective});
     benchmark::DoNotOptimize(result.num_tracks);
   }
   Report(state, candidates, result.num_tracks, result.stats.improving_swaps.value_or(0));
+  if (result.stats.gap) state.counters["gap"] = *result.stats.gap;
 }
 
 // The paper's Table 4 written directly, from the same greedy start.
@@ -73,13 +76,31 @@ void BM_AssignNaiveTwoLocal(benchmark::State& state) {
 
 // n = 53, 527, 5264 targets: N = 10,070, 100,130 and 1,000,160 candidates.
 BENCHMARK_CAPTURE(BM_Assign, greedy, "greedy")
-    ->Arg(53)->Arg(527)->Arg(5264)->Unit(benchmark::kMillisecond);
+    ->Arg(53)
+    ->Arg(527)
+    ->Arg(5264)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Assign, two_local, "2-local")
-    ->Arg(53)->Arg(527)->Arg(5264)->Unit(benchmark::kMillisecond);
+    ->Arg(53)
+    ->Arg(527)
+    ->Arg(5264)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Assign, three_local, "3-local")
-    ->Arg(53)->Arg(527)->Arg(5264)->Unit(benchmark::kMillisecond);
+    ->Arg(53)
+    ->Arg(527)
+    ->Arg(5264)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Assign, three_local_swap_size_4, "3-local", Parameters{{"swap-size", 4}})
-    ->Arg(53)->Arg(527)->Arg(5264)->Unit(benchmark::kMillisecond);
+    ->Arg(53)
+    ->Arg(527)
+    ->Arg(5264)
+    ->Unit(benchmark::kMillisecond);
+// The certified assigner's goals (docs/PERFORMANCE.md): 100 and 1,000
+// targets, least total error, proven gap.
+BENCHMARK_CAPTURE(BM_Assign, lagrangian_min_error, "lagrangian", Parameters{}, Objective::kMinError)
+    ->Arg(100)
+    ->Arg(1000)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_AssignNaiveTwoLocal)->Arg(53)->Arg(527)->Unit(benchmark::kMillisecond);
 
 }  // namespace
