@@ -1,10 +1,29 @@
-# Benchmarks (Google Benchmark), separate from the tests; run them from the
-# build tree, e.g. build/bin/foa_bench. Figures: docs/PERFORMANCE.md.
-add_executable(foa_bench assigners_bench.cc metrics_bench.cc naive_two_local.cc)
-target_link_libraries(foa_bench PRIVATE foa::plugins benchmark::benchmark)
-target_include_directories(foa_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-foa_set_warnings(foa_bench)
+# Every benchmark of foa lives here, none in the libraries.
+#  * runs/: the routines behind `foa bench` (docs/cli.md), each timing one
+#    documented workload and returning its figures, linked by the command
+#    line and by their tests.
+#  * The Google Benchmark programs (FOA_BUILD_BENCHMARKS), run from the build
+#    tree, e.g. build/bin/foa_bench, and foa_make_instance, which writes the
+#    generated instances for other solvers. Figures: docs/PERFORMANCE.md.
+add_library(foa_bench_runs STATIC
+  runs/assign_benchmark.cc
+  runs/benchmark_timing.cc
+  runs/circle_benchmark.cc
+  runs/line_benchmark.cc
+  runs/metric_benchmark.cc
+  runs/particle_filter_benchmark.cc
+)
+target_include_directories(foa_bench_runs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(foa_bench_runs PUBLIC foa::plugins foa::filters)
+foa_set_warnings(foa_bench_runs)
 
-add_executable(foa_make_instance make_instance.cc)
-target_link_libraries(foa_make_instance PRIVATE foa::core)
-foa_set_warnings(foa_make_instance)
+if(FOA_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_executable(foa_bench main.cc assigners_bench.cc metrics_bench.cc naive_two_local.cc)
+  target_link_libraries(foa_bench PRIVATE foa_bench_runs benchmark::benchmark)
+  foa_set_warnings(foa_bench)
+
+  add_executable(foa_make_instance make_instance.cc)
+  target_link_libraries(foa_make_instance PRIVATE foa::core)
+  foa_set_warnings(foa_make_instance)
+endif()

@@ -105,5 +105,3 @@ BENCHMARK(BM_AssignNaiveTwoLocal)->Arg(53)->Arg(527)->Unit(benchmark::kMilliseco
 
 }  // namespace
 }  // namespace foa
-
-BENCHMARK_MAIN();

@@ -1,4 +1,4 @@
-// Metric benchmarks on the scene of plugins/metrics/metric_benchmark.h: T
+// Metric benchmarks on the scene of runs/metric_benchmark.h: T
 // targets each seen by 20 sensors, N = 190 T candidate (pair, target)
 // triples. "expected-posterior" is parameterised by N, so the linear growth
 // is visible (the goal: N = 10^6 in <= 50 ms); "particle-expected"
@@ -14,29 +14,29 @@
 #include <vector>
 
 #include "metrics/expected_posterior_metric.h"
-#include "metrics/metric_benchmark.h"
 #include "metrics/particle_expected_metric.h"
+#include "runs/metric_benchmark.h"
 
 namespace foa {
 namespace {
 
-const plugins::MetricBenchmarkScene& CachedScene(long long candidates, int particles) {
-  static std::map<std::pair<long long, int>, plugins::MetricBenchmarkScene> cache;
+const bench::MetricBenchmarkScene& CachedScene(long long candidates, int particles) {
+  static std::map<std::pair<long long, int>, bench::MetricBenchmarkScene> cache;
   auto found = cache.find({candidates, particles});
   if (found == cache.end()) {
     found = cache
                 .emplace(std::pair(candidates, particles),
-                         plugins::MakeMetricBenchmarkScene(candidates, particles, /*seed=*/1))
+                         bench::MakeMetricBenchmarkScene(candidates, particles, /*seed=*/1))
                 .first;
   }
   return found->second;
 }
 
 void Run(benchmark::State& state, const ErrorMetric& metric,
-         const plugins::MetricBenchmarkScene& scene) {
+         const bench::MetricBenchmarkScene& scene) {
   std::vector<double> errors(scene.num_candidates());
   for (auto _ : state) {
-    plugins::EvaluateMetricBenchmarkScene(metric, scene, errors);
+    bench::EvaluateMetricBenchmarkScene(metric, scene, errors);
     benchmark::DoNotOptimize(errors.data());
     benchmark::ClobberMemory();
   }
@@ -55,9 +55,14 @@ void BM_MetricParticleExpected(benchmark::State& state) {
 }
 
 BENCHMARK(BM_MetricExpectedPosterior)
-    ->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
+    ->Arg(10'000)
+    ->Arg(100'000)
+    ->Arg(1'000'000)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MetricParticleExpected)
-    ->Args({100'000, 0})->Args({100'000, 100})->Args({100'000, 1000})
+    ->Args({100'000, 0})
+    ->Args({100'000, 100})
+    ->Args({100'000, 1000})
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -6,7 +6,7 @@
 include(CMakePackageConfigHelpers)
 
 set(FOA_PLUGIN_FOLDERS metrics greedy two_local three_local exact lagrangian loader
-    geometric line line_greedy match_assign line_ptas circle assign_benchmark)
+    geometric line line_greedy match_assign line_ptas circle)
 set(foa_installed_targets foa_core foa_filters foa_io foa_plugins foa_simulation
     foa_simulation_world foa_simulation_pictures foa_simulation_demo foa_simulation_experiment)
 foreach(folder IN LISTS FOA_PLUGIN_FOLDERS)

@@ -15,7 +15,6 @@ add_library(foa_filters
   src/measurement.cc
   src/motion_model.cc
   src/particle_filter.cc
-  src/particle_filter_benchmark.cc
   src/resampling.cc
   src/unscented_kalman_filter.cc
   # triangulation

@@ -27,7 +27,6 @@ add_subdirectory(match_assign)
 add_subdirectory(line_ptas)
 add_subdirectory(circle)
 add_subdirectory(loader)
-add_subdirectory(assign_benchmark)
 add_subdirectory(example_plugin)
 
 add_library(foa_plugins builtins.cc)

@@ -1,10 +1,12 @@
-# The test suite mirrors the components: core/, filters/, plugins/, io/, apps/.
+# The test suite mirrors the components: core/, filters/, plugins/, io/, apps/,
+# bench/.
 add_subdirectory(core)
 add_subdirectory(filters)
 add_subdirectory(plugins)
 add_subdirectory(simulation)
 add_subdirectory(io)
 add_subdirectory(apps)
+add_subdirectory(bench)
 
 # The installed package works for a consumer project (STYLE.md §8).
 add_test(NAME cmake_consumer

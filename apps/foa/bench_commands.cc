@@ -4,14 +4,14 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
-#include "assign_benchmark/assign_benchmark.h"
-#include "circle/circle_benchmark.h"
-#include "foa/filters/particle_filter_benchmark.h"
 #include "foa/input_error.h"
 #include "foa/logger.h"
 #include "foa/simulation/demo.h"
-#include "line/line_benchmark.h"
-#include "metrics/metric_benchmark.h"
+#include "runs/assign_benchmark.h"
+#include "runs/circle_benchmark.h"
+#include "runs/line_benchmark.h"
+#include "runs/metric_benchmark.h"
+#include "runs/particle_filter_benchmark.h"
 
 namespace {
 
@@ -24,7 +24,7 @@ struct BenchOptions {
   unsigned long long seed = 1;
   std::string scenario;  // empty: the embedded default
   int demo_steps = 0;    // 0: the scenario's
-  foa::plugins::AssignBenchmarkOptions assign;
+  foa::bench::AssignBenchmarkOptions assign;
   std::string objective = "min-error";
   double gap = 1e-3;
 };
@@ -33,7 +33,7 @@ struct BenchOptions {
 // generated instance.
 nlohmann::ordered_json BenchAssign(const BenchOptions& options,
                                    const foa::AssignerRegistry& assigners) {
-  foa::plugins::AssignBenchmarkOptions assign = options.assign;
+  foa::bench::AssignBenchmarkOptions assign = options.assign;
   const std::optional<foa::Objective> objective = foa::ParseObjective(options.objective);
   if (!objective) {
     throw foa::InputError(
@@ -42,10 +42,10 @@ nlohmann::ordered_json BenchAssign(const BenchOptions& options,
   }
   assign.objective = *objective;
   assign.parameters["gap"] = options.gap;
-  const foa::plugins::AssignBenchmarkResult result =
-      foa::plugins::RunAssignBenchmark(assign, assigners);
+  const foa::bench::AssignBenchmarkResult result =
+      foa::bench::RunAssignBenchmark(assign, assigners);
   nlohmann::ordered_json rows = nlohmann::ordered_json::array();
-  for (const foa::plugins::AssignBenchmarkRow& row : result.rows) {
+  for (const foa::bench::AssignBenchmarkRow& row : result.rows) {
     nlohmann::ordered_json entry = {{"assigner", row.assigner},
                                     {"status", foa::SolveStatusName(row.status)},
                                     {"tracks", row.num_tracks},
@@ -154,7 +154,7 @@ std::function<std::string()> AddBenchCommands(CLI::App* app, CLI::App** bench,
       "assign",
       "Assigners side by side on a generated instance: tracks, total error, proven gap "
       "(every answer certified), seconds, and the processor");
-  foa::plugins::AssignBenchmarkOptions& a = options->assign;
+  foa::bench::AssignBenchmarkOptions& a = options->assign;
   assign->add_option("--targets", a.targets, "Targets N, 1 to 10^6 (default 1000)")
       ->check(CLI::Range(1, 1'000'000));
   assign->add_option("--family", a.family,
@@ -197,9 +197,9 @@ std::function<std::string()> AddBenchCommands(CLI::App* app, CLI::App** bench,
       const CLI::Option* log_level = app->get_option_no_throw("--log-level");
       out = BenchDemo(*options, log_level != nullptr && log_level->count() > 0);
     } else if (pf->parsed()) {
-      const foa::filters::ParticleFilterBenchmarkResult result =
-          foa::filters::RunParticleFilterBenchmark(options->particles, options->steps,
-                                                   options->threads, options->seed);
+      const foa::bench::ParticleFilterBenchmarkResult result =
+          foa::bench::RunParticleFilterBenchmark(options->particles, options->steps,
+                                                 options->threads, options->seed);
       out = {{"particles", result.particles},
              {"steps", result.steps},
              {"threads", result.threads},
@@ -207,17 +207,18 @@ std::function<std::string()> AddBenchCommands(CLI::App* app, CLI::App** bench,
              {"particle_updates_per_second", result.particle_updates_per_second},
              {"rms_position_error", result.rms_position_error}};
     } else if (metric->parsed()) {
-      const foa::plugins::MetricBenchmarkResult result =
-          foa::plugins::RunMetricBenchmark(options->candidates, options->seed);
+      const foa::bench::MetricBenchmarkResult result =
+          foa::bench::RunMetricBenchmark(options->candidates, options->seed);
       out = {{"candidates", result.candidates}, {"seconds", result.seconds}};
     } else {
-      const foa::plugins::BenchmarkTiming timing =
-          line->parsed() ? foa::plugins::RunLineBenchmark(options->targets, options->seed)
-                         : foa::plugins::RunCircleBenchmark(options->targets, options->seed);
+      const foa::bench::BenchmarkTiming timing =
+          line->parsed() ? foa::bench::RunLineBenchmark(options->targets, options->seed)
+                         : foa::bench::RunCircleBenchmark(options->targets, options->seed);
       out = {{"targets", timing.targets},
              {"seconds", timing.seconds},
              {"sort_seconds", timing.sort_seconds}};
     }
+    if (!out.contains("processor")) out["processor"] = foa::bench::ProcessorModel();
     return out.dump() + "\n";
   };
 }

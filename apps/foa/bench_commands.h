@@ -1,10 +1,8 @@
 // `foa bench pf|metric|line|circle|demo|assign`: the benchmarks whose
 // figures docs/PERFORMANCE.md quotes, each printing one JSON object on
-// stdout. The timed code lives in the libraries
-// (filters/particle_filter_benchmark.h, plugins/metrics/metric_benchmark.h,
-// plugins/line/line_benchmark.h, plugins/circle/circle_benchmark.h,
-// plugins/assign_benchmark/assign_benchmark.h, foa/simulation/demo.h); this
-// only wires the options.
+// stdout. The timed routines live in bench/runs/ (particle filter, metric,
+// line, circle, assign) and the demo times its own parts
+// (foa/simulation/demo.h); this only wires the options.
 #pragma once
 
 #include <functional>

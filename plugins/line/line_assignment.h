@@ -40,7 +40,7 @@
 // Running time: SortLine() sorts the S positions and T depths, and
 // AssignByDepth() the k baselines, with AscendingOrder() (a radix sort):
 // O(S + T), about twice a std::sort of T doubles for S = 2T
-// (line_benchmark.h measures it).
+// (bench/runs/line_benchmark.h measures it).
 #pragma once
 
 #include <span>

@@ -32,7 +32,7 @@
 //
 // Cost: O(m) information matrices and O(m^2) pairs of O(1) each for a target
 // seen by m sensors: 10^6 pairs (m = 20) take about 20 ms on one core
-// (metric_benchmark.h measures it).
+// (bench/runs/metric_benchmark.h measures it).
 //
 // Warnings:
 //  1. Units: the determinant is in m^4, the trace and the largest eigenvalue

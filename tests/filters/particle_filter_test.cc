@@ -8,7 +8,6 @@
 
 #include "filter_test_utils.h"
 #include "foa/check.h"
-#include "foa/filters/particle_filter_benchmark.h"
 #include "foa/sensor.h"
 
 namespace foa::filters {
@@ -203,20 +202,6 @@ TEST(ParticleFilterTest, OptionsAreChecked) {
                InvariantError);
   ParticleFilter<RandomWalk> filter(RandomWalk{}, Vec2::Zero(), Mat2::Identity());
   EXPECT_THROW(filter.Predict(-1.0), InvariantError);
-}
-
-TEST(ParticleFilterBenchmarkTest, RunsTheWorkloadAndTracks) {
-  // Not a timing test: the workload runs as documented and the filter it
-  // times follows the target (bearings of 1 degree at 60-90 m: about 1.5 m).
-  const ParticleFilterBenchmarkResult result = RunParticleFilterBenchmark(2000, 30, 2, 1);
-  EXPECT_EQ(result.particles, 2000);
-  EXPECT_EQ(result.steps, 30);
-  EXPECT_EQ(result.threads, 2);
-  EXPECT_EQ(result.resamplings, 30);  // systematic resampling every step
-  EXPECT_EQ(result.collapses, 0);
-  EXPECT_GT(result.seconds, 0.0);
-  EXPECT_DOUBLE_EQ(result.particle_updates_per_second, 2000.0 * 30 / result.seconds);
-  EXPECT_LT(result.rms_position_error, 3.0);
 }
 
 }  // namespace

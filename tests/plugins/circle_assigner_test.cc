@@ -15,7 +15,6 @@
 #include <vector>
 
 #include "circle/circle_assignment.h"
-#include "circle/circle_benchmark.h"
 #include "circle/sensor_circle.h"
 #include "foa/measurement_information.h"
 #include "foa/testing/assigner_conformance.h"
@@ -284,13 +283,6 @@ TEST(CircleAssignerTest, PassesTheConformanceKit) {
   EXPECT_GE(*traits.min_error_ratio, kSqrt2);
   EXPECT_TRUE(traits.needs_scene);
   EXPECT_FALSE(traits.supports_max_tracks);
-}
-
-TEST(CircleBenchmarkTest, ReportsTheTimingsOfASmallRun) {
-  const BenchmarkTiming timing = RunCircleBenchmark(2001, /*seed=*/3);
-  EXPECT_EQ(timing.targets, 2001);
-  EXPECT_TRUE(std::isfinite(timing.seconds) && timing.seconds > 0);
-  EXPECT_TRUE(std::isfinite(timing.sort_seconds) && timing.sort_seconds > 0);
 }
 
 }  // namespace

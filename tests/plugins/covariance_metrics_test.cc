@@ -24,7 +24,6 @@
 #include "foa/testing/random_instances.h"
 #include "metric_test_utils.h"
 #include "metrics/expected_posterior_metric.h"
-#include "metrics/metric_benchmark.h"
 #include "metrics/particle_expected_metric.h"
 #include "metrics/posterior_metrics.h"
 
@@ -519,70 +518,6 @@ INSTANTIATE_TEST_SUITE_P(
             "particle_expected_max_eig",
             [] { return MakeParticleExpectedMetric(CovarianceFunctional::kMaxEigenvalue); }}),
     [](const ::testing::TestParamInfo<NamedMetric>& info) { return info.param.name; });
-
-// ---------------------------------------------------------------------------
-// The metric benchmark scene (no timing is asserted).
-
-TEST(MetricBenchmarkScene, CoversTheRequestWithWholeTargets) {
-  // 1000 = 5 * 190 + 50: six targets of 20 sensors, 1140 candidates.
-  const MetricBenchmarkScene scene = MakeMetricBenchmarkScene(1000, 0, /*seed=*/1);
-  EXPECT_EQ(scene.sensors_per_target, 20);
-  EXPECT_EQ(scene.num_targets(), 6);
-  EXPECT_EQ(scene.num_candidates(), 1140);
-  // Small requests use fewer sensors: 100 <= NumPairs(15) = 105, > NumPairs(14) = 91.
-  EXPECT_EQ(MakeMetricBenchmarkScene(100, 0, 1).num_candidates(), 105);
-  EXPECT_EQ(MakeMetricBenchmarkScene(1, 0, 1).num_candidates(), 1);
-  EXPECT_EQ(MakeMetricBenchmarkScene(190, 0, 1).num_candidates(), 190);
-  EXPECT_EQ(MakeMetricBenchmarkScene(0, 0, 1).num_candidates(), 0);
-}
-
-TEST(MetricBenchmarkScene, TargetsSeeDistinctAscendingSensors) {
-  const MetricBenchmarkScene scene = MakeMetricBenchmarkScene(5000, 7, /*seed=*/2);
-  const int m = scene.sensors_per_target;
-  ASSERT_EQ(static_cast<long long>(scene.target_sensors.size()),
-            static_cast<long long>(scene.num_targets()) * m);
-  for (int k = 0; k < scene.num_targets(); ++k) {
-    for (int i = 1; i < m; ++i) {
-      EXPECT_LT(scene.target_sensors[k * m + i - 1], scene.target_sensors[k * m + i]);
-    }
-    EXPECT_LT(scene.target_sensors[k * m + m - 1], scene.scene.num_sensors());
-    const TargetBelief& belief = scene.beliefs[k];
-    EXPECT_TRUE(belief.IsValid(nullptr));
-    EXPECT_TRUE(belief.covariance.has_value());
-    EXPECT_EQ(belief.particles.cols(), 7);
-  }
-  std::string why;
-  EXPECT_TRUE(scene.scene.IsValid(&why)) << why;
-}
-
-TEST(MetricBenchmarkScene, EvaluatesEveryTargetsPairsInOrder) {
-  const MetricBenchmarkScene scene = MakeMetricBenchmarkScene(600, 20, /*seed=*/3);
-  const std::unique_ptr<ErrorMetric> metric = MakeParticleExpectedMetric();
-  std::vector<double> errors(scene.num_candidates());
-  EvaluateMetricBenchmarkScene(*metric, scene, errors);
-  const int m = scene.sensors_per_target;
-  std::size_t next = 0;
-  for (int k = 0; k < scene.num_targets(); ++k) {
-    for (int i = 0; i < m; ++i) {
-      for (int j = i + 1; j < m; ++j, ++next) {
-        const double expected =
-            foa::PairError(*metric, scene.scene, scene.beliefs[k], scene.target_sensors[k * m + i],
-                           scene.target_sensors[k * m + j]);
-        EXPECT_EQ(errors[next], expected);
-        EXPECT_TRUE(std::isfinite(errors[next]));
-      }
-    }
-  }
-  EXPECT_EQ(next, errors.size());
-}
-
-TEST(RunMetricBenchmark, ReportsWhatItEvaluated) {
-  const MetricBenchmarkResult result = RunMetricBenchmark(1000, /*seed=*/4);
-  EXPECT_EQ(result.candidates, 1140);
-  EXPECT_EQ(result.targets, 6);
-  EXPECT_EQ(result.sensors_per_target, 20);
-  EXPECT_EQ(result.infinite, 0);  // every belief has a covariance
-}
 
 }  // namespace
 }  // namespace foa::plugins

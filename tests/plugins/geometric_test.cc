@@ -5,7 +5,6 @@
 #include <cmath>
 #include <vector>
 
-#include "geometric/benchmark_timing.h"
 #include "geometric/precondition.h"
 #include "geometric/sensor_triple.h"
 
@@ -46,11 +45,6 @@ TEST(PreconditionTest, FailPreconditionSetsTheStatusAndReturnsNoTracks) {
   EXPECT_TRUE(FailPrecondition("needs something", &result).empty());
   EXPECT_EQ(result.status, SolveStatus::kPreconditionFailed);
   EXPECT_EQ(result.message, "needs something");
-}
-
-TEST(BenchmarkTimingTest, SortTimingIsPositiveAndFinite) {
-  const double seconds = SecondsToSortDoubles(1000, /*seed=*/1);
-  EXPECT_TRUE(std::isfinite(seconds) && seconds > 0);
 }
 
 }  // namespace

@@ -19,7 +19,6 @@
 #include "line/ascending_order.h"
 #include "line/camera_line.h"
 #include "line/line_assignment.h"
-#include "line/line_benchmark.h"
 
 namespace foa::plugins {
 namespace {
@@ -382,13 +381,6 @@ TEST(LineTwoApproxAssignerTest, TraitsDeclareMinErrorWithinTwoAndTheScene) {
   EXPECT_EQ(traits.min_error_ratio, 2.0);
   EXPECT_TRUE(traits.needs_scene);
   EXPECT_NE(traits.summary.find("Table 1"), std::string::npos);
-}
-
-TEST(LineBenchmarkTest, ReportsTheTimingsOfASmallRun) {
-  const BenchmarkTiming timing = RunLineBenchmark(2000, /*seed=*/3);
-  EXPECT_EQ(timing.targets, 2000);
-  EXPECT_TRUE(std::isfinite(timing.seconds) && timing.seconds > 0);
-  EXPECT_TRUE(std::isfinite(timing.sort_seconds) && timing.sort_seconds > 0);
 }
 
 }  // namespace

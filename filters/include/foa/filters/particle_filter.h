@@ -22,7 +22,7 @@
 // n-dimensional state and m measurements, plus O(N) for resampling; one
 // bearing costs a few dozen flops per particle (no atan2 call: a branch-free
 // polynomial arctangent). The constant-velocity workload of `foa bench pf`
-// (particle_filter_benchmark.h) runs at about 2.4e7 particle-updates/s on
+// (bench/runs/particle_filter_benchmark.h) runs at about 2.4e7 particle-updates/s on
 // one core of an AMD EPYC virtual machine (GCC 12, Release).
 //
 // Layout and threads: the state is a structure of arrays (one contiguous

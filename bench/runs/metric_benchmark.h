@@ -12,16 +12,16 @@
 // orientation) and, when asked, a particle cloud drawn from it. A metric's
 // cost depends on m, T and the particle count, not on where things are.
 //
-//   foa::plugins::MetricBenchmarkResult result =
-//       foa::plugins::RunMetricBenchmark(1'000'000, /*seed=*/1);
+//   foa::bench::MetricBenchmarkResult result =
+//       foa::bench::RunMetricBenchmark(1'000'000, /*seed=*/1);
 //   // {"candidates": result.candidates, "seconds": result.seconds}
 //
 // For other metrics, or to time repeatedly (Google Benchmark):
 //
-//   const foa::plugins::MetricBenchmarkScene scene =
-//       foa::plugins::MakeMetricBenchmarkScene(100'000, /*particles_per_target=*/100, 1);
+//   const foa::bench::MetricBenchmarkScene scene =
+//       foa::bench::MakeMetricBenchmarkScene(100'000, /*particles_per_target=*/100, 1);
 //   std::vector<double> errors(scene.num_candidates());
-//   foa::plugins::EvaluateMetricBenchmarkScene(*metric, scene, errors);
+//   foa::bench::EvaluateMetricBenchmarkScene(*metric, scene, errors);
 //
 // Warnings:
 //  1. N is rounded up to whole targets: `candidates` is what was evaluated,
@@ -38,7 +38,7 @@
 #include "foa/scene.h"
 #include "foa/target_belief.h"
 
-namespace foa::plugins {
+namespace foa::bench {
 
 struct MetricBenchmarkScene {
   Scene scene;
@@ -76,4 +76,4 @@ struct MetricBenchmarkResult {
 // MakeMetricBenchmarkScene(candidates, 0, seed).
 MetricBenchmarkResult RunMetricBenchmark(long long candidates, std::uint64_t seed);
 
-}  // namespace foa::plugins
+}  // namespace foa::bench

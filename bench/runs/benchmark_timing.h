@@ -3,7 +3,7 @@
 // as many doubles as there are targets, so figures from different machines
 // compare as multiples of a sort.
 //
-//   foa::plugins::BenchmarkTiming timing = foa::plugins::RunLineBenchmark(1'000'000, 1);
+//   foa::bench::BenchmarkTiming timing = foa::bench::RunLineBenchmark(1'000'000, 1);
 //   std::printf("{\"targets\": %d, \"seconds\": %g, \"sort_seconds\": %g}\n",
 //               timing.targets, timing.seconds, timing.sort_seconds);
 //
@@ -14,8 +14,9 @@
 
 #include <chrono>
 #include <cstdint>
+#include <string>
 
-namespace foa::plugins {
+namespace foa::bench {
 
 struct BenchmarkTiming {
   int targets = 0;
@@ -30,9 +31,13 @@ inline constexpr int kBenchmarkRepetitions = 3;
 // doubles drawn uniformly from [0, 1) (a fresh copy each time).
 double SecondsToSortDoubles(int count, std::uint64_t seed);
 
+// The processor's model name from /proc/cpuinfo, or "unknown": every
+// benchmark prints it, since figures compare only on one machine.
+std::string ProcessorModel();
+
 // Seconds elapsed since `start`.
 inline double SecondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-}  // namespace foa::plugins
+}  // namespace foa::bench

@@ -1,4 +1,4 @@
-#include "metrics/metric_benchmark.h"
+#include "runs/metric_benchmark.h"
 
 #include <algorithm>
 #include <chrono>
@@ -11,7 +11,7 @@
 #include "foa/testing/random_instances.h"
 #include "metrics/expected_posterior_metric.h"
 
-namespace foa::plugins {
+namespace foa::bench {
 namespace {
 
 using foa::testing::StandardNormal;
@@ -90,7 +90,7 @@ void EvaluateMetricBenchmarkScene(const ErrorMetric& metric, const MetricBenchma
 
 MetricBenchmarkResult RunMetricBenchmark(long long candidates, std::uint64_t seed) {
   const MetricBenchmarkScene scene = MakeMetricBenchmarkScene(candidates, 0, seed);
-  const std::unique_ptr<ErrorMetric> metric = MakeExpectedPosteriorMetric();
+  const std::unique_ptr<ErrorMetric> metric = plugins::MakeExpectedPosteriorMetric();
   std::vector<double> errors(scene.num_candidates());  // zero-filled: its pages are touched
   const auto start = std::chrono::steady_clock::now();
   EvaluateMetricBenchmarkScene(*metric, scene, errors);
@@ -106,4 +106,4 @@ MetricBenchmarkResult RunMetricBenchmark(long long candidates, std::uint64_t see
   return result;
 }
 
-}  // namespace foa::plugins
+}  // namespace foa::bench

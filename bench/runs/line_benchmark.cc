@@ -1,4 +1,4 @@
-#include "line/line_benchmark.h"
+#include "runs/line_benchmark.h"
 
 #include <algorithm>
 #include <limits>
@@ -9,7 +9,7 @@
 #include "foa/testing/random_instances.h"
 #include "line/line_assignment.h"
 
-namespace foa::plugins {
+namespace foa::bench {
 
 BenchmarkTiming RunLineBenchmark(int targets, std::uint64_t seed) {
   FOA_CHECK(targets >= 1) << "targets is " << targets;
@@ -24,7 +24,7 @@ BenchmarkTiming RunLineBenchmark(int targets, std::uint64_t seed) {
   timing.seconds = std::numeric_limits<double>::infinity();
   for (int repetition = 0; repetition < kBenchmarkRepetitions; ++repetition) {
     const auto start = std::chrono::steady_clock::now();
-    const std::vector<SensorTriple> tracks = AssignTable1(positions, depths);
+    const std::vector<plugins::SensorTriple> tracks = plugins::AssignTable1(positions, depths);
     timing.seconds = std::min(timing.seconds, SecondsSince(start));
     FOA_CHECK(static_cast<int>(tracks.size()) == targets) << tracks.size() << " tracks";
   }
@@ -32,4 +32,4 @@ BenchmarkTiming RunLineBenchmark(int targets, std::uint64_t seed) {
   return timing;
 }
 
-}  // namespace foa::plugins
+}  // namespace foa::bench

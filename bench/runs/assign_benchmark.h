@@ -2,8 +2,8 @@
 // assigners side by side on one generated instance, each answer with its
 // proven gap, the time of each, and the processor they ran on.
 //
-//   foa::plugins::AssignBenchmarkOptions options{.targets = 1000};
-//   foa::plugins::AssignBenchmarkResult result = foa::plugins::RunAssignBenchmark(options,
+//   foa::bench::AssignBenchmarkOptions options{.targets = 1000};
+//   foa::bench::AssignBenchmarkResult result = foa::bench::RunAssignBenchmark(options,
 //   registry); for (const auto& row : result.rows) std::cout << row.assigner << " " << row.gap <<
 //   "\n";
 //
@@ -30,8 +30,9 @@
 
 #include "foa/assigner.h"
 #include "foa/registry.h"
+#include "runs/benchmark_timing.h"
 
-namespace foa::plugins {
+namespace foa::bench {
 
 struct AssignBenchmarkOptions {
   std::string family = "nearest";  // "nearest" or "scattered"
@@ -76,7 +77,4 @@ struct AssignBenchmarkResult {
 AssignBenchmarkResult RunAssignBenchmark(const AssignBenchmarkOptions& options,
                                          const AssignerRegistry& assigners);
 
-// The processor's model name from /proc/cpuinfo, or "unknown".
-std::string ProcessorModel();
-
-}  // namespace foa::plugins
+}  // namespace foa::bench

@@ -3,7 +3,7 @@
 // calls) on N targets and 2N range sensors, beside the time to std::sort N
 // doubles in the same run (benchmark_timing.h).
 //
-//   foa::plugins::BenchmarkTiming timing = foa::plugins::RunCircleBenchmark(1'000'000, 1);
+//   foa::bench::BenchmarkTiming timing = foa::bench::RunCircleBenchmark(1'000'000, 1);
 //
 // The instance: 4n = 2N sensors (n = ceil(N / 2)) equally spaced on a circle
 // of radius 1000 m about (3, -2), from a random starting angle and listed in
@@ -17,11 +17,11 @@
 
 #include <cstdint>
 
-#include "geometric/benchmark_timing.h"
+#include "runs/benchmark_timing.h"
 
-namespace foa::plugins {
+namespace foa::bench {
 
 // N = targets >= 1. The best of kBenchmarkRepetitions runs of each part.
 BenchmarkTiming RunCircleBenchmark(int targets, std::uint64_t seed);
 
-}  // namespace foa::plugins
+}  // namespace foa::bench

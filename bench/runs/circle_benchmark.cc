@@ -1,4 +1,4 @@
-#include "circle/circle_benchmark.h"
+#include "runs/circle_benchmark.h"
 
 #include <algorithm>
 #include <cmath>
@@ -12,7 +12,7 @@
 #include "foa/check.h"
 #include "foa/testing/random_instances.h"
 
-namespace foa::plugins {
+namespace foa::bench {
 
 BenchmarkTiming RunCircleBenchmark(int targets, std::uint64_t seed) {
   FOA_CHECK(targets >= 1) << "targets is " << targets;
@@ -42,8 +42,8 @@ BenchmarkTiming RunCircleBenchmark(int targets, std::uint64_t seed) {
   for (int repetition = 0; repetition < kBenchmarkRepetitions; ++repetition) {
     std::string why;
     const auto begin = std::chrono::steady_clock::now();
-    const std::optional<std::vector<SensorTriple>> tracks =
-        AssignOnCircle(sensors, positions, &why);
+    const std::optional<std::vector<plugins::SensorTriple>> tracks =
+        plugins::AssignOnCircle(sensors, positions, &why);
     timing.seconds = std::min(timing.seconds, SecondsSince(begin));
     FOA_CHECK(tracks && static_cast<int>(tracks->size()) == targets) << why;
   }
@@ -51,4 +51,4 @@ BenchmarkTiming RunCircleBenchmark(int targets, std::uint64_t seed) {
   return timing;
 }
 
-}  // namespace foa::plugins
+}  // namespace foa::bench

@@ -1,13 +1,15 @@
-#include "geometric/benchmark_timing.h"
+#include "runs/benchmark_timing.h"
 
 #include <algorithm>
+#include <fstream>
 #include <limits>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "foa/testing/random_instances.h"
 
-namespace foa::plugins {
+namespace foa::bench {
 
 double SecondsToSortDoubles(int count, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
@@ -23,4 +25,16 @@ double SecondsToSortDoubles(int count, std::uint64_t seed) {
   return best;
 }
 
-}  // namespace foa::plugins
+std::string ProcessorModel() {
+  std::ifstream cpuinfo("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(cpuinfo, line)) {
+    if (line.rfind("model name", 0) == 0) {
+      const std::size_t colon = line.find(':');
+      if (colon != std::string::npos) return line.substr(line.find_first_not_of(' ', colon + 1));
+    }
+  }
+  return "unknown";
+}
+
+}  // namespace foa::bench

@@ -3,7 +3,7 @@
 // calls) on N targets and 2N cameras, beside the time to std::sort N
 // doubles in the same run (benchmark_timing.h).
 //
-//   foa::plugins::BenchmarkTiming timing = foa::plugins::RunLineBenchmark(1'000'000, 1);
+//   foa::bench::BenchmarkTiming timing = foa::bench::RunLineBenchmark(1'000'000, 1);
 //
 // The instance: 2N camera positions uniform in [0, 1000) m, in random order,
 // and N depths uniform in [1, 100) m, from std::mt19937_64(seed). Timed:
@@ -18,11 +18,11 @@
 
 #include <cstdint>
 
-#include "geometric/benchmark_timing.h"
+#include "runs/benchmark_timing.h"
 
-namespace foa::plugins {
+namespace foa::bench {
 
 // N = targets >= 1. The best of kBenchmarkRepetitions runs of each part.
 BenchmarkTiming RunLineBenchmark(int targets, std::uint64_t seed);
 
-}  // namespace foa::plugins
+}  // namespace foa::bench

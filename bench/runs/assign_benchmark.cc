@@ -1,15 +1,14 @@
-#include "assign_benchmark/assign_benchmark.h"
+#include "runs/assign_benchmark.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <fstream>
 
 #include "foa/candidate_components.h"
 #include "foa/input_error.h"
 #include "foa/testing/random_instances.h"
 
-namespace foa::plugins {
+namespace foa::bench {
 namespace {
 
 [[noreturn]] void Fail(const std::string& option, const std::string& message) {
@@ -40,18 +39,6 @@ CandidateSet Generate(const AssignBenchmarkOptions& options) {
 }
 
 }  // namespace
-
-std::string ProcessorModel() {
-  std::ifstream cpuinfo("/proc/cpuinfo");
-  std::string line;
-  while (std::getline(cpuinfo, line)) {
-    if (line.rfind("model name", 0) == 0) {
-      const std::size_t colon = line.find(':');
-      if (colon != std::string::npos) return line.substr(line.find_first_not_of(' ', colon + 1));
-    }
-  }
-  return "unknown";
-}
 
 AssignBenchmarkResult RunAssignBenchmark(const AssignBenchmarkOptions& options,
                                          const AssignerRegistry& assigners) {
@@ -99,4 +86,4 @@ AssignBenchmarkResult RunAssignBenchmark(const AssignBenchmarkOptions& options,
   return result;
 }
 
-}  // namespace foa::plugins
+}  // namespace foa::bench

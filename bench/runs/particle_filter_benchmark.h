@@ -10,8 +10,8 @@
 // Truth and measurements are drawn before the clock starts; only Predict()
 // and Update() are timed.
 //
-//   foa::filters::ParticleFilterBenchmarkResult result =
-//       foa::filters::RunParticleFilterBenchmark(100000, 100, 1, /*seed=*/1);
+//   foa::bench::ParticleFilterBenchmarkResult result =
+//       foa::bench::RunParticleFilterBenchmark(100000, 100, 1, /*seed=*/1);
 //   std::printf("%.3g particle-updates/s\n", result.particle_updates_per_second);
 //
 // Warnings:
@@ -20,7 +20,7 @@
 
 #include <cstdint>
 
-namespace foa::filters {
+namespace foa::bench {
 
 struct ParticleFilterBenchmarkResult {
   int particles = 0;
@@ -38,4 +38,4 @@ struct ParticleFilterBenchmarkResult {
 ParticleFilterBenchmarkResult RunParticleFilterBenchmark(int particles, int steps, int threads,
                                                          std::uint64_t seed);
 
-}  // namespace foa::filters
+}  // namespace foa::bench

@@ -1,5 +1,6 @@
-#include "foa/filters/particle_filter_benchmark.h"
+#include "runs/particle_filter_benchmark.h"
 
+#include <Eigen/Cholesky>
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -9,10 +10,15 @@
 #include "foa/check.h"
 #include "foa/filters/particle_filter.h"
 #include "foa/sensor.h"
-#include "internal/linear_algebra.h"
-#include "internal/random.h"
 
-namespace foa::filters {
+namespace foa::bench {
+
+using filters::ConstantVelocity;
+using filters::Measurement;
+using filters::ParticleFilter;
+using filters::ParticleFilterOptions;
+using filters::ResamplingScheme;
+using filters::UpdateReport;
 
 ParticleFilterBenchmarkResult RunParticleFilterBenchmark(int particles, int steps, int threads,
                                                          std::uint64_t seed) {
@@ -26,10 +32,10 @@ ParticleFilterBenchmarkResult RunParticleFilterBenchmark(int particles, int step
 
   // The truth and its bearings, drawn before the clock starts, from a stream
   // the filter does not use.
-  std::mt19937_64 rng(internal::StreamSeed(seed, ~std::uint64_t{0}));
-  internal::NormalSampler normal;
+  std::mt19937_64 rng(~seed);
+  std::normal_distribution<double> normal;
   const ConstantVelocity::StateMatrix F = motion.Transition(kDt);
-  const ConstantVelocity::StateMatrix S = internal::SquareRoot(motion.ProcessNoise(kDt));
+  const ConstantVelocity::StateMatrix S = motion.ProcessNoise(kDt).llt().matrixL();
   ConstantVelocity::State truth(30.0, 60.0, 1.0, 0.5);
   const ConstantVelocity::State start = truth;
   std::vector<Vec2> positions(steps);
@@ -77,4 +83,4 @@ ParticleFilterBenchmarkResult RunParticleFilterBenchmark(int particles, int step
   return result;
 }
 
-}  // namespace foa::filters
+}  // namespace foa::bench

@@ -1,1 +1,0 @@
-foa_add_plugin(assign_benchmark assign_benchmark.cc)
