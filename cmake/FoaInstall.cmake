@@ -1,25 +1,36 @@
-# Installs the libraries, their headers and a CMake package, so that
-#   find_package(foa REQUIRED)
-#   target_link_libraries(app PRIVATE foa::core foa::plugins foa::io)
-#   target_link_libraries(sim PRIVATE foa::simulation)   # the demo and experiments
-# reads the same in a consumer as in this tree.
+# Installs the libraries, their headers and a CMake package of four
+# components, each of which finds only its own dependencies:
+#   find_package(foa REQUIRED COMPONENTS core)            # Eigen, spdlog, nlohmann-json
+#   find_package(foa REQUIRED COMPONENTS core filters plugins)   # + Ceres, CBC
+#   find_package(foa REQUIRED)                            # all four, + yaml-cpp, cairo
+#   target_link_libraries(app PRIVATE foa::core foa::filters foa::plugins)
+# reads the same in a consumer as in this tree (foaConfig.cmake.in).
 include(CMakePackageConfigHelpers)
 
 set(FOA_PLUGIN_FOLDERS metrics greedy two_local three_local exact lagrangian loader
     geometric line line_greedy match_assign line_ptas circle)
-set(foa_installed_targets foa_core foa_filters foa_io foa_plugins foa_simulation
-    foa_simulation_world foa_simulation_pictures foa_simulation_demo foa_simulation_experiment)
+set(foa_core_targets foa_core foa_io)
+set(foa_filters_targets foa_filters)
+set(foa_plugins_targets foa_plugins)
+set(foa_simulation_targets foa_simulation foa_simulation_world foa_simulation_pictures
+    foa_simulation_demo foa_simulation_experiment)
 foreach(folder IN LISTS FOA_PLUGIN_FOLDERS)
-  list(APPEND foa_installed_targets foa_plugin_${folder})
+  list(APPEND foa_plugins_targets foa_plugin_${folder})
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/plugins/${folder}/
           DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/foa/plugins/${folder}
           FILES_MATCHING PATTERN "*.h")
 endforeach()
 
-install(TARGETS ${foa_installed_targets} EXPORT foaTargets
-        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
-        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+set(FOA_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/foa)
+foreach(component core filters plugins simulation)
+  install(TARGETS ${foa_${component}_targets} EXPORT foa_${component}
+          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+          LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+          RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  install(EXPORT foa_${component} NAMESPACE foa:: FILE foa-${component}-targets.cmake
+          DESTINATION ${FOA_CMAKE_DIR})
+endforeach()
+
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/libfoa/include/ ${PROJECT_SOURCE_DIR}/filters/include/
                   ${PROJECT_SOURCE_DIR}/simulation/include/
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
@@ -29,8 +40,6 @@ if(TARGET foa_cli)
   install(TARGETS foa_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
 
-set(FOA_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/foa)
-install(EXPORT foaTargets NAMESPACE foa:: DESTINATION ${FOA_CMAKE_DIR})
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/foaConfig.cmake.in
                               ${PROJECT_BINARY_DIR}/foaConfig.cmake
                               INSTALL_DESTINATION ${FOA_CMAKE_DIR})
