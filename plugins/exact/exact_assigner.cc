@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <mutex>
 #include <numeric>
+#include <optional>
 #include <span>
 #include <string>
 #include <utility>
@@ -206,6 +207,45 @@ int DriverStage(CbcModel* model, int stage) {
   return 0;
 }
 
+// Programs of up to this many candidates have their LP relaxation solved
+// by Clp alone before the driver is started: milliseconds (a few at 10,000
+// candidates), against the driver's tenth of a second or more of
+// preprocessing, probing and cut setup even on a few hundred candidates.
+// Above it the relaxation costs seconds, which the driver would spend again
+// on its own first solve.
+constexpr int kRelaxationFirstCandidates = 20'000;
+
+// The LP relaxation of a program: its optimum bounds every packing's value
+// from below (the programs minimise), and when the solution is integral it
+// is an optimum of the integer program itself.
+struct Relaxation {
+  double value = 0.0;
+  std::vector<double> solution;  // x, one entry per candidate
+  bool integral = false;         // every x within Clp's tolerance of 0 or 1
+};
+
+// Solves the LP relaxation of `program` by Clp's simplex, stopping at
+// `deadline`; nullopt when it stopped or did not reach an optimum.
+std::optional<Relaxation> SolveRelaxation(const OsiClpSolverInterface& program,
+                                          Clock::time_point deadline) {
+  OsiClpSolverInterface lp(program);
+  bool stopped = false;
+  if (deadline != Clock::time_point::max()) {
+    const StopAtDeadline stop_at_deadline(deadline, &stopped);
+    lp.getModelPtr()->passInEventHandler(&stop_at_deadline);  // cloned
+  }
+  lp.initialSolve();
+  if (stopped || !lp.isProvenOptimal()) return std::nullopt;
+  // Clp's primal tolerance is 1e-7.
+  constexpr double kIntegral = 1e-6;
+  Relaxation relaxation;
+  relaxation.value = lp.getObjValue();
+  relaxation.solution.assign(lp.getColSolution(), lp.getColSolution() + lp.getNumCols());
+  relaxation.integral = std::all_of(relaxation.solution.begin(), relaxation.solution.end(),
+                                    [](double x) { return x < kIntegral || x > 1 - kIntegral; });
+  return relaxation;
+}
+
 struct SearchOutcome {
   // CBC's best solution, empty when it found none (none better than the
   // start when the search finished).
@@ -398,7 +438,7 @@ std::vector<int> ExactAssigner::Assign(const AssignmentProblem& problem,
   // A seed at the trivial bound needs no phase 1; with every error zero all
   // maximum packings tie, and phase 2 is not needed either.
   const int trivial_bound = TrivialTrackBound(candidates);
-  const bool count_proven = static_cast<int>(seed.size()) >= trivial_bound;
+  bool count_proven = static_cast<int>(seed.size()) >= trivial_bound;
   double max_error = 0.0;
   for (const CandidateTrack& track : candidates.tracks()) {
     max_error = std::max(max_error, track.error);
@@ -412,6 +452,18 @@ std::vector<int> ExactAssigner::Assign(const AssignmentProblem& problem,
   OsiClpSolverInterface solver;
   LoadPackingProgram(candidates, std::vector<double>(num_candidates, -1.0), &solver);
   const Clock::duration setup_time = Clock::now() - start_time;
+  // A small program's relaxation first: its optimum, -sum x, bounds the
+  // count, and the packing its solution rounds to (the candidates by
+  // descending x, each that conflicts with none taken) often reaches it;
+  // an integral solution rounds to itself.
+  const bool relaxation_first = num_candidates <= kRelaxationFirstCandidates;
+  if (!count_proven && relaxation_first) {
+    if (const std::optional<Relaxation> lp = SolveRelaxation(solver, deadline)) {
+      const std::vector<int> rounded = MaximalPackingByPreference(candidates, lp->solution);
+      if (IsBetter(candidates, rounded, packing)) packing = rounded;
+      count_proven = static_cast<double>(packing.size()) >= std::floor(-lp->value + 1e-6);
+    }
+  }
   if (!count_proven) {
     const double seed_value = -static_cast<double>(seed.size());
     const SearchOutcome most_tracks = MinimiseWithCbcDriver(solver, /*start=*/{}, seed_value - 0.5,
@@ -442,7 +494,20 @@ std::vector<int> ExactAssigner::Assign(const AssignmentProblem& problem,
   // The start is admitted; a better packing must then lower the total error
   // by at least 1e-9 of the largest error: far below any difference that
   // matters.
-  const double packing_value = TotalError(candidates, packing) / max_error;
+  double packing_value = TotalError(candidates, packing) / max_error;
+  // The relaxation first again: an integral optimum is the least error, and
+  // a packing within 1e-9 of the LP's optimum is proven as CBC would prove
+  // it (its cutoff increment below).
+  if (relaxation_first) {
+    if (const std::optional<Relaxation> lp = SolveRelaxation(solver, deadline)) {
+      const std::vector<int> rounded = MaximalPackingByPreference(candidates, lp->solution);
+      if (IsBetter(candidates, rounded, packing)) packing = rounded;
+      packing_value = TotalError(candidates, packing) / max_error;
+      if (lp->integral || packing_value <= lp->value + 1e-9 * std::max(1.0, packing_value)) {
+        return proven(packing);
+      }
+    }
+  }
   const SearchOutcome least_error = MinimiseWithCbcDriver(
       solver, Indicator(num_candidates, packing),
       packing_value + 1e-9 * std::max(1.0, packing_value), 1e-9, deadline, setup_time);

@@ -23,7 +23,14 @@
 //      prunes by whole tracks; its optimum is the largest count, count*;
 //   2. add the row sum x_t = count* and minimise sum error_t x_t, from the
 //      best packing so far (a MIP start) and cut off at its total error.
-// Each phase runs CBC's standalone driver (CbcMain1, the code of the `cbc`
+// On programs of up to 20,000 candidates each phase first solves its LP
+// relaxation with Clp alone, which settles most small instances in
+// milliseconds: in phase 1 the floor of the relaxation's count bounds the
+// count, reached by the seed or by the relaxation's solution rounded (its
+// candidates by descending x, each that conflicts with none taken); in
+// phase 2 an integral relaxation is the least error, and so is a packing
+// within 1e-9 of its optimum. Only what that leaves open goes to the driver.
+// The driver is CBC's standalone one (CbcMain1, the code of the `cbc`
 // program, at its default settings): integer preprocessing, cut generators
 // with their management (clique cuts matter most for 3-set packing), the
 // primal heuristics (feasibility pump, RINS, diving...) and strong

@@ -132,6 +132,29 @@ TEST(ExactAssignerTest, AllConflictingCandidatesGiveTheCheapestSingleTrack) {
   }
 }
 
+TEST(ExactAssignerTest, AFractionalRelaxationBoundsTheCountByItsFloor) {
+  // Five candidates on the sensors of a 5-cycle, candidate i on sensors i
+  // and i + 1 (mod 5): the count relaxation's optimum is x = 1/2
+  // everywhere, 2.5 tracks, where a packing has at most 2 (two edges that
+  // share no sensor); the floor of the bound proves 2. With errors 1..5 the
+  // least error of 2 tracks is {0, 2}, 1 + 3; with the last candidate
+  // nearly free it is that one and one of the two edges it misses.
+  for (const std::vector<double>& errors :
+       {std::vector<double>{1, 2, 3, 4, 5}, std::vector<double>{1, 1, 1, 1, 1e-3}}) {
+    std::vector<CandidateTrack> tracks;
+    for (int i = 0; i < 5; ++i) {
+      tracks.push_back({std::min(i, (i + 1) % 5), std::max(i, (i + 1) % 5), i, errors[i]});
+    }
+    const CandidateSet cycle(5, 5, tracks);
+    const AssignmentResult result = SolveExactly(cycle, Objective::kMinError);
+    ExpectSolvedOptimally(result);
+    const testing::BruteForceOptimum optimum = testing::SolveByBruteForce(cycle);
+    EXPECT_EQ(result.num_tracks, 2);
+    EXPECT_EQ(result.track_ids, optimum.track_ids);
+    EXPECT_DOUBLE_EQ(result.total_error, optimum.total_error);
+  }
+}
+
 TEST(ExactAssignerTest, ConflictFreeCandidatesAreAllTaken) {
   // No two candidates share a sensor or a target, so the program has no row
   // at all; every candidate is a track.
