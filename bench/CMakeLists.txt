@@ -19,7 +19,8 @@ foa_set_warnings(foa_bench_runs)
 
 if(FOA_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
-  add_executable(foa_bench main.cc assigners_bench.cc metrics_bench.cc naive_two_local.cc)
+  add_executable(foa_bench main.cc assigners_bench.cc builder_bench.cc metrics_bench.cc
+                           naive_two_local.cc)
   target_link_libraries(foa_bench PRIVATE foa_bench_runs benchmark::benchmark)
   foa_set_warnings(foa_bench)
 

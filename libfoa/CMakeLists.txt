@@ -9,6 +9,7 @@ add_library(foa_core
   src/candidate_set.cc
   src/error_metric.cc
   src/geometry.cc
+  src/internal/visibility_index.cc
   src/input_error.cc
   src/logger.cc
   src/measurement_information.cc
@@ -22,7 +23,8 @@ add_library(foa::core ALIAS foa_core)
 set_target_properties(foa_core PROPERTIES EXPORT_NAME core OUTPUT_NAME foa_core)
 target_include_directories(foa_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(foa_core PUBLIC Eigen3::Eigen spdlog::spdlog Threads::Threads)
 foa_set_warnings(foa_core)
 

@@ -4,7 +4,7 @@
 
 namespace foa {
 
-bool Scene::Sees(int sensor_index, const Vec2& point) const {
+bool Scene::InView(int sensor_index, const Vec2& point) const {
   const Sensor& sensor = sensors[sensor_index];
   const Vec2 offset = point - sensor.position;
   const double distance = offset.norm();
@@ -13,6 +13,12 @@ bool Scene::Sees(int sensor_index, const Vec2& point) const {
     const double off_axis = WrapAngle(std::atan2(offset.y(), offset.x()) - sensor.heading);
     if (std::abs(off_axis) > 0.5 * sensor.field_of_view) return false;
   }
+  return true;
+}
+
+bool Scene::Sees(int sensor_index, const Vec2& point) const {
+  if (!InView(sensor_index, point)) return false;
+  const Sensor& sensor = sensors[sensor_index];
   for (const Occluder& occluder : occluders) {
     if (BlocksSight(occluder, sensor.position, point)) return false;
   }

@@ -11,6 +11,7 @@
 
 #include "foa/check.h"
 #include "foa/input_error.h"
+#include "internal/visibility_index.h"
 
 namespace foa {
 
@@ -49,14 +50,14 @@ CandidateSet ValidTrackBuilder::Build(const Scene& scene, std::span<const Target
     return InputError("scene", "/targets/" + std::to_string(target), what);
   };
 
-  // One target: its visible sensors, then all their pairs in one call.
+  // One target: the sensors that see it (through the index: only those in
+  // reach, tested only against the occluders in their way), then all their
+  // pairs in one call.
+  const internal::VisibilityIndex index(scene);
   auto build_target = [&](int target, std::vector<int>& visible, std::vector<double>& errors,
-                          long long* nanoseconds) {
+                          internal::VisibilityIndex::Scratch& scratch, long long* nanoseconds) {
     const TargetBelief& belief = beliefs[target];
-    visible.clear();
-    for (int sensor = 0; sensor < scene.num_sensors(); ++sensor) {
-      if (scene.Sees(sensor, belief.mean)) visible.push_back(sensor);
-    }
+    index.SensorsSeeing(belief.mean, &visible, &scratch);
     const long long pairs = NumPairs(visible.size());
     if (pairs > options_.max_pairs_per_target) {
       throw too_big(target, "seen by " + std::to_string(visible.size()) + " sensors, whose " +
@@ -94,10 +95,11 @@ CandidateSet ValidTrackBuilder::Build(const Scene& scene, std::span<const Target
   auto worker = [&] {
     std::vector<int> visible;
     std::vector<double> errors;
+    internal::VisibilityIndex::Scratch scratch;
     long long nanoseconds = 0;  // this thread's time in the metric
     try {
       for (int target = next_target++; target < num_targets; target = next_target++) {
-        build_target(target, visible, errors, &nanoseconds);
+        build_target(target, visible, errors, scratch, &nanoseconds);
       }
       metric_nanoseconds += nanoseconds;
     } catch (...) {

@@ -115,8 +115,11 @@ TEST(AssignBenchmarkTest, CertifiesEveryRowOfTheNearestFamily) {
   AssignerRegistry assigners;
   plugins::RegisterBuiltinAssigners(assigners);
   // 30 targets, 60 sensors, every pair of a target's 5 nearest: 10 a target.
-  const AssignBenchmarkResult result = RunAssignBenchmark(
-      {.targets = 30, .nearest = 5, .assigners = {"greedy", "lagrangian"}}, assigners);
+  AssignBenchmarkOptions options;
+  options.targets = 30;
+  options.nearest = 5;
+  options.assigners = {"greedy", "lagrangian"};
+  const AssignBenchmarkResult result = RunAssignBenchmark(options, assigners);
   EXPECT_FALSE(result.processor.empty());
   EXPECT_EQ(result.sensors, 60);
   EXPECT_EQ(result.targets, 30);
@@ -136,8 +139,8 @@ TEST(AssignBenchmarkTest, CertifiesEveryRowOfTheNearestFamily) {
   if (lagrangian.num_tracks == greedy.num_tracks) {
     EXPECT_LE(lagrangian.total_error, greedy.total_error * (1 + 1e-12));
   }
-  EXPECT_THROW(RunAssignBenchmark({.targets = 30, .assigners = {"no-such"}}, assigners),
-               InputError);
+  options.assigners = {"no-such"};
+  EXPECT_THROW(RunAssignBenchmark(options, assigners), InputError);
 }
 
 }  // namespace

@@ -200,6 +200,94 @@ TEST(ValidTrackBuilderTest, MatchesBruteForceOnRandomScenesForAnyThreadCount) {
   EXPECT_GT(counts.too_large, 200);
 }
 
+// Many sensors of short range over a large square, so that the builder's
+// spatial index (internal/visibility_index.h) has many cells: some sensors
+// of unlimited range, occluders from small to larger than the scene, targets
+// inside and outside the sensors' extent. `range_scale` shrinks every range,
+// down to where the index must cap its cell count.
+RandomInstance MakeSpreadInstance(std::uint64_t seed, double range_scale) {
+  std::mt19937_64 rng(seed);
+  auto uniform = [&rng](double lo, double hi) { return lo + (hi - lo) * Uniform01(rng); };
+  auto chance = [&](double p) { return Uniform01(rng) < p; };
+  auto point = [&] { return Vec2(uniform(-5, 45), uniform(-5, 45)); };
+  RandomInstance instance;
+  Scene& scene = instance.scene;
+  for (int i = 0; i < 300; ++i) {
+    Sensor sensor = chance(0.7) ? Sensor::Bearing(point()) : Sensor::Range(point());
+    sensor.heading = uniform(-4, 4);
+    sensor.field_of_view = chance(0.3) ? kTwoPi : uniform(0.5, 3.0);
+    sensor.max_range = chance(0.03) ? kInf : range_scale * uniform(1, 6);
+    scene.sensors.push_back(sensor);
+  }
+  for (int i = 0; i < 60; ++i) {
+    const Vec2 centre = point();
+    const double size = chance(0.05) ? uniform(30, 80) : uniform(0.1, 2);
+    switch (rng() % 3) {
+      case 0:
+        scene.occluders.push_back(
+            Segment{centre, centre + size * Vec2(uniform(-1, 1), uniform(-1, 1))});
+        break;
+      case 1:
+        scene.occluders.push_back(
+            Polygon{{centre, centre + Vec2(size, 0.1), centre + Vec2(0.2, size)}});
+        break;
+      default:
+        scene.occluders.push_back(Disc{centre, 0.3 * size});
+        break;
+    }
+  }
+  for (int k = 0; k < 80; ++k) instance.beliefs.push_back(At(point() * 1.2));
+  instance.threshold = kInf;
+  return instance;
+}
+
+TEST(ValidTrackBuilderTest, TheSpatialIndexGivesTheScansCandidates) {
+  // The builder finds each target's sensors through a grid of sensors and
+  // one of occluders; the oracle scans every sensor with Scene::Sees. Same
+  // candidates, in the same order, at every scale of range (1e-4: cells far
+  // smaller than the scene, which the index caps).
+  const MidpointMetric metric;
+  for (double range_scale : {1.0, 0.1, 1e-4}) {
+    int occluded = 0;  // (sensor, target) in view but hidden
+    int kept = 0;
+    for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+      const RandomInstance instance = MakeSpreadInstance(seed, range_scale);
+      const Scene& scene = instance.scene;
+      std::string why;
+      ASSERT_TRUE(scene.IsValid(&why)) << why;
+      std::vector<CandidateTrack> expected;
+      for (int k = 0; k < static_cast<int>(instance.beliefs.size()); ++k) {
+        const TargetBelief& belief = instance.beliefs[k];
+        std::vector<int> seen;
+        for (int s = 0; s < scene.num_sensors(); ++s) {
+          if (scene.Sees(s, belief.mean)) {
+            seen.push_back(s);
+          } else if (scene.InView(s, belief.mean)) {
+            ++occluded;
+          }
+        }
+        for (std::size_t i = 0; i < seen.size(); ++i) {
+          for (std::size_t j = i + 1; j < seen.size(); ++j) {
+            const double error =
+                metric.PairError(scene.sensors[seen[i]], scene.sensors[seen[j]], belief);
+            if (std::isfinite(error)) expected.push_back({seen[i], seen[j], k, error});
+          }
+        }
+      }
+      kept += static_cast<int>(expected.size());
+      for (int num_threads : {1, 2}) {
+        ExpectSameTracks(
+            Build(scene, instance.beliefs, metric, instance.threshold, num_threads), expected,
+            "range scale " + std::to_string(range_scale) + ", seed " + std::to_string(seed) + ", " +
+                std::to_string(num_threads) + " threads");
+      }
+    }
+    // Pairs were kept, and occluders hid sensors that had the target in view.
+    EXPECT_GT(kept, 100) << "range scale " << range_scale;
+    EXPECT_GT(occluded, 50) << "range scale " << range_scale;
+  }
+}
+
 // The metric sees exactly the sensors that see the target, ascending, with
 // room for NumPairs(m) errors; records what it was given.
 class RecordingMetric : public ErrorMetric {

@@ -29,6 +29,8 @@ struct Scene {
   // (occluder.h). A point at the sensor itself is seen; the metrics give it
   // an infinite error.
   bool Sees(int sensor, const Vec2& point) const;
+  // Sees() without the occluders: within range and field of view.
+  bool InView(int sensor, const Vec2& point) const;
 
   // Every sensor and occluder valid; otherwise the first offender in *why.
   bool IsValid(std::string* why) const;
