@@ -132,8 +132,11 @@ struct LpStart {
 //     relaxation of the lexicographic objective;
 //  2. LP diving rounds that optimum; the targets it leaves out are guided by
 //     the reduced costs, and the packing is polished into *best if better;
-//  3. when the answer has fewer tracks than U(0), the count program, whose
-//     prices prove the count bound;
+//  3. when the answer has fewer tracks than U(0), prices that prove the
+//     LP's most tracks, n: y = 0 (the targets), y = 1/2 (half the sensors)
+//     or, when the first optimum falls short, its duals over a missing
+//     track's cost (lp_prices.h, warning 5); the count program only where
+//     those do not prove n;
 //  4. for kMinError, the error program at the answer's count, for which the
 //     certificate speaks, unless that is n.
 // The LP gets half the time left, so that the price steps (the fallback)
@@ -168,10 +171,17 @@ LpStart SolveRelaxation(const CandidateSet& candidates, Objective objective,
     return start;
   }
   int n = goal;
+  std::vector<double> count_prices(candidates.num_sensors(), 0.0);
   if (lp.shortfall() > LpPrices::kIntegral) {
     n = static_cast<int>(std::floor(goal - lp.shortfall() + LpPrices::kIntegral));
+    count_prices = lp.count_prices();
     if (lp.Solve(Bound::kTotalError, n, deadline) != Status::kOptimal) return start;
+  } else if (goal < targets) {
+    for (int s = 0; s < candidates.num_sensors(); ++s) {
+      if (!candidates.of_sensor(s).empty()) count_prices[s] = 0.5;
+    }
   }
+  const int most = n;  // the LP's most tracks
   // Dive at n; if the answer falls short, dive again at its count (whose
   // prices the certificate needs anyway).
   std::vector<double> prices_at_n;
@@ -188,6 +198,11 @@ LpStart SolveRelaxation(const CandidateSet& candidates, Objective objective,
     if (lp.Solve(Bound::kTotalError, n, deadline) != Status::kOptimal) return start;
   }
   start.count_optimal = best->count() == targets;
+  if (!start.count_optimal &&
+      *EvaluateCertificate(candidates, {.count_prices = count_prices}, 0).upper_bound == most) {
+    start.count_prices = std::move(count_prices);
+    start.count_optimal = true;
+  }
   if (!start.count_optimal && search.in_time() &&
       lp.Solve(Bound::kTrackCount, 0, deadline) == Status::kOptimal) {
     start.count_prices = lp.prices();

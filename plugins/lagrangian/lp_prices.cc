@@ -147,6 +147,7 @@ LpPrices::Status LpPrices::Solve(PriceAscent::Bound bound, int num_tracks,
   if (status == Status::kFailed) {
     // The master's state says nothing: no prices from it.
     std::fill(prices_.begin(), prices_.end(), 0.0);
+    count_prices_.clear();
     support_.clear();
     return status;
   }
@@ -249,6 +250,13 @@ void LpPrices::Extract(PriceAscent::Bound bound) {
   value_ = bound == PriceAscent::Bound::kTrackCount ? -objective : objective * unit;
   const double* x = master_->primalColumnSolution();
   shortfall_ = bound == PriceAscent::Bound::kTotalError ? x[kShortfall] : 0.0;
+  count_prices_.clear();
+  if (shortfall_ > kIntegral) {
+    // The count row's dual is kMissingTrackCost here (header, warning 5).
+    for (int s = 0; s < candidates_.num_sensors(); ++s) {
+      count_prices_.push_back(prices_[s] / (scale_ * kMissingTrackCost));
+    }
+  }
   support_.clear();
   for (int column = kShortfall + 1; column <= num_columns(); ++column) {
     if (x[column] > kIntegral) support_.emplace_back(candidate_of_column_[column], x[column]);

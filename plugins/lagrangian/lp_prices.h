@@ -55,6 +55,11 @@
 //     pricing passes; a solve cut short returns kTimeLimitReached with the
 //     last master's prices (valid, weaker).
 //  4. Clp's simplex is deterministic: so are the prices and the dive.
+//  5. At a shortfall the count row's dual is the missing track's cost M, so
+//     the error program's duals over M are feasible for the count program
+//     but for each candidate's error over M: U(y / M) is the LP's most
+//     tracks plus at most the sum of one scaled error per target over M,
+//     which kMissingTrackCost keeps far below one track.
 #pragma once
 
 #include <chrono>
@@ -113,6 +118,11 @@ class LpPrices {
   // After an error Solve(): how many tracks short of `num_tracks` the
   // optimum is, each at kMissingTrackCost (0 when the LP holds them all).
   double shortfall() const { return shortfall_; }
+  // After an error Solve() whose optimum falls short: the sensor duals over
+  // a missing track's cost, count prices whose U(y) is the LP's most tracks,
+  // num_tracks - shortfall(), to within the errors' share (warning 5); so
+  // the count program need not be solved. Empty after any other Solve().
+  const std::vector<double>& count_prices() const { return count_prices_; }
   // After Solve(): the candidates with x_t > 0, by descending x_t (ties by
   // id), with their x_t.
   const std::vector<std::pair<int, double>>& support() const { return support_; }
@@ -154,6 +164,7 @@ class LpPrices {
   static constexpr int kShortfall = 0;    // the count row's shortfall column
   std::vector<int> candidate_of_column_;  // -1 for the shortfall
   std::vector<double> prices_;
+  std::vector<double> count_prices_;
   std::vector<std::pair<int, double>> support_;
   double value_ = 0.0;
   double shortfall_ = 0.0;

@@ -97,6 +97,51 @@ TEST(LpPricesTest, DualsMeetTheRelaxationsOptimum) {
             << " instances\n";
 }
 
+TEST(LpPricesTest, AShortfallsDualsProveTheCountProgramsBound) {
+  // At a shortfall the error program's duals over a missing track's cost
+  // prove the count program's bound: floor U(y) is its optimum's floor.
+  int short_of_goal = 0;
+  for (std::uint64_t seed = 0; seed < 30; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    const CandidateSet candidates =
+        seed % 2 == 0 ? testing::RandomCandidates(6 + static_cast<int>(seed % 4),
+                                                  6 + static_cast<int>(seed % 3), 0.3, seed)
+                      : testing::ScatteredCameraCandidates(
+                            {.num_targets = 10, .num_cameras = 12, .threshold = 0.1}, seed);
+    const testing::BruteForceOptimum optimum = testing::SolveByBruteForce(candidates);
+    LpPrices lp(candidates);
+    ASSERT_EQ(lp.Solve(Bound::kTrackCount, 0, Clock::time_point::max()),
+              LpPrices::Status::kOptimal);
+    EXPECT_TRUE(lp.count_prices().empty());
+    const double count_optimum = lp.value();
+    const long long proven =
+        *EvaluateCertificate(candidates, {.count_prices = lp.prices()}, 0).upper_bound;
+    const int goal = candidates.num_targets();
+    ASSERT_EQ(lp.Solve(Bound::kTotalError, goal, Clock::time_point::max()),
+              LpPrices::Status::kOptimal);
+    if (lp.shortfall() <= LpPrices::kIntegral) {
+      EXPECT_TRUE(lp.count_prices().empty());
+      continue;
+    }
+    ++short_of_goal;
+    const double shortfall = lp.shortfall();
+    const std::vector<double> count_prices = lp.count_prices();
+    // At the optimum's count the LP holds every track: no count prices.
+    ASSERT_EQ(lp.Solve(Bound::kTotalError, optimum.num_tracks, Clock::time_point::max()),
+              LpPrices::Status::kOptimal);
+    EXPECT_TRUE(lp.count_prices().empty());
+    // The error program's most tracks, goal - shortfall, are the count
+    // program's, and its count prices prove what the count program's do.
+    EXPECT_NEAR(goal - shortfall, count_optimum, 1e-6);
+    const CertifiedBounds bounds =
+        EvaluateCertificate(candidates, {.count_prices = count_prices}, optimum.num_tracks);
+    EXPECT_EQ(*bounds.upper_bound, proven);
+    EXPECT_GE(*bounds.upper_bound, optimum.num_tracks);
+  }
+  std::cout << "error programs short of every target: " << short_of_goal << " of 30\n";
+  EXPECT_GE(short_of_goal, 10);
+}
+
 TEST(LpPricesTest, PricesOfASolveCutShortStillProveValidBounds) {
   for (std::uint64_t seed = 0; seed < 10; ++seed) {
     const CandidateSet candidates = testing::RandomCandidates(10, 5, 0.4, seed);
