@@ -130,8 +130,12 @@ struct LpStart {
 //     costs far more than any error (lp_prices.h), so the optimum holds the
 //     most tracks the LP allows, n, and is then solved again at n: the
 //     relaxation of the lexicographic objective;
-//  2. LP diving rounds that optimum; the targets it leaves out are guided by
-//     the reduced costs, and the packing is polished into *best if better;
+//  2. that optimum rounded twice, each packing polished into *best if
+//     better: its support, by descending x_t, taken where still free; then,
+//     unless that packing holds n tracks within `gap` of the bound, LP
+//     diving (the dive and the support land on different packings of about
+//     the same quality, and either can be the better by a percent). The
+//     targets either leaves out are guided by the reduced costs;
 //  3. when the answer has fewer tracks than U(0), prices that prove the
 //     LP's most tracks, n: y = 0 (the targets), y = 1/2 (half the sensors)
 //     or, when the first optimum falls short, its duals over a missing
@@ -141,7 +145,7 @@ struct LpStart {
 //     certificate speaks, unless that is n.
 // The LP gets half the time left, so that the price steps (the fallback)
 // have the rest if it does not finish.
-LpStart SolveRelaxation(const CandidateSet& candidates, Objective objective,
+LpStart SolveRelaxation(const CandidateSet& candidates, Objective objective, double gap,
                         PrimalDualSearch& search, Clock::time_point time_limit, Answer* best) {
   LpStart start;
   if (candidates.empty() || !search.in_time()) return start;
@@ -185,13 +189,23 @@ LpStart SolveRelaxation(const CandidateSet& candidates, Objective objective,
   // Dive at n; if the answer falls short, dive again at its count (whose
   // prices the certificate needs anyway).
   std::vector<double> prices_at_n;
+  std::vector<int> support;
+  auto consider = [best](Answer rounded) {
+    if (rounded.IsBetterThan(*best)) *best = std::move(rounded);
+  };
   for (int dives = 0; dives < kMaxDives; ++dives) {
     prices_at_n = lp.prices();
     const PriceAscent at(candidates, Bound::kTotalError, n, prices_at_n);
-    const std::vector<int> dive = lp.Dive(deadline);
-    if (!search.in_time()) break;
-    const Answer rounded = search.Polish(search.Guided(at, dive));
-    if (rounded.IsBetterThan(*best)) *best = rounded;
+    support.clear();
+    for (const auto& [id, x] : lp.support()) support.push_back(id);
+    consider(search.Polish(search.Guided(at, support)));
+    const bool met =
+        best->count() == n && best->total_error - at.value() <= gap * best->total_error;
+    if (!met && search.in_time()) {
+      const std::vector<int> dive = lp.Dive(deadline);
+      if (!search.in_time()) break;
+      consider(search.Polish(search.Guided(at, dive)));
+    }
     if (best->count() == n || !search.in_time()) break;
     n = best->count();
     lp.AddColumns(best->packing);
@@ -283,7 +297,8 @@ std::vector<int> LagrangianAssigner::Assign(const AssignmentProblem& problem,
 
   // 2. The LP relaxation's exact duals (lp_prices.h): the best prices any
   //    certificate has, and a near-integral optimum to round.
-  const LpStart lp = SolveRelaxation(candidates, problem.objective, search, deadline, &best);
+  const LpStart lp =
+      SolveRelaxation(candidates, problem.objective, options_.gap, search, deadline, &best);
 
   // 3. The count: steps on U(y) until its floor is the answer's count.
   PriceAscent count(candidates, PriceAscent::Bound::kTrackCount, best.count(), lp.count_prices);

@@ -10,8 +10,10 @@
 //   2. the LP relaxation, solved exactly by column generation with Clp
 //      (lp_prices.h): its duals are the best prices any certificate has
 //      (the bounds equal the LP optima), and its optimum, at the most tracks
-//      the LP allows, is rounded by LP diving, the targets left over guided
-//      by its reduced costs, then repaired and polished by the searches;
+//      the LP allows, is rounded from its support (by descending x_t) and,
+//      unless that is within options.gap, by LP diving, the targets left
+//      over guided by its reduced costs, then repaired and polished by the
+//      searches; the count bound comes from the same solve's duals;
 //   3. the fallback where the LP gave no optimal prices (Clp failed, or it
 //      ran out of its half of the time limit): supergradient steps on U(y),
 //      the upper bound on the tracks, and (kMinError) on L_n(y), the lower
