@@ -196,6 +196,7 @@ LpStart SolveRelaxation(const CandidateSet& candidates, Objective objective, dou
   for (int dives = 0; dives < kMaxDives; ++dives) {
     prices_at_n = lp.prices();
     const PriceAscent at(candidates, Bound::kTotalError, n, prices_at_n);
+    if (!search.in_time()) break;
     support.clear();
     for (const auto& [id, x] : lp.support()) support.push_back(id);
     consider(search.Polish(search.Guided(at, support)));

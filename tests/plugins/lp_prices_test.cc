@@ -47,6 +47,13 @@ double ExpectFeasible(const CandidateSet& candidates, const LpPrices& lp, Bound 
   return bound == Bound::kTrackCount ? tracks : error;
 }
 
+// Even seeds: random candidates (density 0.3); odd seeds: `scattered`.
+CandidateSet MixedInstance(std::uint64_t seed, int num_sensors, int num_targets,
+                           const testing::ScatteredCameraFamily& scattered) {
+  return seed % 2 == 0 ? testing::RandomCandidates(num_sensors, num_targets, 0.3, seed)
+                       : testing::ScatteredCameraCandidates(scattered, seed);
+}
+
 // The unrounded bound at `prices`: U(y), or L_n(y) for n = num_tracks.
 double BoundAt(const CandidateSet& candidates, Bound bound, int num_tracks,
                const std::vector<double>& prices) {
@@ -58,10 +65,8 @@ TEST(LpPricesTest, DualsMeetTheRelaxationsOptimum) {
   for (std::uint64_t seed = 0; seed < 40; ++seed) {
     SCOPED_TRACE("seed " + std::to_string(seed));
     const CandidateSet candidates =
-        seed % 2 == 0 ? testing::RandomCandidates(8 + static_cast<int>(seed % 5),
-                                                  4 + static_cast<int>(seed % 3), 0.3, seed)
-                      : testing::ScatteredCameraCandidates(
-                            {.num_targets = 8, .num_cameras = 16, .threshold = 0.15}, seed);
+        MixedInstance(seed, 8 + static_cast<int>(seed % 5), 4 + static_cast<int>(seed % 3),
+                      {.num_targets = 8, .num_cameras = 16, .threshold = 0.15});
     const testing::BruteForceOptimum optimum = testing::SolveByBruteForce(candidates);
     const int n = optimum.num_tracks;
     LpPrices lp(candidates);
@@ -104,10 +109,8 @@ TEST(LpPricesTest, AShortfallsDualsProveTheCountProgramsBound) {
   for (std::uint64_t seed = 0; seed < 30; ++seed) {
     SCOPED_TRACE("seed " + std::to_string(seed));
     const CandidateSet candidates =
-        seed % 2 == 0 ? testing::RandomCandidates(6 + static_cast<int>(seed % 4),
-                                                  6 + static_cast<int>(seed % 3), 0.3, seed)
-                      : testing::ScatteredCameraCandidates(
-                            {.num_targets = 10, .num_cameras = 12, .threshold = 0.1}, seed);
+        MixedInstance(seed, 6 + static_cast<int>(seed % 4), 6 + static_cast<int>(seed % 3),
+                      {.num_targets = 10, .num_cameras = 12, .threshold = 0.1});
     const testing::BruteForceOptimum optimum = testing::SolveByBruteForce(candidates);
     LpPrices lp(candidates);
     ASSERT_EQ(lp.Solve(Bound::kTrackCount, 0, Clock::time_point::max()),
