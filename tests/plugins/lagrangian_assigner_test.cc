@@ -104,17 +104,23 @@ TEST(LagrangianAssignerTest, ProvesASmallGapWhereTheRelaxationIsTight) {
   // The 100-target instance of `foa bench assign` (seed 1): the LP optimum,
   // 0.53133, is within 0.04 % of the exact optimum, 0.53154 (`exact`), so
   // the exact LP duals prove nearly all of it and what gap remains is the
-  // answer's; the LP dive and the polish reach 0.5339 (0.48 %). Price steps
+  // answer's; the LP dive and the polish reach 0.5336 (0.42 %). Price steps
   // alone stop at a bound near 0.514 and an answer near 0.630 (18 %).
+  // At a gap of 1 % the support's rounding already meets it (0.5338,
+  // 0.46 %), and the dive is skipped: the same bound, the answer within it.
   const CandidateSet candidates = testing::NearestSensorCandidates(100, 20, /*seed=*/1);
-  const AssignmentResult answer =
-      LagrangianAssigner().Solve({.candidates = candidates, .objective = Objective::kMinError});
-  std::cout << "lagrangian on the nearest family, 100 targets: " << answer.BriefReport() << "\n";
-  EXPECT_EQ(answer.num_tracks, 100);
-  ASSERT_TRUE(answer.stats.lower_bound && answer.stats.gap);
-  EXPECT_GE(*answer.stats.lower_bound, 0.5313);
-  EXPECT_LE(*answer.stats.lower_bound, 0.53155);
-  EXPECT_LE(*answer.stats.gap, 0.01);
+  for (double gap : {1e-3, 1e-2}) {
+    const AssignmentResult answer =
+        LagrangianAssigner({.gap = gap})
+            .Solve({.candidates = candidates, .objective = Objective::kMinError});
+    std::cout << "lagrangian on the nearest family, 100 targets, gap " << gap << ": "
+              << answer.BriefReport() << "\n";
+    EXPECT_EQ(answer.num_tracks, 100);
+    ASSERT_TRUE(answer.stats.lower_bound && answer.stats.gap);
+    EXPECT_GE(*answer.stats.lower_bound, 0.5313);
+    EXPECT_LE(*answer.stats.lower_bound, 0.53155);
+    EXPECT_LE(*answer.stats.gap, 0.01);
+  }
 }
 
 TEST(LagrangianAssignerTest, NeverFewerTracksThanTwoLocalFromTheSameStart) {
