@@ -130,15 +130,22 @@ struct LpStart {
 //     costs far more than any error (lp_prices.h), so the optimum holds the
 //     most tracks the LP allows, n, and is then solved again at n: the
 //     relaxation of the lexicographic objective;
-//  2. LP diving rounds that optimum; the targets it leaves out are guided by
-//     the reduced costs, and the packing is polished into *best if better;
-//  3. when the answer has fewer tracks than U(0), the count program, whose
-//     prices prove the count bound;
+//  2. that optimum rounded twice, each packing polished into *best if
+//     better: its support, by descending x_t, taken where still free; then,
+//     unless that packing holds n tracks within `gap` of the bound, LP
+//     diving (the dive and the support land on different packings of about
+//     the same quality, and either can be the better by a percent). The
+//     targets either leaves out are guided by the reduced costs;
+//  3. when the answer has fewer tracks than U(0), prices that prove the
+//     LP's most tracks, n: y = 0 (the targets), y = 1/2 (half the sensors)
+//     or, when the first optimum falls short, its duals over a missing
+//     track's cost (lp_prices.h, warning 5); the count program only where
+//     those do not prove n;
 //  4. for kMinError, the error program at the answer's count, for which the
 //     certificate speaks, unless that is n.
 // The LP gets half the time left, so that the price steps (the fallback)
 // have the rest if it does not finish.
-LpStart SolveRelaxation(const CandidateSet& candidates, Objective objective,
+LpStart SolveRelaxation(const CandidateSet& candidates, Objective objective, double gap,
                         PrimalDualSearch& search, Clock::time_point time_limit, Answer* best) {
   LpStart start;
   if (candidates.empty() || !search.in_time()) return start;
@@ -168,26 +175,49 @@ LpStart SolveRelaxation(const CandidateSet& candidates, Objective objective,
     return start;
   }
   int n = goal;
+  std::vector<double> count_prices(candidates.num_sensors(), 0.0);
   if (lp.shortfall() > LpPrices::kIntegral) {
     n = static_cast<int>(std::floor(goal - lp.shortfall() + LpPrices::kIntegral));
+    count_prices = lp.count_prices();
     if (lp.Solve(Bound::kTotalError, n, deadline) != Status::kOptimal) return start;
+  } else if (goal < targets) {
+    for (int s = 0; s < candidates.num_sensors(); ++s) {
+      if (!candidates.of_sensor(s).empty()) count_prices[s] = 0.5;
+    }
   }
+  const int most = n;  // the LP's most tracks
   // Dive at n; if the answer falls short, dive again at its count (whose
   // prices the certificate needs anyway).
   std::vector<double> prices_at_n;
+  std::vector<int> support;
+  auto consider = [best](Answer rounded) {
+    if (rounded.IsBetterThan(*best)) *best = std::move(rounded);
+  };
   for (int dives = 0; dives < kMaxDives; ++dives) {
     prices_at_n = lp.prices();
     const PriceAscent at(candidates, Bound::kTotalError, n, prices_at_n);
-    const std::vector<int> dive = lp.Dive(deadline);
     if (!search.in_time()) break;
-    const Answer rounded = search.Polish(search.Guided(at, dive));
-    if (rounded.IsBetterThan(*best)) *best = rounded;
+    support.clear();
+    for (const auto& [id, x] : lp.support()) support.push_back(id);
+    consider(search.Polish(search.Guided(at, support)));
+    const bool met =
+        best->count() == n && best->total_error - at.value() <= gap * best->total_error;
+    if (!met && search.in_time()) {
+      const std::vector<int> dive = lp.Dive(deadline);
+      if (!search.in_time()) break;
+      consider(search.Polish(search.Guided(at, dive)));
+    }
     if (best->count() == n || !search.in_time()) break;
     n = best->count();
     lp.AddColumns(best->packing);
     if (lp.Solve(Bound::kTotalError, n, deadline) != Status::kOptimal) return start;
   }
   start.count_optimal = best->count() == targets;
+  if (!start.count_optimal &&
+      *EvaluateCertificate(candidates, {.count_prices = count_prices}, 0).upper_bound == most) {
+    start.count_prices = std::move(count_prices);
+    start.count_optimal = true;
+  }
   if (!start.count_optimal && search.in_time() &&
       lp.Solve(Bound::kTrackCount, 0, deadline) == Status::kOptimal) {
     start.count_prices = lp.prices();
@@ -268,7 +298,8 @@ std::vector<int> LagrangianAssigner::Assign(const AssignmentProblem& problem,
 
   // 2. The LP relaxation's exact duals (lp_prices.h): the best prices any
   //    certificate has, and a near-integral optimum to round.
-  const LpStart lp = SolveRelaxation(candidates, problem.objective, search, deadline, &best);
+  const LpStart lp =
+      SolveRelaxation(candidates, problem.objective, options_.gap, search, deadline, &best);
 
   // 3. The count: steps on U(y) until its floor is the answer's count.
   PriceAscent count(candidates, PriceAscent::Bound::kTrackCount, best.count(), lp.count_prices);
