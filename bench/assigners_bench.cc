@@ -56,7 +56,8 @@ void BM_Assign(benchmark::State& state, const char* name, const Parameters& para
     result = assigner->Solve({.candidates = candidates});
     benchmark::DoNotOptimize(result.num_tracks);
   }
-  Report(state, candidates, result.num_tracks, result.stats.improving_swaps.value_or(0));
+  Report(state, candidates, result.num_tracks,
+         result.stats.figures.Integer("improving_swaps").value_or(0));
 }
 
 // The paper's Table 4 written directly, from the same greedy start.

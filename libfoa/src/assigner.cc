@@ -1,6 +1,7 @@
 #include "foa/assigner.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <exception>
@@ -8,6 +9,7 @@
 #include <numeric>
 #include <sstream>
 #include <thread>
+#include <type_traits>
 
 #include "foa/candidate_components.h"
 #include "foa/check.h"
@@ -38,14 +40,78 @@ const char* SolveStatusName(SolveStatus status) {
   return "unknown";
 }
 
+namespace {
+
+// The names a figure may not take: AssignerStats' typed members, and the
+// members the assignment JSON's "stats" always has.
+constexpr std::array<std::string_view, 11> kTakenFigureNames = {
+    "status", "message",    "num_candidates",    "proven_optimal", "upper_bound",    "lower_bound",
+    "gap",    "components", "largest_component", "reassignments",  "penalized_error"};
+
+bool IsSnakeCase(std::string_view name) {
+  if (name.empty() || !(name[0] >= 'a' && name[0] <= 'z')) return false;
+  return std::all_of(name.begin(), name.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';
+  });
+}
+
+// The value of figure `name` when it is a T.
+template <typename T>
+std::optional<T> FindFigure(const std::vector<AssignerFigures::Figure>& figures,
+                            std::string_view name) {
+  for (const AssignerFigures::Figure& figure : figures) {
+    if (figure.name == name) {
+      const T* value = std::get_if<T>(&figure.value);
+      return value != nullptr ? std::optional<T>(*value) : std::nullopt;
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+void AssignerFigures::Put(std::string_view name, Value value, bool add) {
+  FOA_CHECK(IsSnakeCase(name)) << "figure name '" << name << "' is not snake_case";
+  FOA_CHECK(std::find(kTakenFigureNames.begin(), kTakenFigureNames.end(), name) ==
+            kTakenFigureNames.end())
+      << "figure name '" << name << "' is taken by a member of the stats";
+  auto figure = std::find_if(figures_.begin(), figures_.end(),
+                             [name](const Figure& entry) { return entry.name == name; });
+  if (figure == figures_.end()) {
+    figures_.push_back({std::string(name), value});
+  } else if (!add) {
+    figure->value = value;
+  } else {
+    FOA_CHECK(figure->value.index() == value.index())
+        << "figure '" << name << "' adds a count and a real quantity";
+    std::visit([&value](auto& sum) { sum += std::get<std::decay_t<decltype(sum)>>(value); },
+               figure->value);
+  }
+}
+
+void AssignerFigures::Add(const AssignerFigures& other) {
+  for (const Figure& figure : other.figures_) Put(figure.name, figure.value, /*add=*/true);
+}
+
+std::optional<long long> AssignerFigures::Integer(std::string_view name) const {
+  return FindFigure<long long>(figures_, name);
+}
+
+std::optional<double> AssignerFigures::Real(std::string_view name) const {
+  return FindFigure<double>(figures_, name);
+}
+
 std::string AssignmentResult::BriefReport() const {
   std::ostringstream out;
   out << SolveStatusName(status) << ": " << num_tracks << " tracks, total error " << total_error
       << ", max error " << max_error << ", " << untracked_targets.size() << " untracked, "
       << seconds << " s";
-  if (stats.improving_swaps) out << ", " << *stats.improving_swaps << " swaps";
   if (stats.proven_optimal) out << (*stats.proven_optimal ? ", proven optimal" : ", not proven");
   if (stats.gap) out << ", gap " << *stats.gap;
+  for (const AssignerFigures::Figure& figure : stats.figures.figures()) {
+    out << ", " << figure.name << " ";
+    std::visit([&out](auto value) { out << value; }, figure.value);
+  }
   if (!message.empty()) out << " (" << message << ")";
   return out.str();
 }
@@ -166,10 +232,6 @@ CandidateSet WithSwitchCost(const CandidateSet& candidates, std::span<const int>
   return CandidateSet(candidates.num_sensors(), candidates.num_targets(), std::move(tracks));
 }
 
-void AddTo(std::optional<long long>* sum, const std::optional<long long>& part) {
-  if (part) *sum = sum->value_or(0) + *part;
-}
-
 }  // namespace
 
 std::vector<int> Assigner::SolveWhole(const AssignmentProblem& problem,
@@ -286,10 +348,7 @@ std::vector<int> Assigner::SolveByComponents(const AssignmentProblem& problem,
       result->message = part_result.message;
     }
     const AssignerStats& part_stats = part_result.stats;
-    AddTo(&stats.improving_swaps, part_stats.improving_swaps);
-    AddTo(&stats.passes, part_stats.passes);
-    AddTo(&stats.nodes, part_stats.nodes);
-    AddTo(&stats.iterations, part_stats.iterations);
+    stats.figures.Add(part_stats.figures);
     if (part_stats.proven_optimal) {
       stats.proven_optimal = stats.proven_optimal.value_or(true) && *part_stats.proven_optimal;
     }

@@ -349,7 +349,7 @@ AssignerTraits ExactAssigner::traits() const {
 std::vector<int> ExactAssigner::Assign(const AssignmentProblem& problem,
                                        AssignmentResult* result) const {
   const CandidateSet& candidates = problem.candidates;
-  result->stats.nodes = 0;
+  result->stats.figures.Set("nodes", 0);
   if (candidates.empty()) {
     result->stats.proven_optimal = true;
     return {};
@@ -416,7 +416,7 @@ std::vector<int> ExactAssigner::Assign(const AssignmentProblem& problem,
     const double seed_value = -static_cast<double>(seed.size());
     const SearchOutcome most_tracks = MinimiseWithCbcDriver(solver, /*start=*/{}, seed_value - 0.5,
                                                             1.0 - 1e-6, deadline, setup_time);
-    result->stats.nodes = most_tracks.nodes;
+    result->stats.figures.Set("nodes", most_tracks.nodes);
     if (!most_tracks.solution.empty()) {
       const std::vector<int> found = MaximalPackingByPreference(candidates, most_tracks.solution);
       if (IsBetter(candidates, found, packing)) packing = found;
@@ -446,7 +446,7 @@ std::vector<int> ExactAssigner::Assign(const AssignmentProblem& problem,
   const SearchOutcome least_error = MinimiseWithCbcDriver(
       solver, Indicator(num_candidates, packing),
       packing_value + 1e-9 * std::max(1.0, packing_value), 1e-9, deadline, setup_time);
-  *result->stats.nodes += least_error.nodes;
+  result->stats.figures.Add("nodes", least_error.nodes);
   if (!least_error.solution.empty()) {
     const std::vector<int> found = MaximalPackingByPreference(candidates, least_error.solution);
     if (IsBetter(candidates, found, packing)) packing = found;

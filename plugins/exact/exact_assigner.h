@@ -71,7 +71,7 @@
 //  4. CBC prints nothing: its driver runs at log level 0 with every message
 //     handler silenced, so the command line's JSON on stdout stays clean;
 //     it installs no signal handler. Each Solve() builds its own CBC models.
-//  5. stats.nodes counts the branch-and-bound nodes of both phases, summed
+//  5. The figure "nodes" counts the branch-and-bound nodes of both phases, summed
 //     over the connected components of the candidates, which Solve() hands
 //     to it one at a time (decomposable; assigner.h), each a smaller program.
 #pragma once

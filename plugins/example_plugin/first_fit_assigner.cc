@@ -13,7 +13,7 @@ AssignerTraits FirstFitAssigner::traits() const {
 }
 
 std::vector<int> FirstFitAssigner::Assign(const AssignmentProblem& problem,
-                                          AssignmentResult* /*result*/) const {
+                                          AssignmentResult* result) const {
   const CandidateSet& candidates = problem.candidates;
   std::vector<bool> sensor_used(candidates.num_sensors(), false);
   std::vector<bool> target_used(candidates.num_targets(), false);
@@ -29,6 +29,8 @@ std::vector<int> FirstFitAssigner::Assign(const AssignmentProblem& problem,
   // Solve() checked that the warm start is a packing, so all of it fits.
   for (int id : problem.initial) keep_if_it_fits(id);
   for (int id = 0; id < candidates.size(); ++id) keep_if_it_fits(id);
+  // A figure of its own: "stats": {"skipped": ...} in the assignment JSON.
+  result->stats.figures.Set("skipped", candidates.size() - static_cast<int>(kept.size()));
   return kept;
 }
 

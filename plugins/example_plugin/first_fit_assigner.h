@@ -8,10 +8,13 @@
 // (else it would have been kept), and a kept track, with its two sensors and
 // one target, meets at most three optimal tracks, which are disjoint. O(N + S
 // + T) for N candidates, S sensors and T targets. Unlike Table 3's greedy it
-// ignores the errors: the input order is the priority.
+// ignores the errors: the input order is the priority. It reports one figure
+// of its own, "skipped": the candidates left out because they meet a kept
+// track.
 //
 //   foa::plugins::FirstFitAssigner assigner;
 //   foa::AssignmentResult result = assigner.Solve({.candidates = candidates});
+//   // result.stats.figures.Integer("skipped") == candidates.size() - result.num_tracks
 //
 // Warnings:
 //  1. max-tracks only; min-error is reported as an unsupported objective.

@@ -318,7 +318,7 @@ std::vector<int> LagrangianAssigner::Assign(const AssignmentProblem& problem,
   if (problem.objective == Objective::kMinError && result->certificate.error_prices.empty()) {
     result->certificate.error_prices = lp.error_prices;
   }
-  result->stats.iterations = steps;
+  result->stats.figures.Set("iterations", steps);
   // Past the deadline some search (the LP, a chain search) may have been cut
   // short even where no price loop noticed.
   if (stopped_by_time || !search.in_time()) {

@@ -138,7 +138,7 @@ std::vector<int> LinePtasAssigner::Assign(const AssignmentProblem& problem,
         }
         LinePtasSearch search = RunLinePtas(SortLine(camera_line.positions, camera_line.depths),
                                             options_.epsilon, deadline);
-        outcome->stats.nodes = search.matrices;
+        outcome->stats.figures.Set("nodes", search.matrices);
         if (!search.complete) {
           outcome->status = SolveStatus::kTimeLimitReached;
           outcome->message = "time limit reached after " + std::to_string(search.matrices) +

@@ -9,7 +9,7 @@
 //   foa::AssignmentResult result = ptas.Solve(
 //       {.candidates = candidates, .objective = foa::Objective::kMinError,
 //        .scene = &scene, .beliefs = beliefs, .time_limit_seconds = 10});
-//   // result.stats.nodes: the edge-type matrices evaluated.
+//   // result.stats.figures "nodes": the edge-type matrices evaluated.
 //
 // Guarantees, what is proven and what is measured:
 //  * Factor 2, always (declared min_error_ratio): the diagonal T, tried
@@ -50,7 +50,7 @@
 //     extent of the mean gap.
 //  2. Pruning, depth-0 targets and warm starts as line-2approx (warnings
 //     2-4 there).
-//  3. stats.nodes counts the edge-type matrices evaluated, the diagonal
+//  3. The figure "nodes" counts the edge-type matrices evaluated, the diagonal
 //     one's first evaluation included.
 #pragma once
 

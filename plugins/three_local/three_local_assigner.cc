@@ -550,8 +550,8 @@ std::vector<int> ThreeLocalAssigner::Assign(const AssignmentProblem& problem,
     result->status = SolveStatus::kTimeLimitReached;
     result->message = "time limit reached after " + std::to_string(passes) + " passes";
   }
-  result->stats.improving_swaps = swaps;
-  result->stats.passes = passes;
+  result->stats.figures.Set("improving_swaps", swaps);
+  result->stats.figures.Set("passes", passes);
   return search.packing();
 }
 

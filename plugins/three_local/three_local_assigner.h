@@ -17,7 +17,7 @@
 //   foa::plugins::ThreeLocalAssigner three_local;                // swap size 3
 //   foa::plugins::ThreeLocalAssigner four({.swap_size = 4});
 //   foa::AssignmentResult result = three_local.Solve({.candidates = candidates});
-//   // result.stats.improving_swaps, result.stats.passes
+//   // result.stats.figures: "improving_swaps", "passes"
 //
 // Guarantee, for kMaxTracks: OPT count / our count <= 9/5 with swap size 3
 // and <= 5/3 with swap size 4 (max_tracks_ratio). Source: Hurkens and
@@ -88,8 +88,8 @@
 //     t-locally optimal.
 //  3. Deterministic: the answer depends only on the candidates, the warm
 //     start and the options.
-//  4. stats.improving_swaps counts both kinds of swap (count and error);
-//     stats.passes counts both kinds of pass.
+//  4. The figure "improving_swaps" counts both kinds of swap (count and error);
+//     "passes" both kinds of pass.
 #pragma once
 
 #include <string>

@@ -150,8 +150,8 @@ std::vector<int> TwoLocalAssigner::Assign(const AssignmentProblem& problem,
       break;
     }
   }
-  result->stats.improving_swaps = swaps;
-  result->stats.passes = passes;
+  result->stats.figures.Set("improving_swaps", swaps);
+  result->stats.figures.Set("passes", passes);
   return search.packing();
 }
 

@@ -8,7 +8,7 @@
 //
 //   foa::plugins::TwoLocalAssigner two_local;
 //   foa::AssignmentResult result = two_local.Solve({.candidates = candidates});
-//   // result.stats.improving_swaps, result.stats.passes
+//   // result.stats.figures: "improving_swaps", "passes"
 //
 // Guarantee: at least half the most tracks, max_tracks_ratio = 2. Proof, for
 // k-set packing (k = 3 here: two sensors and a target): every optimal track

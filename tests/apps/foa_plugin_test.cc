@@ -54,7 +54,8 @@ TEST_F(FoaTest, SolveUsesThePluginMetric) {
 }
 
 // explicit_small.json in id order: tracks 0 = (0, 1) -> 0 and 1 = (2, 3) -> 1
-// fit, the other three meet them; total 1.0 + 1.5.
+// fit, the other three meet them; total 1.0 + 1.5. The plugin's own figure,
+// the 3 skipped, comes last in stats.
 TEST_F(FoaTest, SolveUsesThePluginAssigner) {
   const Outcome outcome =
       Run({"solve", kExplicit, "--assigner", "first-fit", "--plugin", kExample});
@@ -64,6 +65,9 @@ TEST_F(FoaTest, SolveUsesThePluginAssigner) {
   EXPECT_EQ(json["num_tracks"], 2);
   EXPECT_EQ(json["total_error"], 2.5);
   EXPECT_EQ(json["untracked_targets"], nlohmann::json({2}));
+  EXPECT_EQ(json["stats"]["skipped"], 3);
+  EXPECT_NE(outcome.out.find("\"num_candidates\": 5,\n    \"skipped\": 3\n  }"), std::string::npos)
+      << outcome.out;
 }
 
 TEST_F(FoaTest, ExperimentsRunThePluginAssigner) {

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
 #include <vector>
 
 #include "foa/check.h"
@@ -138,7 +139,9 @@ TEST(CountReassignmentsTest, ComparesPairsRegardlessOfOrderAndCountsDroppedTarge
 }
 
 // A decomposable assigner that records the problems Solve() hands it and
-// answers with nothing.
+// answers with nothing, reporting the figures "calls" (1) and "candidates"
+// (their count, as a real quantity), and proven_optimal true exactly when a
+// problem has more than one candidate.
 class RecordingAssigner : public Assigner {
  public:
   AssignerTraits traits() const override {
@@ -152,9 +155,13 @@ class RecordingAssigner : public Assigner {
   mutable std::vector<double> time_limits_seen;
 
  protected:
-  std::vector<int> Assign(const AssignmentProblem& problem, AssignmentResult*) const override {
+  std::vector<int> Assign(const AssignmentProblem& problem,
+                          AssignmentResult* result) const override {
     candidates_seen.push_back(&problem.candidates);
     time_limits_seen.push_back(problem.time_limit_seconds);
+    result->stats.figures.Set("calls", 1);
+    result->stats.figures.Set("candidates", static_cast<double>(problem.candidates.size()));
+    result->stats.proven_optimal = problem.candidates.size() > 1;
     return {};
   }
 };
@@ -180,6 +187,68 @@ TEST(AssignerTest, ComponentsAreSolvedAlone) {
   EXPECT_NE(assigner.candidates_seen[0], &candidates);
   EXPECT_EQ(result.stats.components, 2);
   EXPECT_EQ(result.stats.largest_component, 2);
+}
+
+// The parts' figures add up; proven_optimal holds only if it holds for
+// each part (the part of target 0 has one candidate, so not there).
+TEST(AssignerTest, ThePartsFiguresAreSummed) {
+  const CandidateSet candidates(6, 4, {{0, 1, 0, 0.5}, {2, 3, 1, 1.0}, {2, 4, 2, 1.0}});
+  const AssignmentResult result = RecordingAssigner().Solve({.candidates = candidates});
+  EXPECT_EQ(result.stats.figures.Integer("calls"), 2);
+  EXPECT_EQ(result.stats.figures.Real("candidates"), 3.0);
+  EXPECT_EQ(result.stats.proven_optimal, false);
+  const AssignmentResult whole = RecordingAssigner().Solve(
+      {.candidates = CandidateSet(4, 2, {{0, 1, 0, 1.0}, {1, 2, 1, 1.0}})});
+  EXPECT_EQ(whole.stats.figures.Integer("calls"), 1);
+  EXPECT_EQ(whole.stats.proven_optimal, true);
+}
+
+TEST(AssignerFiguresTest, KeepsTheOrderFirstSetAndTheKind) {
+  AssignerFigures figures;
+  EXPECT_TRUE(figures.empty());
+  figures.Set("nodes", 7);
+  figures.Set("lp_seconds", 0.25);
+  figures.Set("nodes", 9);  // replaced in its place
+  figures.Add("lp_seconds", 0.5);
+  figures.Add("cuts", 3);  // absent: set
+  ASSERT_EQ(figures.figures().size(), 3u);
+  EXPECT_EQ(figures.figures()[0].name, "nodes");
+  EXPECT_EQ(figures.figures()[1].name, "lp_seconds");
+  EXPECT_EQ(figures.figures()[2].name, "cuts");
+  EXPECT_EQ(figures.Integer("nodes"), 9);
+  EXPECT_EQ(figures.Real("lp_seconds"), 0.75);
+  EXPECT_EQ(figures.Integer("cuts"), 3);
+  // Each kind is read as itself only.
+  EXPECT_FALSE(figures.Real("nodes").has_value());
+  EXPECT_FALSE(figures.Integer("lp_seconds").has_value());
+  EXPECT_FALSE(figures.Integer("absent").has_value());
+
+  AssignerFigures more;
+  more.Set("cuts", 2);
+  more.Set("rounds", 1);
+  figures.Add(more);
+  EXPECT_EQ(figures.Integer("cuts"), 5);
+  EXPECT_EQ(figures.Integer("rounds"), 1);
+  EXPECT_EQ(figures.figures().back().name, "rounds");
+}
+
+TEST(AssignerFiguresTest, ANameThatIsNotSnakeCaseOrIsTakenIsABrokenInvariant) {
+  AssignerFigures figures;
+  for (const char* name : {"", "Nodes", "2nd", "lp-seconds", "with space"}) {
+    EXPECT_THROW(figures.Set(name, 1), InvariantError) << name;
+  }
+  for (const char* name : {"status", "num_candidates", "gap", "upper_bound", "reassignments"}) {
+    EXPECT_THROW(figures.Set(name, 1), InvariantError) << name;
+  }
+  figures.Set("nodes", 1);
+  EXPECT_THROW(figures.Add("nodes", 0.5), InvariantError);  // a count plus a real
+  EXPECT_EQ(figures.Integer("nodes"), 1);
+}
+
+TEST(AssignerFiguresTest, TheBriefReportListsThem) {
+  const CandidateSet candidates(4, 2, {{0, 1, 0, 1.0}, {1, 2, 1, 1.0}});
+  const std::string report = RecordingAssigner().Solve({.candidates = candidates}).BriefReport();
+  EXPECT_NE(report.find(", proven optimal, calls 1, candidates 2"), std::string::npos) << report;
 }
 
 TEST(IsPackingTest, NamesTheFirstOffence) {

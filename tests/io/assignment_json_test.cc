@@ -66,8 +66,8 @@ void ExpectError(const std::string& text, const std::string& pointer, const std:
 TEST(FormatAssignmentTest, WritesEveryField) {
   const CandidateSet candidates = Candidates();
   AssignerStats stats;
-  stats.improving_swaps = 3;
-  stats.passes = 2;
+  stats.figures.Set("improving_swaps", 3);
+  stats.figures.Set("passes", 2);
   const AssignmentResult result = SolveWith(candidates, {3, 1}, stats);
   const nlohmann::json json =
       nlohmann::json::parse(FormatAssignment(result, candidates, "2-local", Objective::kMaxTracks));
@@ -101,7 +101,7 @@ TEST(FormatAssignmentTest, ExactStatsAndMessage) {
   const CandidateSet candidates = Candidates();
   AssignerStats stats;
   stats.proven_optimal = false;
-  stats.nodes = 1234;
+  stats.figures.Set("nodes", 1234);
   const AssignmentResult result = FixedAssigner({0}, stats, "time limit \"1 s\" reached")
                                       .Solve(AssignmentProblem{.candidates = candidates});
   const nlohmann::json json =
@@ -111,6 +111,55 @@ TEST(FormatAssignmentTest, ExactStatsAndMessage) {
   EXPECT_EQ(json["stats"]["nodes"], 1234);
   // Quotes in the message are escaped, so the file stays valid JSON.
   EXPECT_EQ(json["stats"]["message"], "time limit \"1 s\" reached");
+}
+
+// docs/formats.md lists the stats members in this order, whether foa or the
+// assigner reports them; an assigner's own figures follow in the order it
+// set them, counts as integers, real quantities as numbers.
+TEST(FormatAssignmentTest, StatsComeInTheDocumentedOrderThenTheAssignersOwnFigures) {
+  const CandidateSet candidates = Candidates();
+  AssignmentResult result;
+  result.status = SolveStatus::kTimeLimitReached;
+  result.message = "stopped";
+  AssignerStats& stats = result.stats;
+  stats.figures.Set("own_real", 0.5);
+  stats.figures.Set("iterations", 4);
+  stats.figures.Set("nodes", 3);
+  stats.figures.Set("own_count", 7);
+  stats.figures.Set("passes", 2);
+  stats.figures.Set("improving_swaps", 1);
+  stats.penalized_error = 2.5;
+  stats.reassignments = 0;
+  stats.largest_component = 3;
+  stats.components = 1;
+  stats.gap = 0.25;
+  stats.lower_bound = 1.5;
+  stats.upper_bound = 3;
+  stats.proven_optimal = false;
+  const std::string text = FormatAssignment(result, candidates, "mine", Objective::kMinError);
+  const std::string expected = R"(  "stats": {
+    "status": "time-limit-reached",
+    "message": "stopped",
+    "num_candidates": 5,
+    "improving_swaps": 1,
+    "passes": 2,
+    "proven_optimal": false,
+    "nodes": 3,
+    "upper_bound": 3,
+    "lower_bound": 1.5,
+    "gap": 0.25,
+    "iterations": 4,
+    "components": 1,
+    "largest_component": 3,
+    "reassignments": 0,
+    "penalized_error": 2.5,
+    "own_real": 0.5,
+    "own_count": 7
+  }
+}
+)";
+  ASSERT_GE(text.size(), expected.size());
+  EXPECT_EQ(text.substr(text.size() - expected.size()), expected) << text;
 }
 
 TEST(FormatAssignmentTest, EmptyAssignment) {

@@ -30,7 +30,7 @@ void ExpectSolvedOptimally(const AssignmentResult& result) {
   EXPECT_EQ(result.status, SolveStatus::kSolved) << result.message;
   ASSERT_TRUE(result.stats.proven_optimal.has_value());
   EXPECT_TRUE(*result.stats.proven_optimal);
-  EXPECT_TRUE(result.stats.nodes.has_value());
+  EXPECT_TRUE(result.stats.figures.Integer("nodes").has_value());
 }
 
 TEST(ExactAssignerTest, TraitsClaimExactnessForBothObjectives) {
@@ -158,7 +158,7 @@ TEST(ExactAssignerTest, EmptyCandidateSetGivesAnEmptyAnswer) {
   ExpectSolvedOptimally(result);
   EXPECT_TRUE(result.track_ids.empty());
   EXPECT_EQ(result.untracked_targets, (std::vector<int>{0, 1}));
-  EXPECT_EQ(*result.stats.nodes, 0);
+  EXPECT_EQ(*result.stats.figures.Integer("nodes"), 0);
 }
 
 TEST(ExactAssignerTest, AWarmStartDoesNotChangeTheOptimum) {
@@ -199,7 +199,7 @@ TEST(ExactAssignerTest, TinyTimeLimitStillGivesAConsistentPacking) {
     ExpectPacking(*candidates, result);
     EXPECT_GE(result.num_tracks, CheapestFirstCount(*candidates));
     ASSERT_TRUE(result.stats.proven_optimal.has_value());
-    EXPECT_TRUE(result.stats.nodes.has_value());
+    EXPECT_TRUE(result.stats.figures.Integer("nodes").has_value());
     if (*result.stats.proven_optimal) {
       EXPECT_EQ(result.status, SolveStatus::kSolved);
       EXPECT_TRUE(result.message.empty());

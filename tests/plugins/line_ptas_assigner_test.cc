@@ -183,11 +183,11 @@ TEST(LinePtasAssignerTest, AgainstTheExactOptimumForSeveralEpsilon) {
         EXPECT_NEAR(ratio, 1.0, 1e-6);
       }
       EXPECT_GE(ratio, 1 - 1e-6);
-      ASSERT_TRUE(result.stats.nodes.has_value());
+      ASSERT_TRUE(result.stats.figures.Integer("nodes").has_value());
       const std::vector<int> sizes = BlockSizes(k, PtasBlocks(k, epsilon));
-      EXPECT_EQ(*result.stats.nodes, 1 + CountEdgeTypeMatrices(sizes, sizes));
+      EXPECT_EQ(*result.stats.figures.Integer("nodes"), 1 + CountEdgeTypeMatrices(sizes, sizes));
       worst = std::max(worst, ratio);
-      most_matrices = std::max(most_matrices, *result.stats.nodes);
+      most_matrices = std::max(most_matrices, *result.stats.figures.Integer("nodes"));
     }
     // 1 + O(epsilon) is the paper's claim, with an unstated constant: the
     // worst ratio is printed, the proven bounds above are asserted.
@@ -219,8 +219,8 @@ TEST(LinePtasAssignerTest, TheTimeLimitReturnsTheBestSoFarWithinTwo) {
   EXPECT_EQ(result.status, SolveStatus::kTimeLimitReached);
   EXPECT_NE(result.message.find("time limit reached"), std::string::npos) << result.message;
   EXPECT_EQ(result.num_tracks, 16);
-  ASSERT_TRUE(result.stats.nodes.has_value());
-  EXPECT_LT(*result.stats.nodes, 10147);
+  ASSERT_TRUE(result.stats.figures.Integer("nodes").has_value());
+  EXPECT_LT(*result.stats.figures.Integer("nodes"), 10147);
   const AssignmentResult table1 = testing::SolveInstance(LineTwoApproxAssigner(), instance);
   EXPECT_LE(result.total_error, table1.total_error * (1 + kSlack));
 }

@@ -182,16 +182,19 @@ TEST(ExamplePluginTest, FirstFitPassesTheAssignerConformanceKit) {
 }
 
 // The candidates of tests/data/explicit_small.json. In id order, 0 = (0, 1)
-// -> 0 and 1 = (2, 3) -> 1 fit; 2, 3 and 4 each meet one of them. From the
-// warm start {2} = (1, 2) -> 2, every other candidate meets it: 0 and 4 on
-// sensor 1, 1 on sensor 2, 3 on target 2.
+// -> 0 and 1 = (2, 3) -> 1 fit; 2, 3 and 4 each meet one of them, so 3 are
+// skipped. From the warm start {2} = (1, 2) -> 2, every other candidate
+// meets it: 0 and 4 on sensor 1, 1 on sensor 2, 3 on target 2, so 4 are.
 TEST(ExamplePluginTest, FirstFitKeepsTheWarmStartThenTakesCandidatesInIdOrder) {
   const CandidateSet candidates(
       4, 3, {{0, 1, 0, 1.0}, {2, 3, 1, 1.5}, {1, 2, 2, 0.25}, {0, 3, 2, 0.75}, {1, 3, 0, 2.0}});
   const std::unique_ptr<Assigner> assigner = WithExample().assigners.Create("first-fit");
-  EXPECT_EQ(assigner->Solve({.candidates = candidates}).track_ids, std::vector<int>({0, 1}));
-  EXPECT_EQ(assigner->Solve({.candidates = candidates, .initial = {2}}).track_ids,
-            std::vector<int>({2}));
+  const AssignmentResult cold = assigner->Solve({.candidates = candidates});
+  EXPECT_EQ(cold.track_ids, std::vector<int>({0, 1}));
+  EXPECT_EQ(cold.stats.figures.Integer("skipped"), 3);
+  const AssignmentResult warm = assigner->Solve({.candidates = candidates, .initial = {2}});
+  EXPECT_EQ(warm.track_ids, std::vector<int>({2}));
+  EXPECT_EQ(warm.stats.figures.Integer("skipped"), 4);
 }
 
 // The plugin carries its own copy of foa::core; the entry point hands it the

@@ -27,8 +27,8 @@ AssignmentResult Solve(const CandidateSet& candidates, int swap_size = 3,
   AssignmentResult result = ThreeLocalAssigner({.swap_size = swap_size}).Solve(problem);
   EXPECT_EQ(result.status, SolveStatus::kSolved) << result.message;
   testing::ExpectConsistentResult(problem, result);
-  EXPECT_TRUE(result.stats.improving_swaps.has_value());
-  EXPECT_TRUE(result.stats.passes.has_value());
+  EXPECT_TRUE(result.stats.figures.Integer("improving_swaps").has_value());
+  EXPECT_TRUE(result.stats.figures.Integer("passes").has_value());
   return result;
 }
 
@@ -141,7 +141,7 @@ TEST(ThreeLocalAssignerTest, TwoOutThreeInFreesWhatTwoLocalCannot) {
   EXPECT_EQ(two_local.track_ids, (std::vector<int>{0, 1}));
   const AssignmentResult result = Solve(candidates);
   EXPECT_EQ(result.track_ids, (std::vector<int>{4, 2, 3}));  // t0, t2, t3
-  EXPECT_EQ(result.stats.improving_swaps, 1);
+  EXPECT_EQ(result.stats.figures.Integer("improving_swaps"), 1);
   EXPECT_EQ(testing::SolveByBruteForce(candidates).num_tracks, 3);
 }
 
@@ -152,7 +152,7 @@ TEST(ThreeLocalAssignerTest, ReachesTheOptimumWhereTwoLocalHasHalf) {
   EXPECT_EQ(TwoLocalAssigner().Solve({.candidates = candidates}).num_tracks, 2);
   const AssignmentResult result = Solve(candidates);
   EXPECT_EQ(result.track_ids, (std::vector<int>{4, 5, 2, 3}));  // t0, t1, t2, t3
-  EXPECT_EQ(result.stats.improving_swaps, 1);
+  EXPECT_EQ(result.stats.figures.Integer("improving_swaps"), 1);
   EXPECT_FALSE(FindSwapByBruteForce(candidates, result.track_ids, 4).has_value());
 }
 
@@ -184,7 +184,7 @@ TEST(ThreeLocalAssignerTest, SwapSizeFourFindsAThreeOutFourInSwap) {
   EXPECT_TRUE(FindSwapByBruteForce(candidates, three.track_ids, 4).has_value());
   const AssignmentResult four = Solve(candidates, 4);
   EXPECT_EQ(four.track_ids, (std::vector<int>{3, 4, 5, 6}));  // t2, t3, t4, t5
-  EXPECT_EQ(four.stats.improving_swaps, 1);
+  EXPECT_EQ(four.stats.figures.Integer("improving_swaps"), 1);
   EXPECT_EQ(testing::SolveByBruteForce(candidates).num_tracks, 4);
 }
 
@@ -216,7 +216,7 @@ TEST(ThreeLocalAssignerTest, RandomInstancesAreLocallyOptimalAndWithinTheRatio) 
       const CandidateSet candidates = SmallInstance(seed);
       const int optimum = testing::SolveByBruteForce(candidates).num_tracks;
       const AssignmentResult result = Solve(candidates, swap_size);
-      swaps += *result.stats.improving_swaps;
+      swaps += *result.stats.figures.Integer("improving_swaps");
       const std::optional<Swap> swap =
           FindSwapByBruteForce(candidates, result.track_ids, swap_size);
       ASSERT_FALSE(swap.has_value()) << Describe(swap);
@@ -288,7 +288,7 @@ TEST(ThreeLocalAssignerTest, MovesATargetToACheaperPair) {
   const CandidateSet candidates(3, 1, {{0, 1, 0, 0.9}, {0, 2, 0, 0.4}});
   const AssignmentResult result = Solve(candidates, 3, {0}, Objective::kMinError);
   EXPECT_EQ(result.track_ids, (std::vector<int>{1}));
-  EXPECT_EQ(result.stats.improving_swaps, 1);
+  EXPECT_EQ(result.stats.figures.Integer("improving_swaps"), 1);
 }
 
 TEST(ThreeLocalAssignerTest, BothObjectivesGiveTheSameAnswer) {
@@ -306,7 +306,7 @@ TEST(ThreeLocalAssignerTest, KeepsAnOptimalWarmStart) {
     const CandidateSet candidates = testing::RandomCandidates(9, 5, 0.25, seed);
     const testing::BruteForceOptimum optimum = testing::SolveByBruteForce(candidates);
     const AssignmentResult result = Solve(candidates, 4, optimum.track_ids);
-    EXPECT_EQ(result.stats.improving_swaps, 0) << "seed " << seed;
+    EXPECT_EQ(result.stats.figures.Integer("improving_swaps"), 0) << "seed " << seed;
     EXPECT_EQ(result.num_tracks, optimum.num_tracks);
     EXPECT_NEAR(result.total_error, optimum.total_error, testing::ErrorSlack(optimum.total_error));
   }
@@ -319,7 +319,8 @@ TEST(ThreeLocalAssignerTest, IsDeterministic) {
     const AssignmentResult first = Solve(candidates, swap_size);
     const AssignmentResult second = Solve(copy, swap_size);
     EXPECT_EQ(first.track_ids, second.track_ids);
-    EXPECT_EQ(first.stats.improving_swaps, second.stats.improving_swaps);
+    EXPECT_EQ(first.stats.figures.Integer("improving_swaps"),
+              second.stats.figures.Integer("improving_swaps"));
   }
 }
 
@@ -330,8 +331,9 @@ TEST(ThreeLocalAssignerTest, LargeInstanceGainsOverTwoLocal) {
   const AssignmentResult three = Solve(candidates, 3);
   const AssignmentResult four = Solve(candidates, 4);
   std::cout << "2-local " << two_local.num_tracks << " tracks, 3-local " << three.num_tracks << " ("
-            << *three.stats.improving_swaps << " swaps, " << *three.stats.passes
-            << " passes), swap size 4 " << four.num_tracks << "\n";
+            << *three.stats.figures.Integer("improving_swaps") << " swaps, "
+            << *three.stats.figures.Integer("passes") << " passes), swap size 4 " << four.num_tracks
+            << "\n";
   EXPECT_GE(three.num_tracks, two_local.num_tracks);
   EXPECT_GE(four.num_tracks, three.num_tracks - three.num_tracks / 100);
 }
@@ -352,7 +354,7 @@ TEST(ThreeLocalAssignerTest, EmptyCandidateSet) {
   const CandidateSet candidates(4, 2, {});
   const AssignmentResult result = Solve(candidates);
   EXPECT_EQ(result.num_tracks, 0);
-  EXPECT_EQ(result.stats.improving_swaps, 0);
+  EXPECT_EQ(result.stats.figures.Integer("improving_swaps"), 0);
 }
 
 TEST(ThreeLocalAssignerTest, TraitsStateTheRatioOfTheSwapSize) {

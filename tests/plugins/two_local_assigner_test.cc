@@ -23,8 +23,8 @@ AssignmentResult Solve(const CandidateSet& candidates, std::vector<int> initial 
   AssignmentResult result = TwoLocalAssigner().Solve(problem);
   EXPECT_EQ(result.status, SolveStatus::kSolved) << result.message;
   testing::ExpectConsistentResult(problem, result);
-  EXPECT_TRUE(result.stats.improving_swaps.has_value());
-  EXPECT_TRUE(result.stats.passes.has_value());
+  EXPECT_TRUE(result.stats.figures.Integer("improving_swaps").has_value());
+  EXPECT_TRUE(result.stats.figures.Integer("passes").has_value());
   return result;
 }
 
@@ -129,8 +129,8 @@ TEST(TwoLocalAssignerTest, SwapsTheMiddleOfAChainForItsEnds) {
   const AssignmentResult result = Solve(candidates);
   EXPECT_EQ(result.track_ids, (std::vector<int>{0, 2}));
   EXPECT_DOUBLE_EQ(result.total_error, 0.5 + 0.6);
-  EXPECT_EQ(result.stats.improving_swaps, 1);
-  EXPECT_EQ(result.stats.passes, 2);
+  EXPECT_EQ(result.stats.figures.Integer("improving_swaps"), 1);
+  EXPECT_EQ(result.stats.figures.Integer("passes"), 2);
 }
 
 TEST(TwoLocalAssignerTest, RecoversWhatGreedyLosesOnAStar) {
@@ -142,8 +142,8 @@ TEST(TwoLocalAssignerTest, RecoversWhatGreedyLosesOnAStar) {
                                 {{0, 1, 0, 0.5}, {1, 2, 1, 0.1}, {2, 3, 2, 0.6}, {4, 5, 1, 0.7}});
   const AssignmentResult result = Solve(candidates);
   EXPECT_EQ(result.track_ids, (std::vector<int>{0, 3, 2}));  // t0, t1, t2
-  EXPECT_EQ(result.stats.improving_swaps, 1);
-  EXPECT_EQ(result.stats.passes, 2);
+  EXPECT_EQ(result.stats.figures.Integer("improving_swaps"), 1);
+  EXPECT_EQ(result.stats.figures.Integer("passes"), 2);
 }
 
 TEST(TwoLocalAssignerTest, DropsBucketMembersMadeStaleByAnEarlierSwap) {
@@ -160,7 +160,7 @@ TEST(TwoLocalAssignerTest, DropsBucketMembersMadeStaleByAnEarlierSwap) {
                                  {3, 10, 5, 0.8}});  // 5 c2
   const AssignmentResult result = Solve(candidates);
   EXPECT_EQ(result.track_ids, (std::vector<int>{1, 2, 3}));
-  EXPECT_EQ(result.stats.improving_swaps, 1);
+  EXPECT_EQ(result.stats.figures.Integer("improving_swaps"), 1);
   EXPECT_EQ(testing::SolveByBruteForce(candidates).num_tracks, 3);
 }
 
@@ -199,7 +199,7 @@ TEST(TwoLocalAssignerTest, PaperFigure13PackingIsNotTwoLocalButFiveThirdsIsAttai
                             {Fig13Id(candidates, 2, 1, 8), Fig13Id(candidates, 5, 2, 4)}));
   const AssignmentResult improved = Solve(candidates, paper_local);
   EXPECT_GE(improved.num_tracks, 4);
-  EXPECT_GE(*improved.stats.improving_swaps, 1);
+  EXPECT_GE(*improved.stats.figures.Integer("improving_swaps"), 1);
 
   // Another packing of 3 is 2-locally optimal, so 5 / 3 is attained all the
   // same: (t3, 1, 10), (t4, 2, 8), (t5, 3, 9) leave cameras 4..7 free, whose
@@ -212,8 +212,8 @@ TEST(TwoLocalAssignerTest, PaperFigure13PackingIsNotTwoLocalButFiveThirdsIsAttai
   // As a warm start it is kept as it is: one pass, no swap.
   const AssignmentResult warm = Solve(candidates, local);
   EXPECT_EQ(warm.track_ids, ByTarget(candidates, local));
-  EXPECT_EQ(warm.stats.improving_swaps, 0);
-  EXPECT_EQ(warm.stats.passes, 1);
+  EXPECT_EQ(warm.stats.figures.Integer("improving_swaps"), 0);
+  EXPECT_EQ(warm.stats.figures.Integer("passes"), 1);
 
   // From greedy, the answer is 2-locally optimal too, so within 2 of 5.
   const AssignmentResult cold = Solve(candidates);
@@ -228,7 +228,7 @@ TEST(TwoLocalAssignerTest, RatioTwoIsAttainedSoThePapersFiveThirdsDoesNotHold) {
   const CandidateSet candidates = HalfOfTheOptimum();
   const AssignmentResult result = Solve(candidates);
   EXPECT_EQ(result.track_ids, (std::vector<int>{0, 1}));
-  EXPECT_EQ(result.stats.improving_swaps, 0);
+  EXPECT_EQ(result.stats.figures.Integer("improving_swaps"), 0);
   EXPECT_FALSE(testing::FindImprovementByBruteForce(candidates, result.track_ids).has_value());
   std::string why;
   EXPECT_TRUE(IsPacking(candidates, std::vector<int>{2, 3, 4, 5}, &why)) << why;
@@ -248,12 +248,13 @@ TEST(TwoLocalAssignerTest, RandomInstancesAreLocallyOptimalAndWithinTwo) {
     const int optimum = testing::SolveByBruteForce(candidates).num_tracks;
     const int greedy = GreedyAssigner().Solve({.candidates = candidates}).num_tracks;
     const AssignmentResult result = Solve(candidates);
-    total_swaps += *result.stats.improving_swaps;
+    total_swaps += *result.stats.figures.Integer("improving_swaps");
     ASSERT_FALSE(testing::FindImprovementByBruteForce(candidates, result.track_ids).has_value())
         << "seed " << seed;
     ASSERT_LE(optimum, 2 * result.num_tracks) << "seed " << seed;
     ASSERT_GE(result.num_tracks, greedy) << "seed " << seed;
-    EXPECT_LE(*result.stats.passes, *result.stats.improving_swaps + 1);
+    EXPECT_LE(*result.stats.figures.Integer("passes"),
+              *result.stats.figures.Integer("improving_swaps") + 1);
     if (result.num_tracks > 0) {
       worst_two_local = std::max(worst_two_local, static_cast<double>(optimum) / result.num_tracks);
       worst_greedy = std::max(worst_greedy, static_cast<double>(optimum) / greedy);
@@ -286,8 +287,8 @@ TEST(TwoLocalAssignerTest, KeepsAnOptimalWarmStart) {
     const std::vector<int> optimum = testing::SolveByBruteForce(candidates).track_ids;
     const AssignmentResult result = Solve(candidates, optimum);
     EXPECT_EQ(result.track_ids, ByTarget(candidates, optimum)) << "seed " << seed;
-    EXPECT_EQ(result.stats.improving_swaps, 0);
-    EXPECT_EQ(result.stats.passes, 1);
+    EXPECT_EQ(result.stats.figures.Integer("improving_swaps"), 0);
+    EXPECT_EQ(result.stats.figures.Integer("passes"), 1);
   }
 }
 
@@ -303,11 +304,12 @@ TEST(TwoLocalAssignerTest, LargeInstanceIsLocallyOptimal) {
   const AssignmentResult greedy = GreedyAssigner().Solve({.candidates = candidates});
   const AssignmentResult result = Solve(candidates);
   std::cout << "greedy " << greedy.num_tracks << " tracks, 2-local " << result.num_tracks
-            << " tracks after " << *result.stats.improving_swaps << " swaps in "
-            << *result.stats.passes << " passes\n";
-  EXPECT_GT(*result.stats.improving_swaps, 0);
+            << " tracks after " << *result.stats.figures.Integer("improving_swaps") << " swaps in "
+            << *result.stats.figures.Integer("passes") << " passes\n";
+  EXPECT_GT(*result.stats.figures.Integer("improving_swaps"), 0);
   // Each swap adds a track, and so may each pass's maximal fill.
-  EXPECT_GE(result.num_tracks, greedy.num_tracks + *result.stats.improving_swaps);
+  EXPECT_GE(result.num_tracks,
+            greedy.num_tracks + *result.stats.figures.Integer("improving_swaps"));
   const std::optional<testing::Improvement> improvement =
       FindImprovementLocally(candidates, result.track_ids);
   EXPECT_FALSE(improvement.has_value())
@@ -339,7 +341,7 @@ TEST(TwoLocalAssignerTest, StopsAtTheTimeLimitWithAMaximalPacking) {
   EXPECT_EQ(result.status, SolveStatus::kTimeLimitReached);
   EXPECT_FALSE(result.message.empty());
   EXPECT_EQ(result.track_ids, (std::vector<int>{0, 3, 2}));
-  EXPECT_EQ(result.stats.passes, 1);
+  EXPECT_EQ(result.stats.figures.Integer("passes"), 1);
 }
 
 TEST(TwoLocalAssignerTest, EmptyCandidateSet) {
@@ -347,8 +349,8 @@ TEST(TwoLocalAssignerTest, EmptyCandidateSet) {
   const AssignmentResult result = Solve(candidates);
   EXPECT_EQ(result.num_tracks, 0);
   EXPECT_EQ(result.untracked_targets, (std::vector<int>{0, 1}));
-  EXPECT_EQ(result.stats.improving_swaps, 0);
-  EXPECT_EQ(result.stats.passes, 1);
+  EXPECT_EQ(result.stats.figures.Integer("improving_swaps"), 0);
+  EXPECT_EQ(result.stats.figures.Integer("passes"), 1);
 }
 
 TEST(TwoLocalAssignerTest, SupportsMaxTracksOnly) {

@@ -38,8 +38,9 @@
 //
 // Components: when the traits say `decomposable`, Solve() splits the
 // candidates into connected components (candidate_components.h), solves
-// each alone, on problem.num_threads threads, and joins the answers. The
-// answer does not depend on the thread count.
+// each alone, on problem.num_threads threads, and joins the answers: their
+// stats.figures are summed, proven_optimal holds when it holds for each.
+// The answer does not depend on the thread count.
 //
 // Warnings:
 //  1. An assigner object is immutable once made: Solve() is const and may
@@ -55,6 +56,8 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <type_traits>
+#include <variant>
 #include <vector>
 
 #include "foa/assignment_bound.h"
@@ -122,11 +125,74 @@ enum class SolveStatus {
 
 const char* SolveStatusName(SolveStatus status);
 
+// Figures an assigner reports about its own run, by name: the built-ins'
+// "improving_swaps" and "passes" (local search), "nodes" (exact search,
+// line-ptas) and "iterations" (lagrangian), or a plugin's own. Each is an
+// integer count or a real quantity, kept in the order first set; the
+// assignment JSON prints them under "stats" (docs/formats.md) and
+// BriefReport() lists them.
+//
+//   result->stats.figures.Set("improving_swaps", swaps);  // in Assign()
+//   std::optional<long long> swaps = result.stats.figures.Integer("improving_swaps");
+//
+// Warnings:
+//  1. A name is snake_case (a-z, 0-9, _, starting with a letter) and is not
+//     one of AssignerStats' typed members nor status, message or
+//     num_candidates (the JSON's): setting one is a broken invariant.
+//  2. A decomposable assigner's figures are summed over the components
+//     (header, "Components"): report what adds up, such as counts and
+//     seconds, not ratios or maxima.
+class AssignerFigures {
+ public:
+  using Value = std::variant<long long, double>;
+  struct Figure {
+    std::string name;
+    Value value;
+  };
+
+  // Sets figure `name` to `value`: an integer type makes it a count, a
+  // floating-point type a real quantity.
+  template <typename T>
+  void Set(std::string_view name, T value) {
+    Put(name, AsValue(value), /*add=*/false);
+  }
+  // Adds `value` to figure `name`, set to it when absent; the kinds must agree.
+  template <typename T>
+  void Add(std::string_view name, T value) {
+    Put(name, AsValue(value), /*add=*/true);
+  }
+  // Adds every figure of `other`, as Add() does.
+  void Add(const AssignerFigures& other);
+
+  // The count `name`; absent when not set or a real quantity.
+  std::optional<long long> Integer(std::string_view name) const;
+  // The real quantity `name`; absent when not set or a count.
+  std::optional<double> Real(std::string_view name) const;
+
+  const std::vector<Figure>& figures() const { return figures_; }
+  bool empty() const { return figures_.empty(); }
+
+ private:
+  template <typename T>
+  static Value AsValue(T value) {
+    static_assert(std::is_arithmetic_v<T> && !std::is_same_v<T, bool>, "a figure is a number");
+    if constexpr (std::is_integral_v<T>) {
+      return static_cast<long long>(value);
+    } else {
+      return static_cast<double>(value);
+    }
+  }
+  void Put(std::string_view name, Value value, bool add);
+
+  std::vector<Figure> figures_;
+};
+
+// What Solve() and the assigner report beyond the answer. The typed members
+// are those foa itself computes or reads (the bounds, the components, the
+// warm start's figures, and the proof of optimality an exact assigner
+// promises); everything specific to one algorithm is a named figure.
 struct AssignerStats {
-  std::optional<long long> improving_swaps;  // local search: swaps applied
-  std::optional<long long> passes;           // local search: passes over the candidates
-  std::optional<bool> proven_optimal;        // exact search: optimality proven
-  std::optional<long long> nodes;            // exact search: branch-and-bound nodes
+  std::optional<bool> proven_optimal;  // exact search: optimality proven
   // Proven bounds (assignment_bound.h): no packing has more than
   // upper_bound tracks; none with at least num_tracks tracks has less total
   // error than lower_bound (kMinError only).
@@ -136,7 +202,6 @@ struct AssignerStats {
   // (upper_bound - tracks) / upper_bound; kMinError, the larger of that and
   // (total_error - lower_bound) / total_error. 0 proves it optimal.
   std::optional<double> gap;
-  std::optional<long long> iterations;   // dual search: price steps
   std::optional<int> components;         // connected components of the candidates
   std::optional<int> largest_component;  // targets in the largest component
   // With a warm start: its targets whose track changed or was dropped.
@@ -144,6 +209,8 @@ struct AssignerStats {
   // With a switch cost: total_error + switch_cost x (tracks not in the warm
   // start), the objective minimized; lower_bound and gap then refer to it.
   std::optional<double> penalized_error;
+  // The assigner's own figures, by name.
+  AssignerFigures figures;
 };
 
 struct AssignmentResult {

@@ -66,8 +66,9 @@ namespace foa {
 // anything a plugin's code depends on changes: the ErrorMetric and Assigner
 // interfaces and the types they take or return (Scene, TargetBelief,
 // CandidateSet, AssignmentProblem, AssignmentResult, ...), Registry, and
-// PluginContext below.
-inline constexpr int kPluginAbiVersion = 2;
+// PluginContext below. Version 3: AssignerStats' algorithm-specific
+// members became named figures (AssignerFigures).
+inline constexpr int kPluginAbiVersion = 3;
 
 // What the host hands the plugin. Only `abi_version` is frozen, as the first
 // member in every version, so that any plugin can read it safely; the other

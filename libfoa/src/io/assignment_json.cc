@@ -1,6 +1,9 @@
 #include "foa/io/assignment_json.h"
 
+#include <algorithm>
+#include <array>
 #include <climits>
+#include <variant>
 
 #include "foa/io/text_file.h"
 #include "json_reader.h"
@@ -28,21 +31,27 @@ void AppendMember(std::string* out, std::string_view indent, std::string_view ke
   *out += last ? "\n" : ",\n";
 }
 
+// The stats members in formats.md's order; an assigner's other figures
+// follow, in the order it set them.
+constexpr std::array<std::string_view, 15> kStatsOrder = {
+    "status",         "message",    "num_candidates",    "improving_swaps", "passes",
+    "proven_optimal", "nodes",      "upper_bound",       "lower_bound",     "gap",
+    "iterations",     "components", "largest_component", "reassignments",   "penalized_error"};
+
+std::size_t StatsRank(std::string_view name) {
+  return std::find(kStatsOrder.begin(), kStatsOrder.end(), name) - kStatsOrder.begin();
+}
+
 std::string Stats(const AssignmentResult& result, const CandidateSet& candidates) {
   std::vector<std::pair<std::string_view, std::string>> members;
   members.emplace_back("status", Scalar(SolveStatusName(result.status)));
   if (!result.message.empty()) members.emplace_back("message", Scalar(result.message));
   members.emplace_back("num_candidates", Scalar(candidates.size()));
   const AssignerStats& stats = result.stats;
-  if (stats.improving_swaps)
-    members.emplace_back("improving_swaps", Scalar(*stats.improving_swaps));
-  if (stats.passes) members.emplace_back("passes", Scalar(*stats.passes));
   if (stats.proven_optimal) members.emplace_back("proven_optimal", Scalar(*stats.proven_optimal));
-  if (stats.nodes) members.emplace_back("nodes", Scalar(*stats.nodes));
   if (stats.upper_bound) members.emplace_back("upper_bound", Scalar(*stats.upper_bound));
   if (stats.lower_bound) members.emplace_back("lower_bound", Scalar(*stats.lower_bound));
   if (stats.gap) members.emplace_back("gap", Scalar(*stats.gap));
-  if (stats.iterations) members.emplace_back("iterations", Scalar(*stats.iterations));
   if (stats.components) members.emplace_back("components", Scalar(*stats.components));
   if (stats.largest_component) {
     members.emplace_back("largest_component", Scalar(*stats.largest_component));
@@ -51,6 +60,13 @@ std::string Stats(const AssignmentResult& result, const CandidateSet& candidates
   if (stats.penalized_error) {
     members.emplace_back("penalized_error", Scalar(*stats.penalized_error));
   }
+  for (const AssignerFigures::Figure& figure : stats.figures.figures()) {
+    members.emplace_back(figure.name,
+                         std::visit([](auto value) { return Scalar(value); }, figure.value));
+  }
+  std::stable_sort(members.begin(), members.end(), [](const auto& x, const auto& y) {
+    return StatsRank(x.first) < StatsRank(y.first);
+  });
   std::string text = "{\n";
   for (std::size_t i = 0; i < members.size(); ++i) {
     AppendMember(&text, "    ", members[i].first, members[i].second, i + 1 == members.size());
