@@ -24,6 +24,7 @@ const std::string kScene = kData + "/scene_small.json";
 const std::string kExample = FOA_EXAMPLE_PLUGIN;
 const std::string kWrongVersion = FOA_WRONG_VERSION_PLUGIN;
 const std::string kMisspeltEntryPoint = FOA_MISSPELT_ENTRY_POINT_PLUGIN;
+const std::string kMetricOnly = FOA_METRIC_ONLY_PLUGIN;
 
 // scene_small.json with long-range-penalty (sqrt(det P) times 1 + mean range
 // / 10 m), min-error, exact. Cameras of sigma s = 1 degree each give
@@ -68,6 +69,23 @@ TEST_F(FoaTest, SolveUsesThePluginAssigner) {
   EXPECT_EQ(json["stats"]["skipped"], 3);
   EXPECT_NE(outcome.out.find("\"num_candidates\": 5,\n    \"skipped\": 3\n  }"), std::string::npos)
       << outcome.out;
+}
+
+// scene_small.json: target 1 is seen by cameras 2 and 3 only, 4 m apart, so
+// inverse-baseline rates its one candidate 1/4 m^-1.
+TEST_F(FoaTest, APluginOfMetricsAloneServesTheCommands) {
+  const Outcome listing = Run({"metrics", "--plugin", kMetricOnly});
+  ASSERT_EQ(listing.exit_code, 0) << listing.err;
+  EXPECT_NE(listing.out.find("inverse-baseline\n    1 / baseline"), std::string::npos)
+      << listing.out;
+  const Outcome solved =
+      Run({"solve", kScene, "--plugin", kMetricOnly, "--metric", "inverse-baseline"});
+  ASSERT_EQ(solved.exit_code, 0) << solved.err;
+  const nlohmann::json json = solved.Json();
+  EXPECT_EQ(json["metric"], "inverse-baseline");
+  ASSERT_EQ(json["num_tracks"], 2);
+  EXPECT_EQ(json["tracks"][1]["sensors"], nlohmann::json({2, 3}));
+  EXPECT_EQ(json["tracks"][1]["error"], 0.25);
 }
 
 TEST_F(FoaTest, ExperimentsRunThePluginAssigner) {

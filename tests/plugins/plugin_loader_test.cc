@@ -1,7 +1,8 @@
 // The runtime plugin loader (plugins/loader) and the example plugin
 // (plugins/example_plugin) loaded through it: what the plugin registers, its
 // metric by hand and through the conformance kit, its assigner through the
-// assigner kit, the logger hand-over, and each way a load is refused.
+// assigner kit, the logger hand-over, plugins of metrics alone and of
+// assigners alone, and each way a load is refused.
 #include "loader/plugin_loader.h"
 
 #include <gtest/gtest.h>
@@ -30,6 +31,8 @@ namespace {
 const std::string kExample = FOA_EXAMPLE_PLUGIN;
 const std::string kWrongVersion = FOA_WRONG_VERSION_PLUGIN;
 const std::string kMisspeltEntryPoint = FOA_MISSPELT_ENTRY_POINT_PLUGIN;
+const std::string kMetricOnly = FOA_METRIC_ONLY_PLUGIN;
+const std::string kAssignerOnly = FOA_ASSIGNER_ONLY_PLUGIN;
 const std::string kData = FOA_TEST_DATA_DIR;
 
 struct Registries {
@@ -96,6 +99,30 @@ TEST(PluginLoaderTest, TheExamplePluginAddsOneMetricAndOneAssignerAfterTheBuilti
   EXPECT_EQ(loaded.assigners.names().size(), builtins.assigners.names().size() + 1);
   EXPECT_NE(loaded.metrics.description("long-range-penalty").find("example plugin"),
             std::string::npos);
+}
+
+// Sensors 4 m apart: 1 / 4 m^-1 for any target.
+TEST(PluginLoaderTest, APluginOfMetricsAloneRegistersNoAssigner) {
+  Registries registries;
+  LoadPlugin(kMetricOnly, registries.metrics, registries.assigners);
+  EXPECT_EQ(registries.metrics.names(), std::vector<std::string>({"inverse-baseline"}));
+  EXPECT_TRUE(registries.assigners.names().empty());
+  const std::unique_ptr<ErrorMetric> metric = registries.metrics.Create("inverse-baseline");
+  EXPECT_EQ(Rate(*metric, Sensor::Range({0, 0}), Sensor::Range({4, 0}), Belief({2, 2})), 0.25);
+}
+
+TEST(PluginLoaderTest, APluginOfAssignersAloneRegistersNoMetric) {
+  Registries registries;
+  LoadPlugin(kAssignerOnly, registries.metrics, registries.assigners);
+  EXPECT_TRUE(registries.metrics.names().empty());
+  EXPECT_EQ(registries.assigners.names(), std::vector<std::string>({"nothing"}));
+  // Its declared parameter reaches its factory, and comes back as a figure.
+  const CandidateSet candidates(2, 1, {{0, 1, 0, 1.0}});
+  const AssignmentResult result =
+      registries.assigners.Create("nothing", {{"echo", 2.5}})->Solve({.candidates = candidates});
+  EXPECT_EQ(result.num_tracks, 0);
+  EXPECT_EQ(result.stats.figures.Real("echo"), 2.5);
+  EXPECT_THROW(registries.assigners.Create("nothing", {{"echo", -1.0}}), InputError);
 }
 
 TEST(PluginLoaderTest, APathRelativeToTheWorkingDirectoryLoads) {

@@ -15,11 +15,15 @@
 //
 //   #include "foa/plugin_api.h"
 //
-//   void RegisterMine(foa::MetricRegistry& metrics, foa::AssignerRegistry& assigners) {
+//   void RegisterMine(foa::MetricRegistry& metrics) {
 //     metrics.Register("mine", "what it computes, in m^2",
 //                      [] { return std::make_unique<MyMetric>(); });
 //   }
 //   FOA_DECLARE_PLUGIN(RegisterMine)
+//
+// The function takes the registries it fills: (MetricRegistry&) for a
+// plugin of metrics, (AssignerRegistry&) for one of assigners, or
+// (MetricRegistry&, AssignerRegistry&) for both.
 //
 // The version rule: a plugin reports the kPluginAbiVersion it was compiled
 // against, and the host refuses a plugin whose version differs from its own,
@@ -48,6 +52,7 @@
 #include <spdlog/logger.h>
 
 #include <memory>
+#include <type_traits>
 
 #include "foa/logger.h"
 #include "foa/registry.h"
@@ -100,12 +105,26 @@ using PluginEntryPoint = decltype(&foa_register_plugin);
 
 namespace internal {
 
-// The body of the entry point FOA_DECLARE_PLUGIN defines.
+// The body of the entry point FOA_DECLARE_PLUGIN defines: hands
+// `register_function` the registries it takes.
 template <typename RegisterFunction>
 int RegisterPlugin(const PluginContext* context, RegisterFunction register_function) {
+  constexpr bool kTakesBoth =
+      std::is_invocable_v<RegisterFunction, MetricRegistry&, AssignerRegistry&>;
+  constexpr bool kTakesMetrics = std::is_invocable_v<RegisterFunction, MetricRegistry&>;
+  constexpr bool kTakesAssigners = std::is_invocable_v<RegisterFunction, AssignerRegistry&>;
+  static_assert(kTakesBoth || kTakesMetrics || kTakesAssigners,
+                "FOA_DECLARE_PLUGIN needs a function of (foa::MetricRegistry&), "
+                "(foa::AssignerRegistry&) or (foa::MetricRegistry&, foa::AssignerRegistry&)");
   if (context == nullptr || context->abi_version != kPluginAbiVersion) return kPluginAbiVersion;
   if (context->logger) SetLogger(context->logger);
-  register_function(*context->metrics, *context->assigners);
+  if constexpr (kTakesBoth) {
+    register_function(*context->metrics, *context->assigners);
+  } else if constexpr (kTakesMetrics) {
+    register_function(*context->metrics);
+  } else {
+    register_function(*context->assigners);
+  }
   return kPluginAbiVersion;
 }
 
@@ -113,6 +132,7 @@ int RegisterPlugin(const PluginContext* context, RegisterFunction register_funct
 }  // namespace foa
 
 // Defines the plugin's entry point around `register_function`, a function
+// void(foa::MetricRegistry&), void(foa::AssignerRegistry&) or
 // void(foa::MetricRegistry&, foa::AssignerRegistry&). Use it once, at
 // namespace scope, in one source file of the plugin.
 #define FOA_DECLARE_PLUGIN(register_function)                                               \
