@@ -21,6 +21,7 @@
 #include "foa/io/text_file.h"
 #include "foa/logger.h"
 #include "loader/plugin_loader.h"
+#include "param_option.h"
 #include "plugin_option.h"
 
 namespace {
@@ -53,6 +54,7 @@ int Run(int argc, char** argv) {
   foa::io::SolveOptions options;
   std::string threshold, time_limit, threads, metric, out, epsilon, gap, iterations, swap_size,
       switch_cost;
+  std::vector<std::string> params;
   CLI::App* solve = app.add_subcommand(
       "solve", "Solve one instance and print the assignment JSON (or write it with --out)");
   solve->footer(
@@ -92,27 +94,29 @@ int Run(int argc, char** argv) {
   threshold_option->type_name("X");
   CLI::Option* epsilon_option = solve->add_option(
       "--epsilon", epsilon,
-      "line-ptas only: epsilon in (0, 1], ceil(1 / epsilon^2) blocks per side; the answer is "
-      "within 1 + O(epsilon) of the least error, at a cost polynomial of degree about "
-      "1 / epsilon^4 (default 0.5)");
+      "line-ptas only (--param epsilon=X): epsilon in (0, 1], ceil(1 / epsilon^2) blocks per "
+      "side; the answer is within 1 + O(epsilon) of the least error, at a cost polynomial of "
+      "degree about 1 / epsilon^4 (default 0.5)");
   epsilon_option->type_name("X");
   CLI::Option* gap_option = solve->add_option(
       "--gap", gap,
-      "lagrangian only: stop once the proven relative gap to the optimum is at most X, in "
-      "[0, 1) (default 1e-3)");
+      "lagrangian only (--param gap=X): stop once the proven relative gap to the optimum is at "
+      "most X, in [0, 1) (default 1e-3)");
   gap_option->type_name("X");
   CLI::Option* iterations_option = solve->add_option(
       "--iterations", iterations,
-      "lagrangian only: at most N price steps of each kind, an integer >= 0 (default 2000)");
+      "lagrangian only (--param iterations=N): at most N price steps of each kind, an integer "
+      ">= 0 (default 2000)");
   iterations_option->type_name("N");
   solve->add_flag("--bound", options.bound,
                   "Prove how far the answer may be from the optimum, for any assigner: adds "
                   "upper_bound (tracks), lower_bound (min-error total error) and gap to stats");
   CLI::Option* swap_size_option = solve->add_option(
       "--swap-size", swap_size,
-      "3-local only: the most tracks one swap brings in, 3 (2-out-3-in, within 9/5 of the most "
-      "tracks) or 4 (also 3-out-4-in, within 5/3, slower) (default 3)");
+      "3-local only (--param swap-size=N): the most tracks one swap brings in, 3 (2-out-3-in, "
+      "within 9/5 of the most tracks) or 4 (also 3-out-4-in, within 5/3, slower) (default 3)");
   swap_size_option->type_name("N");
+  AddParamOption(solve, &params);
   CLI::Option* time_limit_option = solve->add_option(
       "--time-limit", time_limit,
       "Wall-clock budget of the assigner in seconds, > 0 (default inf); searches that stop "
@@ -165,19 +169,21 @@ int Run(int argc, char** argv) {
       options.threshold = foa::io::ParseNumberOption("--threshold", threshold);
     }
     if (epsilon_option->count() > 0) {
-      options.assigner_parameters["epsilon"] = foa::io::ParseNumberOption("--epsilon", epsilon);
+      SetAssignerParameter("--epsilon", "epsilon", foa::io::ParseNumberOption("--epsilon", epsilon),
+                           &options);
     }
     if (gap_option->count() > 0) {
-      options.assigner_parameters["gap"] = foa::io::ParseNumberOption("--gap", gap);
+      SetAssignerParameter("--gap", "gap", foa::io::ParseNumberOption("--gap", gap), &options);
     }
     if (iterations_option->count() > 0) {
-      options.assigner_parameters["iterations"] =
-          foa::io::ParseIntegerOption("--iterations", iterations);
+      SetAssignerParameter("--iterations", "iterations",
+                           foa::io::ParseIntegerOption("--iterations", iterations), &options);
     }
     if (swap_size_option->count() > 0) {
-      options.assigner_parameters["swap-size"] =
-          foa::io::ParseIntegerOption("--swap-size", swap_size, 3, 4);
+      SetAssignerParameter("--swap-size", "swap-size",
+                           foa::io::ParseIntegerOption("--swap-size", swap_size, 3, 4), &options);
     }
+    SetParamOptions(params, &options);
     if (switch_cost_option->count() > 0) {
       options.switch_cost = foa::io::ParseNumberOption("--switch-cost", switch_cost);
     }

@@ -25,6 +25,7 @@ const std::string kExample = FOA_EXAMPLE_PLUGIN;
 const std::string kWrongVersion = FOA_WRONG_VERSION_PLUGIN;
 const std::string kMisspeltEntryPoint = FOA_MISSPELT_ENTRY_POINT_PLUGIN;
 const std::string kMetricOnly = FOA_METRIC_ONLY_PLUGIN;
+const std::string kAssignerOnly = FOA_ASSIGNER_ONLY_PLUGIN;
 
 // scene_small.json with long-range-penalty (sqrt(det P) times 1 + mean range
 // / 10 m), min-error, exact. Cameras of sigma s = 1 degree each give
@@ -69,6 +70,24 @@ TEST_F(FoaTest, SolveUsesThePluginAssigner) {
   EXPECT_EQ(json["stats"]["skipped"], 3);
   EXPECT_NE(outcome.out.find("\"num_candidates\": 5,\n    \"skipped\": 3\n  }"), std::string::npos)
       << outcome.out;
+}
+
+// The test plugin's "nothing" echoes its parameter as its figure.
+TEST_F(FoaTest, ParamReachesAPluginAssignerAndItsFigureTheOutput) {
+  const Outcome outcome = Run({"solve", kExplicit, "--plugin", kAssignerOnly, "--assigner",
+                               "nothing", "--param", "echo=2.5"});
+  ASSERT_EQ(outcome.exit_code, 0) << outcome.err;
+  EXPECT_EQ(outcome.Json()["num_tracks"], 0);
+  EXPECT_EQ(outcome.Json()["stats"]["echo"], 2.5);
+  const Outcome refused = Run({"solve", kExplicit, "--plugin", kAssignerOnly, "--assigner",
+                               "nothing", "--param", "echo=-1"});
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_EQ(refused.err, "command line: --param echo: assigner 'nothing': echo must be >= 0\n");
+  const Outcome listing = Run({"assigners", "--plugin", kAssignerOnly});
+  EXPECT_NE(listing.out.find("nothing\n"), std::string::npos) << listing.out;
+  EXPECT_NE(listing.out.find("    --param echo=X: >= 0: the figure echo (default 0)\n"),
+            std::string::npos)
+      << listing.out;
 }
 
 // scene_small.json: target 1 is seen by cameras 2 and 3 only, 4 m apart, so

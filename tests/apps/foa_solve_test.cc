@@ -47,7 +47,7 @@ TEST_F(FoaTest, HelpDocumentsEveryCommandAndFlag) {
   for (const char* text :
        {"INSTANCE", "--assigner", "--objective", "--initial", "--threshold", "--time-limit",
         "--threads", "--out", "--metric", "--bound", "--gap", "--iterations", "--swap-size",
-        "--switch-cost", "max-tracks", "min-error", "num_sensors", "sensors"}) {
+        "--param", "--switch-cost", "max-tracks", "min-error", "num_sensors", "sensors"}) {
     EXPECT_NE(solve.out.find(text), std::string::npos) << text;
   }
   for (const std::string& name : Registered(/*assigners=*/true)) {
@@ -399,7 +399,7 @@ TEST_F(FoaTest, EpsilonReachesLinePtasAndNoOtherAssigner) {
   EXPECT_EQ(unknown.err.rfind("command line: --assigner: unknown assigner 'bogus'", 0), 0u)
       << unknown.err;
   const Outcome listing = Run({"assigners"});
-  EXPECT_NE(listing.out.find("parameter --epsilon: in (0, 1]"), std::string::npos);
+  EXPECT_NE(listing.out.find("--param epsilon=X: in (0, 1]"), std::string::npos);
 }
 
 TEST_F(FoaTest, SwapSizeReaches3LocalAndNoOtherAssigner) {
@@ -419,8 +419,68 @@ TEST_F(FoaTest, SwapSizeReaches3LocalAndNoOtherAssigner) {
             "command line: --swap-size: assigner '2-local' takes no parameter 'swap-size' (it "
             "takes none)\n");
   const Outcome listing = Run({"assigners"});
-  EXPECT_NE(listing.out.find("parameter --swap-size: 3 or 4"), std::string::npos);
+  EXPECT_NE(listing.out.find("--param swap-size=X: 3 or 4"), std::string::npos);
   EXPECT_NE(listing.out.find("OPT count / ours <= 1.8"), std::string::npos);
+}
+
+// --param NAME=VALUE reaches every declared parameter; its answers are
+// those of the one-parameter flags it stands for.
+TEST_F(FoaTest, ParamReachesTheDeclaredParametersAsTheirFlagsDo) {
+  const std::vector<std::vector<std::string>> same = {
+      {"--assigner", "3-local", "--objective", "min-error", "--swap-size", "4"},
+      {"--assigner", "3-local", "--objective", "min-error", "--param", "swap-size=4"},
+      {"--assigner", "lagrangian", "--gap", "0.5", "--iterations", "3"},
+      {"--assigner", "lagrangian", "--param", "gap=0.5", "--param=iterations=3"},
+      {"--assigner", "lagrangian", "--param", "iterations=3", "--gap", "0.5"}};
+  for (const std::vector<std::string>& flags : same) {
+    std::vector<std::string> arguments = {"solve", kExplicit};
+    arguments.insert(arguments.end(), flags.begin(), flags.end());
+    const Outcome outcome = Run(arguments);
+    ASSERT_EQ(outcome.exit_code, 0) << outcome.err;
+    EXPECT_EQ(outcome.Json()["num_tracks"], 2);
+    EXPECT_EQ(outcome.Json()["total_error"], 2.5);
+  }
+  // The iteration cap reaches lagrangian: at most 3 steps of each of its
+  // two price searches.
+  const Outcome capped = Run({"solve", kExplicit, "--assigner", "lagrangian", "--objective",
+                              "min-error", "--param", "iterations=3"});
+  ASSERT_EQ(capped.exit_code, 0) << capped.err;
+  EXPECT_LE(capped.Json()["stats"]["iterations"].get<int>(), 6);
+}
+
+TEST_F(FoaTest, ABadParamIsOneLineNamingTheFlagAndTheParameter) {
+  auto expect_error = [this](std::vector<std::string> flags, const std::string& line) {
+    std::vector<std::string> arguments = {"solve", kExplicit};
+    arguments.insert(arguments.end(), flags.begin(), flags.end());
+    const Outcome outcome = Run(arguments);
+    EXPECT_EQ(outcome.exit_code, 2);
+    EXPECT_EQ(outcome.err, line + "\n");
+    EXPECT_TRUE(outcome.out.empty());
+  };
+  expect_error({"--param", "epsilon"}, "command line: --param: must be NAME=VALUE, got 'epsilon'");
+  expect_error({"--param", "=0.5"}, "command line: --param: must be NAME=VALUE, got '=0.5'");
+  expect_error({"--assigner", "3-local", "--param", "swap-size=four"},
+               "command line: --param swap-size: must be a number, got 'four'");
+  expect_error({"--assigner", "3-local", "--param", "swap-size="},
+               "command line: --param swap-size: must be a number, got ''");
+  expect_error({"--assigner", "greedy", "--param", "epsilon=0.5"},
+               "command line: --param epsilon: assigner 'greedy' takes no parameter 'epsilon' (it "
+               "takes none)");
+  expect_error({"--assigner", "lagrangian", "--param", "epsilon=0.5"},
+               "command line: --param epsilon: assigner 'lagrangian' takes no parameter 'epsilon' "
+               "(it takes: gap, iterations)");
+  expect_error({"--assigner", "3-local", "--param", "swap-size=5"},
+               "command line: --param swap-size: assigner '3-local': swap-size must be 3 or 4, "
+               "got 5");
+  expect_error({"--assigner", "3-local", "--param", "swap-size=3", "--param", "swap-size=4"},
+               "command line: --param swap-size: given twice");
+  expect_error({"--assigner", "3-local", "--swap-size", "3", "--param", "swap-size=3"},
+               "command line: --param swap-size: given twice, also as --swap-size");
+  // A refusal among several parameters names every flag that gave one; the
+  // message names the parameter.
+  expect_error({"--assigner", "lagrangian", "--gap", "0.1", "--param", "iterations=-1"},
+               "command line: --gap, --param iterations: assigner 'lagrangian': iterations must "
+               "be an integer in [0, 10^9]");
 }
 
 }  // namespace

@@ -75,6 +75,19 @@ Objective CheckObjective(const SolveOptions& options, const Assigner& assigner,
   return *objective;
 }
 
+// Where a bad assigner parameter is reported: the options that gave the
+// parameters ("--epsilon", "--param gap, --param iterations"). The message
+// names the parameter.
+std::string ParameterLocation(const SolveOptions& options) {
+  std::string location;
+  for (const auto& [name, unused] : options.assigner_parameters) {
+    const auto given = options.parameter_options.find(name);
+    location += (location.empty() ? "" : ", ") +
+                (given != options.parameter_options.end() ? given->second : "--param " + name);
+  }
+  return location;
+}
+
 // The candidates of an explicit instance: its tracks up to the threshold.
 CandidateSet PruneTracks(ExplicitInstance& instance, double threshold) {
   std::erase_if(instance.tracks,
@@ -129,11 +142,9 @@ SolveOutcome Solve(const SolveOptions& options, const MetricRegistry& metrics,
                    const AssignerRegistry& assigners) {
   // Options first: a typo fails at once, not after reading a large file.
   CheckRanges(options);
-  // A bad parameter is reported at its flag (--epsilon for "epsilon").
-  const std::string parameter_flag =
-      options.assigner_parameters.empty() ? "" : "--" + options.assigner_parameters.begin()->first;
-  const std::unique_ptr<Assigner> assigner = assigners.Create(
-      options.assigner, options.assigner_parameters, kCommandLine, "--assigner", parameter_flag);
+  const std::unique_ptr<Assigner> assigner =
+      assigners.Create(options.assigner, options.assigner_parameters, kCommandLine, "--assigner",
+                       ParameterLocation(options));
   const Objective objective = CheckObjective(options, *assigner, assigners);
   if (options.switch_cost > 0 && assigner->traits().needs_scene) {
     FailOption("--switch-cost", "assigner '" + options.assigner +
@@ -209,7 +220,7 @@ std::string ListAssigners(const AssignerRegistry& assigners) {
     text += "    proven ratio: " + Ratios(traits) + "\n";
     text += "    needs a scene: " + std::string(traits.needs_scene ? "yes" : "no") + "\n";
     for (const ParameterInfo& parameter : assigners.parameters(name)) {
-      text += "    parameter --" + parameter.name + ": " + parameter.description + "\n";
+      text += "    --param " + parameter.name + "=X: " + parameter.description + "\n";
     }
     if (!traits.summary.empty()) text += "    " + traits.summary + "\n";
   }

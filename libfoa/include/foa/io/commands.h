@@ -24,6 +24,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <map>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -42,8 +43,11 @@ struct SolveOptions {
   std::string instance_path;
   std::string assigner = "2-local";
   // The assigner's parameters (Registry::Create), e.g. {"epsilon", 0.25}
-  // for line-ptas from `--epsilon 0.25`.
+  // for line-ptas from `--param epsilon=0.25` or `--epsilon 0.25`.
   Parameters assigner_parameters;
+  // The option that gave each parameter, for messages ("--epsilon"); one
+  // not listed is reported at "--param NAME".
+  std::map<std::string, std::string, std::less<>> parameter_options;
   std::string objective = "max-tracks";
   // An assignment JSON file to start from; empty for none.
   std::string initial_path;
@@ -79,7 +83,8 @@ SolveOutcome Solve(const SolveOptions& options, const MetricRegistry& metrics,
                    const AssignerRegistry& assigners);
 
 // Text for `foa assigners`: every registered assigner with its description
-// and traits (objectives, exact, proven ratios, needs a scene, summary).
+// and traits (objectives, exact, proven ratios, needs a scene, summary), and
+// each parameter it declares as "--param NAME=X: meaning".
 std::string ListAssigners(const AssignerRegistry& assigners);
 // Text for `foa metrics`: every registered metric with its description.
 std::string ListMetrics(const MetricRegistry& metrics);
