@@ -58,7 +58,8 @@ void BM_Assign(benchmark::State& state, const char* name, const Parameters& para
     result = assigner->Solve({.candidates = candidates, .objective = objective});
     benchmark::DoNotOptimize(result.num_tracks);
   }
-  Report(state, candidates, result.num_tracks, result.stats.improving_swaps.value_or(0));
+  Report(state, candidates, result.num_tracks,
+         result.stats.figures.Integer("improving_swaps").value_or(0));
   if (result.stats.gap) state.counters["gap"] = *result.stats.gap;
 }
 

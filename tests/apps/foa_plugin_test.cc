@@ -24,6 +24,8 @@ const std::string kScene = kData + "/scene_small.json";
 const std::string kExample = FOA_EXAMPLE_PLUGIN;
 const std::string kWrongVersion = FOA_WRONG_VERSION_PLUGIN;
 const std::string kMisspeltEntryPoint = FOA_MISSPELT_ENTRY_POINT_PLUGIN;
+const std::string kMetricOnly = FOA_METRIC_ONLY_PLUGIN;
+const std::string kAssignerOnly = FOA_ASSIGNER_ONLY_PLUGIN;
 
 // scene_small.json with long-range-penalty (sqrt(det P) times 1 + mean range
 // / 10 m), min-error, exact. Cameras of sigma s = 1 degree each give
@@ -54,7 +56,8 @@ TEST_F(FoaTest, SolveUsesThePluginMetric) {
 }
 
 // explicit_small.json in id order: tracks 0 = (0, 1) -> 0 and 1 = (2, 3) -> 1
-// fit, the other three meet them; total 1.0 + 1.5.
+// fit, the other three meet them; total 1.0 + 1.5. The plugin's own figure,
+// the 3 skipped, comes last in stats.
 TEST_F(FoaTest, SolveUsesThePluginAssigner) {
   const Outcome outcome =
       Run({"solve", kExplicit, "--assigner", "first-fit", "--plugin", kExample});
@@ -64,6 +67,44 @@ TEST_F(FoaTest, SolveUsesThePluginAssigner) {
   EXPECT_EQ(json["num_tracks"], 2);
   EXPECT_EQ(json["total_error"], 2.5);
   EXPECT_EQ(json["untracked_targets"], nlohmann::json({2}));
+  EXPECT_EQ(json["stats"]["skipped"], 3);
+  EXPECT_NE(outcome.out.find("\"num_candidates\": 5,\n    \"skipped\": 3\n  }"), std::string::npos)
+      << outcome.out;
+}
+
+// The test plugin's "nothing" echoes its parameter as its figure.
+TEST_F(FoaTest, ParamReachesAPluginAssignerAndItsFigureTheOutput) {
+  const Outcome outcome = Run({"solve", kExplicit, "--plugin", kAssignerOnly, "--assigner",
+                               "nothing", "--param", "echo=2.5"});
+  ASSERT_EQ(outcome.exit_code, 0) << outcome.err;
+  EXPECT_EQ(outcome.Json()["num_tracks"], 0);
+  EXPECT_EQ(outcome.Json()["stats"]["echo"], 2.5);
+  const Outcome refused = Run({"solve", kExplicit, "--plugin", kAssignerOnly, "--assigner",
+                               "nothing", "--param", "echo=-1"});
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_EQ(refused.err, "command line: --param echo: assigner 'nothing': echo must be >= 0\n");
+  const Outcome listing = Run({"assigners", "--plugin", kAssignerOnly});
+  EXPECT_NE(listing.out.find("nothing\n"), std::string::npos) << listing.out;
+  EXPECT_NE(listing.out.find("    --param echo=X: >= 0: the figure echo (default 0)\n"),
+            std::string::npos)
+      << listing.out;
+}
+
+// scene_small.json: target 1 is seen by cameras 2 and 3 only, 4 m apart, so
+// inverse-baseline rates its one candidate 1/4 m^-1.
+TEST_F(FoaTest, APluginOfMetricsAloneServesTheCommands) {
+  const Outcome listing = Run({"metrics", "--plugin", kMetricOnly});
+  ASSERT_EQ(listing.exit_code, 0) << listing.err;
+  EXPECT_NE(listing.out.find("inverse-baseline\n    1 / baseline"), std::string::npos)
+      << listing.out;
+  const Outcome solved =
+      Run({"solve", kScene, "--plugin", kMetricOnly, "--metric", "inverse-baseline"});
+  ASSERT_EQ(solved.exit_code, 0) << solved.err;
+  const nlohmann::json json = solved.Json();
+  EXPECT_EQ(json["metric"], "inverse-baseline");
+  ASSERT_EQ(json["num_tracks"], 2);
+  EXPECT_EQ(json["tracks"][1]["sensors"], nlohmann::json({2, 3}));
+  EXPECT_EQ(json["tracks"][1]["error"], 0.25);
 }
 
 TEST_F(FoaTest, ExperimentsRunThePluginAssigner) {
