@@ -2,7 +2,21 @@
 
 #include <cstdio>
 
+#include "internal/linear_algebra.h"
+
 namespace foa::filters {
+
+bool ControlInput::IsValid(std::string* why) const {
+  const auto fail = [why](const char* message) {
+    if (why != nullptr) *why = message;
+    return false;
+  };
+  if (!value.allFinite()) return fail("control value: must be finite");
+  if (!internal::IsSymmetricPsd(covariance)) {
+    return fail("control covariance: must be finite, symmetric and PSD");
+  }
+  return true;
+}
 
 std::string UpdateReport::BriefReport() const {
   std::string line =

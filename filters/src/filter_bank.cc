@@ -58,6 +58,13 @@ void FilterBank::Predict(double dt) {
   ForEachTarget([&](int k) { filters_[k]->Predict(dt); });
 }
 
+void FilterBank::Predict(double dt, std::span<const ControlInput> controls) {
+  FOA_CHECK(dt >= 0) << "dt " << dt;
+  FOA_CHECK(static_cast<int>(controls.size()) == size())
+      << controls.size() << " control inputs for " << size() << " targets";
+  ForEachTarget([&](int k) { filters_[k]->Predict(dt, controls[k]); });
+}
+
 std::vector<UpdateReport> FilterBank::Update(
     std::span<const std::vector<Measurement>> measurements) {
   FOA_CHECK(static_cast<int>(measurements.size()) == size())

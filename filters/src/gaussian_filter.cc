@@ -21,12 +21,16 @@ GaussianFilter<Motion>::GaussianFilter(Motion motion, const State& mean,
 }
 
 template <MotionModel Motion>
-void GaussianFilter<Motion>::Predict(double dt) {
+void GaussianFilter<Motion>::Predict(double dt, const ControlInput& control) {
   FOA_CHECK(std::isfinite(dt) && dt >= 0) << "dt = " << dt << "; must be finite and >= 0";
+  std::string why;
+  FOA_CHECK(control.IsValid(&why)) << why;
   const StateMatrix F = motion_.Transition(dt);
-  mean_ = F * mean_;
-  covariance_ = internal::Symmetrized(
-      StateMatrix(F * covariance_ * F.transpose() + motion_.ProcessNoise(dt)));
+  const typename Motion::InputMatrix G = motion_.InputGain(dt);
+  mean_ = F * mean_ + G * control.value;
+  covariance_ =
+      internal::Symmetrized(StateMatrix(F * covariance_ * F.transpose() + motion_.ProcessNoise(dt) +
+                                        G * control.covariance * G.transpose()));
 }
 
 template <MotionModel Motion>

@@ -21,6 +21,10 @@ RandomWalk::StateMatrix RandomWalk::ProcessNoise(double dt) const {
   return diffusion * dt * StateMatrix::Identity();
 }
 
+RandomWalk::InputMatrix RandomWalk::InputGain(double /*dt*/) const {
+  return InputMatrix::Identity();
+}
+
 bool RandomWalk::IsValid(std::string* why) const {
   return IsValidNoise(diffusion, "diffusion", why);
 }
@@ -43,6 +47,14 @@ ConstantVelocity::StateMatrix ConstantVelocity::ProcessNoise(double dt) const {
   Q(2, 2) = Q(3, 3) = velocity;
   Q(0, 2) = Q(2, 0) = Q(1, 3) = Q(3, 1) = cross;
   return Q;
+}
+
+ConstantVelocity::InputMatrix ConstantVelocity::InputGain(double dt) const {
+  // An acceleration a held for dt: position += a dt^2 / 2, velocity += a dt.
+  InputMatrix G = InputMatrix::Zero();
+  G(0, 0) = G(1, 1) = dt * dt / 2.0;
+  G(2, 0) = G(3, 1) = dt;
+  return G;
 }
 
 bool ConstantVelocity::IsValid(std::string* why) const {

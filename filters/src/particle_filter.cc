@@ -245,10 +245,15 @@ void ParticleFilter<Motion>::Transform(const StateMatrix& F, const State& offset
 }
 
 template <MotionModel Motion>
-void ParticleFilter<Motion>::Predict(double dt) {
+void ParticleFilter<Motion>::Predict(double dt, const ControlInput& control) {
   FOA_CHECK(std::isfinite(dt) && dt >= 0) << "dt = " << dt << "; must be finite and >= 0";
-  if (dt == 0) return;  // F = I, Q = 0
-  Transform(motion_.Transition(dt), State::Zero(), internal::SquareRoot(motion_.ProcessNoise(dt)));
+  std::string why;
+  FOA_CHECK(control.IsValid(&why)) << why;
+  const typename Motion::InputMatrix G = motion_.InputGain(dt);
+  const State offset = G * control.value;
+  const StateMatrix noise = motion_.ProcessNoise(dt) + G * control.covariance * G.transpose();
+  if (dt == 0 && offset.isZero(0) && noise.isZero(0)) return;  // F = I, nothing added
+  Transform(motion_.Transition(dt), offset, internal::SquareRoot(noise));
 }
 
 template <MotionModel Motion>

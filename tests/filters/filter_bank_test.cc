@@ -1,6 +1,7 @@
 // FilterBank (foa/filters/filter_bank.h): the bank steps each filter as a
-// filter made alone would step, for any thread count and any kind; targets
-// come and go with stable ids; a failing filter's error reaches the caller.
+// filter made alone would step, control inputs included, for any thread
+// count and any kind; targets come and go with stable ids; a failing
+// filter's error reaches the caller.
 #include "foa/filters/filter_bank.h"
 
 #include <gtest/gtest.h>
@@ -40,13 +41,27 @@ FilterOptions Particles() {
   return options;
 }
 
-// Five targets, three steps: each target measured at odd steps.
+// Target k's odometry: a displacement of (k, -1) m with noise 0.5^2 I.
+std::vector<ControlInput> Odometry(int num_targets) {
+  std::vector<ControlInput> controls(num_targets);
+  for (int k = 0; k < num_targets; ++k) {
+    controls[k] = {.value = Vec2(k, -1.0), .covariance = 0.25 * Mat2::Identity()};
+  }
+  return controls;
+}
+
+// Five targets, three steps: each target measured at odd steps; step 2
+// predicts with Odometry().
 std::vector<std::vector<TargetBelief>> RunBank(const FilterOptions& options, int num_threads) {
   FilterBank bank(options, num_threads);
   for (int k = 0; k < 5; ++k) bank.Add(Prior(10.0 * k, 30.0));
   std::vector<std::vector<TargetBelief>> beliefs;
   for (int step = 1; step <= 3; ++step) {
-    bank.Predict(1.0);
+    if (step == 2) {
+      bank.Predict(1.0, Odometry(bank.size()));
+    } else {
+      bank.Predict(1.0);
+    }
     std::vector<std::vector<Measurement>> measurements(bank.size());
     for (int k = 0; k < bank.size(); ++k) {
       if ((step + k) % 2 == 1) measurements[k] = Bearings(Vec2(10.0 * k + 1, 31));
@@ -69,16 +84,38 @@ TEST(FilterBankTest, EveryKindStepsLikeItsFilterAloneForAnyThreadCount) {
     for (std::size_t step = 0; step < one.size(); ++step) {
       for (std::size_t k = 0; k < one[step].size(); ++k) {
         EXPECT_EQ(one[step][k].mean, three[step][k].mean) << "step " << step << ", target " << k;
+        EXPECT_EQ(one[step][k].covariance, three[step][k].covariance);
       }
     }
-    // Target 0 alone, as the bank seeds it (its id's stream): the same.
+    // Target 0 alone, as the bank seeds it (its id's stream): the same; and
+    // target 4 with its own odometry at step 2 (measured at step 1 only).
     if (type != FilterType::kParticle) {
       std::unique_ptr<Filter> alone = MakeFilter(options, Prior(0, 30));
       alone->Predict(1.0);
       alone->Update(Bearings(Vec2(1, 31)));
       EXPECT_EQ(alone->belief().mean, one[0][0].mean);
+      std::unique_ptr<Filter> last = MakeFilter(options, Prior(40, 30));
+      last->Predict(1.0);
+      last->Update(Bearings(Vec2(41, 31)));
+      last->Predict(1.0, Odometry(5)[4]);
+      EXPECT_EQ(last->belief().mean, one[1][4].mean);
+      EXPECT_EQ(last->belief().covariance, one[1][4].covariance);
     }
   }
+}
+
+TEST(FilterBankTest, ARandomWalkMovesByItsTargetsOdometry) {
+  // The random walk's prediction, by hand: mean + u, covariance + 0.1 I + U.
+  FilterOptions walk;  // extended Kalman over a random walk
+  walk.process_noise = 0.1;
+  FilterBank bank(walk, 2);
+  bank.Add(Prior(0, 10));
+  bank.Add(Prior(20, 10));
+  bank.Predict(1.0, Odometry(2));
+  const std::vector<TargetBelief> beliefs = bank.Beliefs();
+  EXPECT_EQ(beliefs[1].mean, Vec2(21, 9));
+  EXPECT_TRUE(beliefs[1].covariance->isApprox((4.0 + 0.1 + 0.25) * Mat2::Identity(), 1e-15));
+  EXPECT_THROW(bank.Predict(1.0, Odometry(3)), InvariantError);
 }
 
 TEST(FilterBankTest, MeasuredTargetsConvergeAndUnmeasuredOnesGrowUncertain) {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "filter_test_utils.h"
+#include "foa/check.h"
 #include "foa/filters/extended_kalman_filter.h"
 #include "foa/filters/kalman_filter.h"
 #include "foa/filters/particle_filter.h"
@@ -315,6 +316,52 @@ TYPED_TEST(FilterConformanceTest, StepsWithoutMeasurementsKeepGrowingTheCovarian
   for (int step = 0; step < kSteps; ++step) reference.Predict(1.0);
   EXPECT_NEAR(previous_trace / reference.covariance().trace(), 1.0, 0.25);
   EXPECT_GT(previous_trace, 1e6 * initial_trace);  // position variance ~ q t^3 / 3
+}
+
+// A control input of acceleration u = (1, -2) m/s^2 with noise U =
+// diag(0.25, 1) over dt = 2 s, from kStart and kPrior (q = 0.5). Per axis
+// F = [1 2; 0 1], Q = 0.5 [8/3 2; 2 2] and G = [2; 2], so the mean is
+// F x + G u = (2, -1, 1, -0.5) + (2, -4, 2, -4) and the covariance of axis x
+// (components 0, 2) F P F^T + Q + G U G^T = [8 2; 2 1] + [4/3 1; 1 1] +
+// 0.25 [4 4; 4 4], of axis y (1, 3) the same with 1 for 0.25. The Gaussian
+// filters give these to rounding; the particle filter's 40000-particle
+// cloud gives its mean within 5 standard errors, sqrt(P_ii / N), and its
+// variances within 5 relative standard errors, sqrt(2 / N) = 0.7%.
+TYPED_TEST(FilterConformanceTest, AControlInputMovesTheMeanByGuAndWidensByGUGt) {
+  const State expected_mean(4.0, -5.0, 3.0, -4.5);
+  StateMatrix expected_covariance;
+  expected_covariance << 31.0 / 3, 0, 4, 0,  //
+      0, 40.0 / 3, 0, 7,                     //
+      4, 0, 3, 0,                            //
+      0, 7, 0, 6;
+  ControlInput control;
+  control.value = Vec2(1.0, -2.0);
+  control.covariance = Vec2(0.25, 1.0).asDiagonal();
+  constexpr int kParticles = 40000;
+  auto filter = TestFixture::Make(kStart, /*seed=*/3, kParticles);
+  filter->Predict(2.0, control);
+  const State mean = filter->mean();
+  const StateMatrix covariance = filter->covariance();
+  if constexpr (std::is_same_v<TypeParam, ParticleFilter<CV>>) {
+    for (int i = 0; i < 4; ++i) {
+      const double variance = expected_covariance(i, i);
+      EXPECT_NEAR(mean[i], expected_mean[i], 5 * std::sqrt(variance / kParticles)) << i;
+      EXPECT_NEAR(covariance(i, i) / variance, 1.0, 5 * std::sqrt(2.0 / kParticles)) << i;
+    }
+  } else {
+    EXPECT_TRUE(mean.isApprox(expected_mean, 1e-12)) << mean.transpose();
+    EXPECT_TRUE(covariance.isApprox(expected_covariance, 1e-12)) << covariance;
+  }
+  // An input that is not finite, or a noise that is not symmetric PSD, is a
+  // broken invariant.
+  ControlInput bad = control;
+  bad.value.x() = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(filter->Predict(1.0, bad), InvariantError);
+  bad = control;
+  bad.covariance(0, 1) = 0.1;
+  EXPECT_THROW(filter->Predict(1.0, bad), InvariantError);
+  bad.covariance = -Mat2::Identity();
+  EXPECT_THROW(filter->Predict(1.0, bad), InvariantError);
 }
 
 TYPED_TEST(FilterConformanceTest, RejectsNonFiniteMeasurementsAndStaysUnchanged) {

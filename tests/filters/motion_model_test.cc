@@ -33,6 +33,20 @@ TEST(ConstantVelocityTest, HandComputedMatrices) {
   EXPECT_TRUE(motion.ProcessNoise(2.0).isApprox(Q, 1e-15));
 }
 
+TEST(MotionModelTest, HandComputedInputGains) {
+  // The random walk's input is the displacement itself, for any dt.
+  EXPECT_EQ(RandomWalk{0.5}.InputGain(3.0), RandomWalk::InputMatrix::Identity());
+  // dt = 2: an acceleration held for 2 s moves the position by 2^2 / 2 = 2
+  // times it and the velocity by 2 times it, per axis.
+  ConstantVelocity::InputMatrix G;
+  G << 2, 0,  //
+      0, 2,   //
+      2, 0,   //
+      0, 2;
+  EXPECT_EQ(ConstantVelocity{3.0}.InputGain(2.0), G);
+  EXPECT_EQ(ConstantVelocity{3.0}.InputGain(0.0), ConstantVelocity::InputMatrix::Zero());
+}
+
 TEST(ConstantVelocityTest, StepsCompose) {
   // The exact discretisation: two steps a and b are one step a + b,
   // F(a + b) = F(b) F(a) and Q(a + b) = F(b) Q(a) F(b)^T + Q(b).

@@ -43,7 +43,13 @@ TEST(ParticleFilterTest, ResultsDoNotDependOnTheThreadCount) {
     options.seed = 99;
     ParticleFilter<CV> filter(motion, start, prior, options);
     for (int step = 1; step <= 5; ++step) {
-      filter.Predict(1.0);
+      // Every other step with a control input, whose noise each particle
+      // draws from its block's stream too.
+      if (step % 2 == 0) {
+        filter.Predict(1.0, {.value = Vec2(0.5, -0.2), .covariance = 0.01 * Mat2::Identity()});
+      } else {
+        filter.Predict(1.0);
+      }
       filter.Update(BearingsOf(Vec2(step, step)));
     }
     std::vector<std::vector<double>> result;
@@ -57,6 +63,28 @@ TEST(ParticleFilterTest, ResultsDoNotDependOnTheThreadCount) {
       EXPECT_EQ(result, reference) << threads << " threads";
     }
   }
+}
+
+TEST(ParticleFilterTest, ANoiselessControlInputShiftsEveryParticleByIt) {
+  // A random walk without diffusion and an odometry displacement without
+  // noise: each particle moves by exactly the displacement, even at dt = 0
+  // (a displacement takes no time), and the weights stay as they were.
+  ParticleFilterOptions options;
+  options.num_particles = 3000;
+  ParticleFilter<RandomWalk> filter(RandomWalk{0.0}, Vec2(5.0, 7.0), 4.0 * Mat2::Identity(),
+                                    options);
+  filter.Update(BearingsOf(Vec2(5.0, 7.0)));  // unequal weights
+  const std::vector<double> x(filter.particles(0).begin(), filter.particles(0).end());
+  const std::vector<double> y(filter.particles(1).begin(), filter.particles(1).end());
+  const std::vector<double> weights = filter.weights();
+  const ControlInput odometry{.value = Vec2(2.5, -1.0)};
+  filter.Predict(1.0, odometry);
+  filter.Predict(0.0, odometry);
+  for (int i = 0; i < options.num_particles; ++i) {
+    EXPECT_EQ(filter.particles(0)[i], x[i] + 2.5 + 2.5) << i;
+    EXPECT_EQ(filter.particles(1)[i], y[i] - 1.0 - 1.0) << i;
+  }
+  EXPECT_EQ(filter.weights(), weights);
 }
 
 TEST(ParticleFilterTest, SeedsReproduceAndDiffer) {

@@ -1,7 +1,8 @@
 // Filter: a per-target recursive estimator — the one interface of the Kalman
 // filter, the EKF, the UKF and the particle filter.
 //
-// Each time step a tracker calls Predict(dt) to move the belief forward, then
+// Each time step a tracker calls Predict(dt) to move the belief forward —
+// with a control input when it knows one, such as a robot's odometry — then
 // Update() with the measurements of the sensors assigned to the target (an
 // empty set when none was), and hands belief() to the error metrics, which
 // pick the next assignment (paper, Conclusions: the pair estimates "serve as
@@ -11,6 +12,7 @@
 //   options.type = foa::filters::FilterType::kParticle;
 //   std::unique_ptr<foa::filters::Filter> filter = foa::filters::MakeFilter(options, prior);
 //   filter->Predict(1.0);
+//   filter->Predict(1.0, {.value = odometry, .covariance = 0.04 * foa::Mat2::Identity()});
 //   foa::filters::UpdateReport report = filter->Update(measurements);
 //   foa::TargetBelief belief = filter->belief();
 //
@@ -23,6 +25,10 @@
 //  2. A filter with no measurements keeps predicting: its covariance grows
 //     and stays finite.
 //  3. Thread safety: a filter is not thread-safe; use one per target.
+//  4. A control input's value and covariance are in the motion model's
+//     units: a displacement (m) for the random walk, an acceleration (m/s^2)
+//     for constant velocity (motion_model.h). An invalid one is a broken
+//     invariant (FOA_CHECK), as a negative dt is.
 #pragma once
 
 #include <optional>
@@ -52,12 +58,29 @@ struct UpdateReport {
   std::string BriefReport() const;
 };
 
+// A known input to one prediction, u ~ N(value, covariance): the filter
+// moves the state by G u and widens it by G U G^T, G the motion model's
+// input gain (motion_model.h) — u's noise enters as the motion's own does.
+// The default, u = 0 and U = 0, is no input.
+struct ControlInput {
+  Vec2 value = Vec2::Zero();       // u: m (random walk) or m/s^2 (constant velocity)
+  Mat2 covariance = Mat2::Zero();  // U: finite, exactly symmetric, PSD
+
+  // False, with the field in *why (when not null), for a non-finite value
+  // or a covariance that is not finite symmetric PSD.
+  bool IsValid(std::string* why) const;
+};
+
 class Filter {
  public:
   virtual ~Filter() = default;
 
-  // Moves the belief dt >= 0 seconds forward under the motion model.
-  virtual void Predict(double dt) = 0;
+  // Moves the belief dt >= 0 seconds forward under the motion model, with
+  // no control input.
+  void Predict(double dt) { Predict(dt, ControlInput{}); }
+  // The same with a control input:
+  //   x <- F x + G u,   P <- F P F^T + Q + G U G^T.
+  virtual void Predict(double dt, const ControlInput& control) = 0;
 
   // Fuses the measurements taken at the current time (see warning 1).
   virtual UpdateReport Update(std::span<const Measurement> measurements) = 0;

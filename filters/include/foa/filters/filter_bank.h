@@ -4,7 +4,7 @@
 //   foa::filters::FilterBank bank(options, /*num_threads=*/2);
 //   for (const foa::TargetBelief& prior : priors) bank.Add(prior);
 //   for (;;) {
-//     bank.Predict(dt);
+//     bank.Predict(dt);            // or bank.Predict(dt, odometry): a control input per target
 //     const std::vector<foa::TargetBelief> beliefs = bank.Beliefs();
 //     foa::AttentionPlanner::Summary plan = planner.Plan(scene, beliefs);
 //     ...  // measurements[k] from the pair of the target at position k
@@ -63,6 +63,11 @@ class FilterBank {
 
   // Every filter predicts dt >= 0 seconds ahead.
   void Predict(double dt);
+  // The same with a control input per target, controls[k] for position k
+  // (size() entries; a default ControlInput for a target with none): the
+  // displacement (random walk) or acceleration (constant velocity) over the
+  // step and its noise (filter.h).
+  void Predict(double dt, std::span<const ControlInput> controls);
   // Every filter fuses its measurements, measurements[k] for position k
   // (size() entries; an empty one for a target nothing measured).
   std::vector<UpdateReport> Update(std::span<const std::vector<Measurement>> measurements);

@@ -3,8 +3,9 @@
 // prediction.
 //
 // Both motion models are linear (motion_model.h), so the prediction is the
-// Kalman one for all three filters:
-//   mean <- F mean,   covariance <- F covariance F^T + Q.
+// Kalman one for all three filters, with the control input u ~ N(value, U)
+// through the input gain G (filter.h):
+//   mean <- F mean + G u,   covariance <- F covariance F^T + Q + G U G^T.
 // For the UKF this is not a shortcut: the unscented transform of a linear
 // map is exact, so sigma points would give the same moments.
 //
@@ -32,7 +33,8 @@ class GaussianFilter : public Filter {
   using StateMatrix = typename Motion::StateMatrix;
   static constexpr int kStateSize = Motion::kStateSize;
 
-  void Predict(double dt) final;
+  using Filter::Predict;
+  void Predict(double dt, const ControlInput& control) final;
   TargetBelief belief() const final;
   Vec2 PositionMean() const final { return mean_.template head<2>(); }
 

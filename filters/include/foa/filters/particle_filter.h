@@ -4,6 +4,8 @@
 //
 // Each step (Gordon, Salmond and Smith, IEE Proc. F 140(2), 1993):
 //  * Predict(dt): every particle moves as x <- F x + w, w ~ N(0, Q(dt));
+//    with a control input u ~ N(value, U) (filter.h), x <- F x + G u + w,
+//    w ~ N(0, Q(dt) + G U G^T): each particle draws its own input noise;
 //  * Update(z): every particle's log-weight gains the log-likelihood of each
 //    measurement, -r^2 / (2 sigma^2) for a residual r (bearings wrapped; a
 //    position fix -r^T R^-1 r / 2); a residual beyond `gate_sigmas` standard
@@ -114,7 +116,8 @@ class ParticleFilter final : public Filter {
   ParticleFilter(const ParticleFilter&) = delete;
   ParticleFilter& operator=(const ParticleFilter&) = delete;
 
-  void Predict(double dt) override;
+  using Filter::Predict;
+  void Predict(double dt, const ControlInput& control) override;
   UpdateReport Update(std::span<const Measurement> measurements) override;
   TargetBelief belief() const override;
   Vec2 PositionMean() const override { return mean().template head<2>(); }
