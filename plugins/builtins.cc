@@ -138,4 +138,13 @@ void RegisterBuiltinAssigners(AssignerRegistry& registry) {
                     [] { return std::make_unique<CircleAssigner>(); });
 }
 
+const BuiltinRegistries& Builtins() {
+  static const BuiltinRegistries registries = [] {
+    BuiltinRegistries filled;
+    RegisterBuiltins(filled.metrics, filled.assigners);
+    return filled;
+  }();
+  return registries;
+}
+
 }  // namespace foa::plugins

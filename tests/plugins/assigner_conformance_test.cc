@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "builtin_registries.h"
+#include "builtins.h"
 #include "foa/assigner.h"
 #include "foa/registry.h"
 #include "foa/testing/random_instances.h"
@@ -19,7 +19,7 @@
 namespace foa {
 namespace {
 
-const AssignerRegistry& Builtins() { return test_support::Builtins().assigners; }
+const AssignerRegistry& Builtins() { return plugins::Builtins().assigners; }
 
 // GoogleTest names allow letters, digits and '_': "2-local" -> "2_local".
 std::string CaseName(const ::testing::TestParamInfo<std::string>& info) {

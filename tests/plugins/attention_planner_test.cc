@@ -11,14 +11,14 @@
 #include <string>
 #include <vector>
 
-#include "builtin_registries.h"
+#include "builtins.h"
 #include "foa/input_error.h"
 #include "foa/testing/random_instances.h"
 
 namespace foa {
 namespace {
 
-using test_support::Builtins;
+using plugins::Builtins;
 
 // Omnidirectional cameras and targets uniform in a 100 m square, beliefs
 // with a 1 m standard deviation: many pairs per target, competition for

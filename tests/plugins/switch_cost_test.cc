@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "builtin_registries.h"
+#include "builtins.h"
 #include "foa/assigner.h"
 #include "foa/registry.h"
 #include "foa/testing/assigner_conformance.h"
@@ -21,7 +21,7 @@
 namespace foa {
 namespace {
 
-const AssignerRegistry& Builtins() { return test_support::Builtins().assigners; }
+const AssignerRegistry& Builtins() { return plugins::Builtins().assigners; }
 
 // A previous step's answer: the optimum under random costs, so a packing
 // that this step's errors would mostly not choose.
