@@ -39,8 +39,15 @@ std::vector<int> CircleAssigner::Assign(const AssignmentProblem& problem,
   targets.reserve(problem.beliefs.size());
   for (const TargetBelief& belief : problem.beliefs) targets.push_back(belief.mean);
 
+  std::vector<SensorTriple> previous;
+  previous.reserve(problem.initial.size());
+  for (int id : problem.initial) {
+    const CandidateTrack& track = problem.candidates[id];
+    previous.push_back({track.sensor_a, track.sensor_b, track.target});
+  }
   std::string why;
-  const std::optional<std::vector<SensorTriple>> triples = AssignOnCircle(sensors, targets, &why);
+  const std::optional<std::vector<SensorTriple>> triples =
+      AssignOnCircle(sensors, targets, &why, previous);
   if (!triples) return FailPrecondition(std::move(why), result);
   return CandidateIdsOf(problem.candidates, *triples);
 }

@@ -37,7 +37,12 @@
 //     within sqrt 2, but no count is promised — so kMaxTracks is not offered.
 //  3. The guarantee is for "range-gdop"; with candidates rated by another
 //     metric the choice is the same and the reported errors are theirs.
-//  4. A warm start (problem.initial) is ignored.
+//  4. A warm start (problem.initial), such as the previous step's answer
+//     (AttentionPlanner's WarmStart::kPrevious), keeps its targets' groups
+//     and arrangements: a pair changes only when its target has entered
+//     the pair's defective region (circle_assignment.h, "Warm start"; the
+//     restricted variant of the paper's experiment, 3.3.1). The bound holds
+//     with or without one.
 #pragma once
 
 #include <vector>

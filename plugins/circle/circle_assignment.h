@@ -44,6 +44,17 @@
 // T > 2n the first 2n targets (by index) are tracked — any 2n keep the
 // bound, the optimum spending at least 1 on each of its 2n.
 //
+// Warm start: the paper's experiment (3.3.1) keeps "the sensor pairs
+// assigned to every two targets ... chosen from the initial four sensors
+// assigned to the targets". Given the previous assignment, a target it
+// placed on a quarter-turn pair stays in that pair's group, and the group's
+// swaps start from the arrangement it was in (the first target's pair is
+// "as assigned"), so a pair changes only when a target has entered its
+// pair's defective region. The targets it leaves out take the free places,
+// in index order, group by group (opposite a lone target, or as
+// above in an empty group). Without a warm start this is the cold
+// algorithm, and the guarantee holds either way: it is per group.
+//
 // Running time: O(N + T) — the fit (sensor_circle.h), the inside test, and
 // O(1) per group.
 #pragma once
@@ -79,10 +90,14 @@ GroupChoice ResolveGroup(const std::array<Vec2, 4>& group, const Vec2& first, co
 
 // The whole algorithm, or nullopt with "circle-1.42 needs ..." in *why (the
 // sensors fail FitSensorCircle, or a target lies more than tolerance *
-// radius outside the circle). Triples index `sensors` and `targets`.
+// radius outside the circle). Triples index `sensors` and `targets`;
+// `previous`, such triples too, is the warm start (header): a triple of an
+// unknown sensor or target, off the quarter-turn pairs, of a target given
+// already or crowding its group, is left out.
 std::optional<std::vector<SensorTriple>> AssignOnCircle(std::span<const Vec2> sensors,
                                                         std::span<const Vec2> targets,
                                                         std::string* why,
+                                                        std::span<const SensorTriple> previous = {},
                                                         double tolerance = kGeometryTolerance);
 
 }  // namespace foa::plugins

@@ -29,6 +29,8 @@ struct SensorTriple {
   int sensor_a = 0;  // either order: the lookup sorts the pair
   int sensor_b = 0;
   int target = 0;
+
+  bool operator==(const SensorTriple&) const = default;
 };
 
 // The candidate id of every triple that is a candidate, in triple order;

@@ -241,8 +241,8 @@ TEST(CircleAssignerTest, ManyGroupsOnPositionsStayWithinSqrtTwo) {
       EXPECT_FALSE(used[s]) << "sensor " << s << " twice";
       used[s] = true;
     }
-    const double error = 1 / SineOfAngle(positions[t.sensor_a], targets[t.target],
-                                         positions[t.sensor_b]);
+    const double error =
+        1 / SineOfAngle(positions[t.sensor_a], targets[t.target], positions[t.sensor_b]);
     EXPECT_LE(error, kSqrt2 * (1 + kSlack)) << "target " << t.target;
   }
 }
@@ -269,6 +269,75 @@ TEST(CircleAssignerTest, OtherCountsKeepTheBound) {
       EXPECT_EQ(result.untracked_targets, untracked);
     }
   }
+}
+
+// ---------------------------------------------------------------- The warm start
+
+// Eight sensors on the circle of radius 10, sensor s at angle 2 pi s / 8:
+// group 0 is sensors 0, 2, 4, 6 (pairs (0, 2), (2, 4), (4, 6), (6, 0)),
+// group 1 sensors 1, 3, 5, 7. Near the centre every quarter-turn pair is
+// seen at about 90 degrees: nobody is defective.
+const std::vector<Vec2> kNearCentre = {{0.5, 0.3}, {-0.4, 0.6}, {0.2, -0.5}, {-0.3, -0.2}};
+
+// The tracks of `assigner` on `instance` warm-started at `warm` (sensor a,
+// sensor b, target), as (a, b, target) with a < b, by target.
+std::vector<SensorTriple> Solved(const GeometricInstance& instance,
+                                 std::span<const SensorTriple> warm, AssignmentResult* result) {
+  AssignmentProblem problem = instance.Problem();
+  for (const SensorTriple& triple : warm) {
+    problem.initial.push_back(
+        instance.candidates.Find(triple.sensor_a, triple.sensor_b, triple.target));
+  }
+  *result = CircleAssigner().Solve(problem);
+  std::vector<SensorTriple> triples;
+  for (const testing::Track& track : testing::TracksOf(instance.candidates, *result)) {
+    triples.push_back({track.sensor_a, track.sensor_b, track.target});
+  }
+  return triples;
+}
+
+TEST(CircleAssignerTest, AWarmStartKeepsGroupsAndArrangementsUntilATargetIsDefective) {
+  // Not the cold arrangement (targets 0, 1 on (0, 2), (4, 6) and 2, 3 on
+  // (1, 3), (5, 7)), yet good for everyone: kept as it is.
+  const std::vector<SensorTriple> warm = {{4, 6, 0}, {0, 2, 1}, {3, 5, 2}, {1, 7, 3}};
+  AssignmentResult result;
+  const GeometricInstance centre = SensorsOnCircle(8, kNearCentre, 10.0);
+  EXPECT_EQ(Solved(centre, warm, &result), warm);
+  EXPECT_EQ(result.stats.reassignments, 0);
+  const std::vector<SensorTriple> cold = {{0, 2, 0}, {4, 6, 1}, {1, 3, 2}, {5, 7, 3}};
+  EXPECT_EQ(Solved(centre, {}, &result), cold);
+
+  // Target 0 moves to (-5.5, -5.5), in the lens of its pair (4, 6): it sees
+  // (-10, 0) and (0, -10) at 169 degrees. Arrangement 1 fails, so its group
+  // swaps targets (arrangement 2): target 0 takes (0, 2), seen at 51
+  // degrees, and target 1 (4, 6). Group 1 stays as it was.
+  std::vector<Vec2> moved = kNearCentre;
+  moved[0] = Vec2(-5.5, -5.5);
+  const std::vector<SensorTriple> swapped = {{0, 2, 0}, {4, 6, 1}, {3, 5, 2}, {1, 7, 3}};
+  EXPECT_EQ(Solved(SensorsOnCircle(8, moved, 10.0), warm, &result), swapped);
+  EXPECT_EQ(result.stats.reassignments, 2);
+  EXPECT_LE(result.max_error, kSqrt2 * (1 + kSlack));
+}
+
+TEST(CircleAssignerTest, TargetsTheWarmStartLeavesOutTakeTheFreePlacesInIndexOrder) {
+  // Target 1 on (2, 4), pair 1 of group 0; target 0 on the diameter (1, 5),
+  // which is no quarter-turn pair, so it is placed anew: opposite target 1,
+  // on (6, 0), and first of the group (the lower index). Target 2 takes the
+  // empty group 1's pair (1, 3).
+  const std::vector<Vec2> three(kNearCentre.begin(), kNearCentre.begin() + 3);
+  AssignmentResult result;
+  const std::vector<SensorTriple> warm = {{2, 4, 1}, {1, 5, 0}};
+  const std::vector<SensorTriple> expected = {{0, 6, 0}, {2, 4, 1}, {1, 3, 2}};
+  EXPECT_EQ(Solved(SensorsOnCircle(8, three, 10.0), warm, &result), expected);
+  // On positions, a triple of an unknown sensor or target is left out too.
+  // (The triples list a group's first target first, each pair from the
+  // group's rotation: (6, 0).)
+  std::string why;
+  const std::vector<SensorTriple> unknown = {{99, 2, 0}, {0, 2, 7}, {2, 4, 1}};
+  const std::optional<std::vector<SensorTriple>> triples =
+      AssignOnCircle(PositionsOf(SensorsOnCircle(8, three, 10.0).scene), three, &why, unknown);
+  ASSERT_TRUE(triples.has_value()) << why;
+  EXPECT_EQ(*triples, (std::vector<SensorTriple>{{6, 0, 0}, {2, 4, 1}, {1, 3, 2}}));
 }
 
 TEST(CircleAssignerTest, PassesTheConformanceKit) {
