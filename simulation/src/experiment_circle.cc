@@ -1,6 +1,5 @@
 // The range-sensors-on-a-circle experiment (circle_experiment.h): its
 // scenario reader and its run.
-#include <array>
 #include <chrono>
 #include <cmath>
 #include <optional>
@@ -9,7 +8,7 @@
 
 #include "exact/exact_assigner.h"
 #include "foa/check.h"
-#include "foa/filters/extended_kalman_filter.h"
+#include "foa/filters/filter_bank.h"
 #include "foa/filters/measurement.h"
 #include "foa/io/text_file.h"
 #include "foa/simulation/circle_experiment.h"
@@ -234,56 +233,59 @@ ExperimentResult RunCircleExperiment(const CircleScenario& scenario,
   std::vector<internal::Strategy> strategies = internal::MakeStrategies(
       choice, own, {.scene = scene, .metric = metric, .start = start, .first = optimum}, steps,
       robots);
-  std::vector<std::vector<TargetBelief>> filters(strategies.size(), start);
-  const Mat2 odometry_noise = scenario.odometry_sigma * scenario.odometry_sigma * Mat2::Identity();
+  // One bank of EKFs per strategy, predicted by the odometry (a control
+  // input: mean + measured displacement, covariance + its noise; a random
+  // walk without diffusion, since the odometry is all the motion they know)
+  // and updated by the pair's two ranges.
+  filters::FilterOptions localisation;
+  localisation.type = filters::FilterType::kExtendedKalman;
+  localisation.motion = filters::MotionType::kRandomWalk;
+  localisation.process_noise = 0.0;
+  std::vector<filters::FilterBank> banks;
+  for (std::size_t s = 0; s < strategies.size(); ++s) {
+    banks.emplace_back(localisation);
+    for (const TargetBelief& belief : start) banks.back().Add(belief);
+  }
+  std::vector<filters::ControlInput> odometry(
+      robots, {.covariance = scenario.odometry_sigma * scenario.odometry_sigma * Mat2::Identity()});
+  std::vector<std::vector<filters::Measurement>> ranges(robots);
 
-  std::vector<Vec2> odometry(robots, Vec2::Zero());
   ProgressMeter meter(progress, steps);
   for (int step = 0; step < steps; ++step) {
     // The measured displacements, the same for every strategy.
     for (int robot = 0; robot < robots && step > 0; ++robot) {
-      odometry[robot] =
+      odometry[robot].value =
           result.truth.position(step, robot) - result.truth.position(step - 1, robot) +
           scenario.odometry_sigma * noise_pair(step, internal::kOdometryStream, robot);
     }
     for (std::size_t s = 0; s < strategies.size(); ++s) {
-      std::vector<TargetBelief>& beliefs = filters[s];
-      // The prediction: the library's filters have no control input, so the
-      // odometry is applied here (mean + measured displacement, covariance +
-      // its noise); the update is the library's EKF.
-      for (int robot = 0; robot < robots && step > 0; ++robot) {
-        beliefs[robot].mean += odometry[robot];
-        *beliefs[robot].covariance += odometry_noise;
-      }
+      filters::FilterBank& bank = banks[s];
+      if (step > 0) bank.Predict(scenario.dt, odometry);
+      const std::vector<TargetBelief> beliefs = bank.Beliefs();
       const std::vector<SensorPair> pairs = strategies[s].rule->Choose(step, beliefs);
       StrategyOutcome& outcome = strategies[s].outcome;
       for (int robot = 0; robot < robots; ++robot) {
         TargetStep& record = outcome.records[static_cast<std::size_t>(step) * robots + robot];
-        TargetBelief& filter = beliefs[robot];
-        const Vec2& truth = result.truth.position(step, robot);
-        record.assigned_on = filter.mean;
+        record.assigned_on = beliefs[robot].mean;
         record.pair = pairs[robot];
-        record.fallback = true;
-        if (record.pair.tracked()) {
-          std::array<filters::Measurement, 2> ranges;
-          for (int i = 0; i < 2; ++i) {
-            const int index = i == 0 ? record.pair.sensor_a : record.pair.sensor_b;
-            const Sensor& sensor = scene.sensors[index];
-            ranges[i] = filters::Measurement::FromSensor(
-                sensor, (truth - sensor.position).norm() +
-                            scenario.range_sigma * noise.Normal(step, index, robot));
-          }
-          filters::ExtendedKalmanFilter<filters::RandomWalk> ekf(filters::RandomWalk{0.0},
-                                                                 filter.mean, *filter.covariance);
-          const filters::UpdateReport report = ekf.Update(ranges);
-          filter.mean = ekf.mean();
-          filter.covariance = ekf.covariance();
-          // Both ranges rejected leaves the prediction (a fallback); with
-          // one rejected the update uses the other.
-          record.fallback = report.num_fused == 0;
+        ranges[robot].clear();
+        if (!record.pair.tracked()) continue;
+        const Vec2& truth = result.truth.position(step, robot);
+        for (int index : {record.pair.sensor_a, record.pair.sensor_b}) {
+          const Sensor& sensor = scene.sensors[index];
+          ranges[robot].push_back(filters::Measurement::FromSensor(
+              sensor, (truth - sensor.position).norm() +
+                          scenario.range_sigma * noise.Normal(step, index, robot)));
         }
-        record.estimate = filter.mean;
-        record.squared_error = (record.estimate - truth).squaredNorm();
+      }
+      const std::vector<filters::UpdateReport> reports = bank.Update(ranges);
+      for (int robot = 0; robot < robots; ++robot) {
+        TargetStep& record = outcome.records[static_cast<std::size_t>(step) * robots + robot];
+        // No pair, or both ranges rejected, leaves the prediction (a
+        // fallback); with one rejected the update uses the other.
+        record.fallback = reports[robot].num_fused == 0;
+        record.estimate = bank.filter(robot).PositionMean();
+        record.squared_error = (record.estimate - result.truth.position(step, robot)).squaredNorm();
       }
     }
     meter.Advance();

@@ -2,10 +2,10 @@
 // experiment circle`): robots move on pseudo-random trajectories inside a
 // circle of equally spaced range sensors, and each localises itself with an
 // extended Kalman filter — predicted by its noisy odometry (the true
-// displacement plus Gaussian noise), updated by the two ranges of the pair
-// of sensors assigned to it. Each step every strategy assigns the pairs on
-// the filters' predictions, rated by the paper's 1 / sin theta
-// ("range-gdop").
+// displacement plus Gaussian noise) as a control input, updated by the two
+// ranges of the pair of sensors assigned to it; each strategy's filters are
+// a FilterBank. Each step every strategy assigns the pairs on the filters'
+// predictions, rated by the paper's 1 / sin theta ("range-gdop").
 //
 // The strategies, all starting from the exact optimum at step 0 (the
 // paper's "each initiated with a globally optimal assignment"):
