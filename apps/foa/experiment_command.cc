@@ -91,6 +91,7 @@ void AddFlags(ExperimentFlags* flags, const std::string& name, const std::string
 }  // namespace
 
 std::function<std::string()> AddExperimentCommand(CLI::App* app, CLI::App** experiment,
+                                                  const foa::MetricRegistry& metrics,
                                                   const foa::AssignerRegistry& assigners,
                                                   std::vector<std::string>* plugin_paths) {
   *experiment = app->add_subcommand(
@@ -121,8 +122,9 @@ std::function<std::string()> AddExperimentCommand(CLI::App* app, CLI::App** expe
     AddFlags(&(*all)[i], kinds[i].name, kinds[i].paper_strategy, plugin_paths);
   }
 
-  const foa::AssignerRegistry* registry = &assigners;
-  return [all, registry]() -> std::string {
+  const foa::MetricRegistry* metric_registry = &metrics;
+  const foa::AssignerRegistry* assigner_registry = &assigners;
+  return [all, metric_registry, assigner_registry]() -> std::string {
     const ExperimentFlags* flags = nullptr;
     for (const ExperimentFlags& candidate : *all) {
       if (candidate.command->parsed()) flags = &candidate;
@@ -146,7 +148,8 @@ std::function<std::string()> AddExperimentCommand(CLI::App* app, CLI::App** expe
       }
       request.strategies.names = flags->strategies;
     }
-    request.strategies.assigners = registry;
+    request.strategies.metrics = metric_registry;
+    request.strategies.assigners = assigner_registry;
     if (flags->switch_cost_option->count() > 0) {
       request.strategies.switch_cost =
           foa::io::ParseNumberOption("--switch-cost", flags->switch_cost);

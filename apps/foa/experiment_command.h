@@ -13,10 +13,12 @@
 
 // Adds the `experiment` command and its subcommands to `app`, their
 // --plugin paths collecting in `plugin_paths` (loaded by main before the
-// command runs); --strategies names are looked up in `assigners`. After
+// command runs); --strategies names, and the experiment's own assigners and
+// metric, are looked up in `assigners` and `metrics`. After
 // parsing, the returned function runs the chosen experiment, writes its
 // output folder when --out is given, and returns what goes to stdout; it is
 // only to be called when `experiment` was parsed.
 std::function<std::string()> AddExperimentCommand(CLI::App* app, CLI::App** experiment,
+                                                  const foa::MetricRegistry& metrics,
                                                   const foa::AssignerRegistry& assigners,
                                                   std::vector<std::string>* plugin_paths);

@@ -140,7 +140,8 @@ int Run(int argc, char** argv) {
   CLI::App* demo = nullptr;
   const auto run_demo = AddDemoCommand(&app, &demo, metrics, assigners, &plugin_paths);
   CLI::App* experiment = nullptr;
-  const auto run_experiment = AddExperimentCommand(&app, &experiment, assigners, &plugin_paths);
+  const auto run_experiment =
+      AddExperimentCommand(&app, &experiment, metrics, assigners, &plugin_paths);
   CLI::App* bench = nullptr;
   const auto run_bench = AddBenchCommands(&app, &bench, assigners);
 

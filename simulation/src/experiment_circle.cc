@@ -6,18 +6,15 @@
 #include <string>
 #include <vector>
 
-#include "exact/exact_assigner.h"
 #include "foa/check.h"
 #include "foa/filters/filter_bank.h"
 #include "foa/filters/measurement.h"
 #include "foa/io/text_file.h"
 #include "foa/simulation/circle_experiment.h"
 #include "foa/simulation/common_random_numbers.h"
-#include "greedy/greedy_assigner.h"
 #include "internal/experiment_rules.h"
 #include "internal/experiment_scenario.h"
 #include "internal/yaml_reader.h"
-#include "metrics/range_gdop_metric.h"
 
 namespace foa::simulation {
 namespace {
@@ -218,20 +215,24 @@ ExperimentResult RunCircleExperiment(const CircleScenario& scenario,
   }
 
   // Every strategy starts from the exact optimum on the starting means.
-  const plugins::RangeGdopMetric metric;
+  const internal::Registries registries = internal::RegistriesOf(choice);
+  const std::unique_ptr<ErrorMetric> metric = registries.metrics.Create("range-gdop");
   const std::vector<SensorPair> optimum =
-      internal::AssignPairs(plugins::ExactAssigner(), scene, start, metric);
+      internal::AssignPairs(*registries.assigners.Create("exact"), scene, start, *metric);
   const internal::OwnStrategy own[] = {
       {"static", [&] { return internal::MakeStaticRule(optimum); }},
       {"greedy",
        [&] {
-         return internal::MakeReassignRule(scene, metric,
-                                           std::make_unique<plugins::GreedyAssigner>(), optimum);
+         return internal::MakeReassignRule(scene, *metric, registries.assigners.Create("greedy"),
+                                           optimum);
        }},
-      {"circle-1.42", [&] { return internal::MakeCircleGroupRule(scene, optimum); }},
+      {"circle-1.42",
+       [&] {
+         return internal::MakeCircleGroupRule(scene, *metric, registries.assigners, optimum);
+       }},
   };
   std::vector<internal::Strategy> strategies = internal::MakeStrategies(
-      choice, own, {.scene = scene, .metric = metric, .start = start, .first = optimum}, steps,
+      choice, own, {.scene = scene, .metric = *metric, .start = start, .first = optimum}, steps,
       robots);
   // One bank of EKFs per strategy, predicted by the odometry (a control
   // input: mean + measured displacement, covariance + its noise; a random

@@ -7,19 +7,14 @@
 #include <string>
 #include <vector>
 
-#include "exact/exact_assigner.h"
 #include "foa/check.h"
 #include "foa/filters/triangulation.h"
 #include "foa/io/text_file.h"
 #include "foa/simulation/common_random_numbers.h"
 #include "foa/simulation/line_experiment.h"
-#include "greedy/greedy_assigner.h"
 #include "internal/experiment_rules.h"
 #include "internal/experiment_scenario.h"
 #include "internal/yaml_reader.h"
-#include "line/line_two_approx_assigner.h"
-#include "line_greedy/line_greedy_assigner.h"
-#include "metrics/stereo_metric.h"
 
 namespace foa::simulation {
 namespace {
@@ -250,27 +245,27 @@ ExperimentResult RunLineExperiment(const LineScenario& scenario, const ProgressC
   for (int target = 0; target < targets; ++target) {
     start[target].mean = result.truth.position(0, target);
   }
-  const plugins::StereoMetric metric(/*depth_power=*/1);
-  const auto reassign = [&](std::unique_ptr<Assigner> each) {
-    return internal::MakeReassignRule(scene, metric, std::move(each));
+  const internal::Registries registries = internal::RegistriesOf(choice);
+  const std::unique_ptr<ErrorMetric> metric = registries.metrics.Create("stereo-z-over-b");
+  const auto reassign = [&](const char* assigner) {
+    return internal::MakeReassignRule(scene, *metric, registries.assigners.Create(assigner));
   };
   const internal::OwnStrategy own[] = {
       {"static",
        [&] {
          return internal::MakeStaticRule(
-             internal::AssignPairs(plugins::ExactAssigner(), scene, start, metric));
+             internal::AssignPairs(*registries.assigners.Create("exact"), scene, start, *metric));
        }},
       {"greedy",
        [&] {
-         return scenario.greedy == LineScenario::Greedy::kLineGreedy
-                    ? reassign(std::make_unique<plugins::LineGreedyAssigner>())
-                    : reassign(std::make_unique<plugins::GreedyAssigner>());
+         return reassign(scenario.greedy == LineScenario::Greedy::kLineGreedy ? "line-greedy"
+                                                                              : "greedy");
        }},
-      {"line-2approx",
-       [&] { return reassign(std::make_unique<plugins::LineTwoApproxAssigner>()); }},
+      {"line-2approx", [&] { return reassign("line-2approx"); }},
   };
   std::vector<internal::Strategy> strategies = internal::MakeStrategies(
-      choice, own, {.scene = scene, .metric = metric, .start = start, .first = {}}, steps, targets);
+      choice, own, {.scene = scene, .metric = *metric, .start = start, .first = {}}, steps,
+      targets);
   std::vector<std::vector<TargetBelief>> estimates(strategies.size(), start);
 
   const CommonRandomNumbers noise(scenario.seed);

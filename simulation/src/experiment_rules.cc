@@ -1,38 +1,25 @@
 #include "internal/experiment_rules.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <set>
 #include <utility>
 
-#include "circle/circle_assignment.h"
-#include "exact/exact_assigner.h"
+#include "builtins.h"
 #include "foa/candidate_set.h"
 #include "foa/check.h"
 #include "foa/input_error.h"
 #include "foa/valid_track_builder.h"
-#include "internal/builtin_registries.h"
-#include "metrics/range_gdop_metric.h"
 
 namespace foa::simulation::internal {
 
 namespace {
 
-// `assigner` on `candidates`, minimizing the error where it can. With a
-// switch cost, the targets' `previous` pairs that are still candidates are
-// the warm start whose tracks it is cheaper to keep.
+// `assigner` on `candidates`, minimizing the error where it can, from the
+// warm start `initial` (candidate ids) with `switch_cost`.
 AssignmentResult SolveForPairs(const Assigner& assigner, const CandidateSet& candidates,
                                const Scene& scene, std::span<const TargetBelief> beliefs,
-                               std::span<const SensorPair> previous, double switch_cost) {
-  std::vector<int> initial;
-  if (switch_cost > 0) {
-    for (int target = 0; target < static_cast<int>(previous.size()); ++target) {
-      const SensorPair& pair = previous[target];
-      const int id = pair.tracked() ? candidates.Find(pair.sensor_a, pair.sensor_b, target) : -1;
-      if (id >= 0) initial.push_back(id);
-    }
-  }
+                               std::vector<int> initial, double switch_cost) {
   return assigner.Solve({.candidates = candidates,
                          .objective = assigner.traits().supports_min_error ? Objective::kMinError
                                                                            : Objective::kMaxTracks,
@@ -42,21 +29,50 @@ AssignmentResult SolveForPairs(const Assigner& assigner, const CandidateSet& can
                          .switch_cost = switch_cost});
 }
 
-}  // namespace
+// The ids of the targets' `pairs` (pair k of target k) that are still
+// candidates.
+std::vector<int> CandidateIdsOf(const CandidateSet& candidates, std::span<const SensorPair> pairs) {
+  std::vector<int> ids;
+  for (int target = 0; target < static_cast<int>(pairs.size()); ++target) {
+    const SensorPair& pair = pairs[target];
+    const int id = pair.tracked() ? candidates.Find(pair.sensor_a, pair.sensor_b, target) : -1;
+    if (id >= 0) ids.push_back(id);
+  }
+  return ids;
+}
 
-std::vector<SensorPair> AssignPairs(const Assigner& assigner, const CandidateSet& candidates,
-                                    const Scene& scene, std::span<const TargetBelief> beliefs,
-                                    std::span<const SensorPair> previous, double switch_cost) {
-  const AssignmentResult result =
-      SolveForPairs(assigner, candidates, scene, beliefs, previous, switch_cost);
+// The pair of every target in `result` (which must be solved, FOA_CHECK);
+// {-1, -1} for the untracked.
+std::vector<SensorPair> PairsOf(const AssignmentResult& result, const CandidateSet& candidates,
+                                std::size_t num_targets) {
   FOA_CHECK(result.status == SolveStatus::kSolved)
       << SolveStatusName(result.status) << ": " << result.message;
-  std::vector<SensorPair> pairs(beliefs.size());
+  std::vector<SensorPair> pairs(num_targets);
   for (int id : result.track_ids) {
     const CandidateTrack& track = candidates[id];
     pairs[track.target] = {track.sensor_a, track.sensor_b};
   }
   return pairs;
+}
+
+}  // namespace
+
+Registries RegistriesOf(const StrategyChoice& choice) {
+  return {
+      .metrics = choice.metrics != nullptr ? *choice.metrics : plugins::Builtins().metrics,
+      .assigners = choice.assigners != nullptr ? *choice.assigners : plugins::Builtins().assigners};
+}
+
+std::vector<SensorPair> AssignPairs(const Assigner& assigner, const CandidateSet& candidates,
+                                    const Scene& scene, std::span<const TargetBelief> beliefs,
+                                    std::span<const SensorPair> previous, double switch_cost) {
+  // With a switch cost, the targets' previous pairs are the warm start whose
+  // tracks it is cheaper to keep.
+  std::vector<int> initial;
+  if (switch_cost > 0) initial = CandidateIdsOf(candidates, previous);
+  return PairsOf(
+      SolveForPairs(assigner, candidates, scene, beliefs, std::move(initial), switch_cost),
+      candidates, beliefs.size());
 }
 
 std::vector<SensorPair> AssignPairs(const Assigner& assigner, const Scene& scene,
@@ -105,107 +121,71 @@ class ReassignRule final : public PairingRule {
   std::vector<SensorPair> previous_;  // the last step's pairs
 };
 
-// circle-1.42 with fixed groups and a warm start (experiment_rules.h).
-//
-// Group g is the sensors c_0..c_3 = g, g + n, g + 2n, g + 3n, a quarter turn
-// apart counter-clockwise; its pair p joins c_p and c_(p+1 mod 4), as in
-// circle_assignment.h. A group holds up to two targets on opposite pairs p
-// and p + 2; its state is the first target's pair p. ResolveGroup() tries
-// "as assigned" first, so handing it the group rotated to start at c_p makes
-// "as assigned" the previous step's arrangement.
+// circle-1.42 with fixed groups (experiment_rules.h). Group g is the
+// sensors g, g + n, g + 2n, g + 3n, a quarter turn apart counter-clockwise
+// (as CircleScene() lists them); its pairs join neighbours. The rule's warm
+// start is its last answer, and at step 1 the least-GDOP assignment among
+// those pairs on the step-0 estimates, which so fixes the groups.
 class CircleGroupRule final : public PairingRule {
  public:
-  CircleGroupRule(const Scene& scene, std::vector<SensorPair> first)
-      : scene_(scene), quarter_(scene.num_sensors() / 4), first_(std::move(first)) {
+  CircleGroupRule(const Scene& scene, const ErrorMetric& metric, std::unique_ptr<Assigner> exact,
+                  std::unique_ptr<Assigner> circle, std::vector<SensorPair> first)
+      : scene_(scene),
+        metric_(metric),
+        quarter_(scene.num_sensors() / 4),
+        exact_(std::move(exact)),
+        circle_(std::move(circle)),
+        first_(std::move(first)) {
     FOA_CHECK(scene.num_sensors() >= 4 && scene.num_sensors() % 4 == 0)
         << "circle-1.42 needs 4n sensors, got " << scene.num_sensors();
   }
 
   std::vector<SensorPair> Choose(int step, std::span<const TargetBelief> beliefs) override {
     if (step == 0) {
-      FormGroups(beliefs);
-      return first_;
+      warm_start_ = QuarterTurnOptimum(beliefs);
+      pairs_ = first_;
+      return pairs_;
     }
-    return Resolve(beliefs);
+    const CandidateSet candidates = ValidTrackBuilder().Build(scene_, beliefs, metric_);
+    const AssignmentResult result = SolveForPairs(*circle_, candidates, scene_, beliefs,
+                                                  CandidateIdsOf(candidates, warm_start_), 0.0);
+    // An estimate outside the circle fails the assigner's precondition: the
+    // pairs stay as they were until the estimates are back inside.
+    if (result.status == SolveStatus::kPreconditionFailed) return pairs_;
+    pairs_ = warm_start_ = PairsOf(result, candidates, beliefs.size());
+    return pairs_;
   }
 
  private:
-  struct Group {
-    std::array<int, 2> targets = {-1, -1};  // the second is -1 for a group of one
-    int pair = 0;                           // the first target's pair, 0..3
-  };
-
-  int Corner(int group, int corner) const { return group + (corner % 4) * quarter_; }
-
-  SensorPair PairOf(int group, int pair) const {
-    const int a = Corner(group, pair);
-    const int b = Corner(group, pair + 1);
-    return {std::min(a, b), std::max(a, b)};
-  }
-
-  // The groups of the least-GDOP assignment among quarter-turn pairs.
-  void FormGroups(std::span<const TargetBelief> beliefs) {
+  // The least-GDOP assignment on the quarter-turn pairs, (g + p n, g + (p +
+  // 1) n) of every group g and p = 0..3.
+  std::vector<SensorPair> QuarterTurnOptimum(std::span<const TargetBelief> beliefs) const {
     std::vector<CandidateTrack> tracks;
     for (int target = 0; target < static_cast<int>(beliefs.size()); ++target) {
       for (int group = 0; group < quarter_; ++group) {
         for (int pair = 0; pair < 4; ++pair) {
-          const SensorPair sensors = PairOf(group, pair);
-          const double error =
-              PairError(metric_, scene_, beliefs[target], sensors.sensor_a, sensors.sensor_b);
-          if (error <= kMaxTrackError) {
-            tracks.push_back({sensors.sensor_a, sensors.sensor_b, target, error});
-          }
+          const int c = group + pair * quarter_;
+          const int d = group + ((pair + 1) % 4) * quarter_;
+          const int a = std::min(c, d);
+          const int b = std::max(c, d);
+          const double error = PairError(metric_, scene_, beliefs[target], a, b);
+          if (error <= kMaxTrackError) tracks.push_back({a, b, target, error});
         }
       }
     }
     const CandidateSet candidates(scene_.num_sensors(), static_cast<int>(beliefs.size()),
                                   std::move(tracks));
-    const std::vector<SensorPair> pairs = AssignPairs(exact_, candidates, scene_, beliefs);
-    groups_.assign(quarter_, Group{});
-    for (int target = 0; target < static_cast<int>(pairs.size()); ++target) {
-      if (!pairs[target].tracked()) continue;  // stays untracked: a fallback every step
-      const int group = pairs[target].sensor_a % quarter_;
-      const int low = pairs[target].sensor_a / quarter_;
-      const int high = pairs[target].sensor_b / quarter_;
-      // (c_p, c_p+1), or (c_0, c_3) for the pair p = 3 that wraps around.
-      const int pair = high == low + 1 ? low : 3;
-      Group& slot = groups_[group];
-      if (slot.targets[0] < 0) {
-        slot.targets[0] = target;
-        slot.pair = pair;
-      } else {
-        FOA_CHECK(slot.targets[1] < 0 && (pair - slot.pair + 4) % 4 == 2)
-            << "group " << group << ": target " << target << " on pair " << pair << " beside pair "
-            << slot.pair;
-        slot.targets[1] = target;
-      }
-    }
-  }
-
-  std::vector<SensorPair> Resolve(std::span<const TargetBelief> beliefs) {
-    std::vector<SensorPair> pairs(beliefs.size());
-    for (int g = 0; g < quarter_; ++g) {
-      Group& group = groups_[g];
-      if (group.targets[0] < 0) continue;
-      std::array<Vec2, 4> rotated;
-      for (int c = 0; c < 4; ++c) rotated[c] = scene_.sensors[Corner(g, group.pair + c)].position;
-      const bool two = group.targets[1] >= 0;
-      const plugins::GroupChoice choice = plugins::ResolveGroup(
-          rotated, beliefs[group.targets[0]].mean, two ? &beliefs[group.targets[1]].mean : nullptr);
-      const int previous = group.pair;
-      group.pair = (previous + choice.first_pair) % 4;
-      pairs[group.targets[0]] = PairOf(g, group.pair);
-      if (two) pairs[group.targets[1]] = PairOf(g, previous + choice.second_pair);
-    }
-    return pairs;
+    return AssignPairs(*exact_, candidates, scene_, beliefs);
   }
 
   const Scene& scene_;
+  const ErrorMetric& metric_;
   const int quarter_;  // n: sensors per quarter turn
-  const plugins::RangeGdopMetric metric_;
-  const plugins::ExactAssigner exact_;
+  std::unique_ptr<Assigner> exact_;
+  std::unique_ptr<Assigner> circle_;
   const std::vector<SensorPair> first_;
-  std::vector<Group> groups_;
+  std::vector<SensorPair> warm_start_;  // the groups and their arrangements
+  std::vector<SensorPair> pairs_;       // the last step's pairs
 };
 
 }  // namespace
@@ -221,9 +201,11 @@ std::unique_ptr<PairingRule> MakeReassignRule(const Scene& scene, const ErrorMet
                                         switch_cost);
 }
 
-std::unique_ptr<PairingRule> MakeCircleGroupRule(const Scene& scene,
+std::unique_ptr<PairingRule> MakeCircleGroupRule(const Scene& scene, const ErrorMetric& metric,
+                                                 const AssignerRegistry& assigners,
                                                  std::vector<SensorPair> first) {
-  return std::make_unique<CircleGroupRule>(scene, std::move(first));
+  return std::make_unique<CircleGroupRule>(scene, metric, assigners.Create("exact"),
+                                           assigners.Create("circle-1.42"), std::move(first));
 }
 
 std::vector<Strategy> MakeStrategies(const StrategyChoice& choice, std::span<const OwnStrategy> own,
@@ -235,8 +217,7 @@ std::vector<Strategy> MakeStrategies(const StrategyChoice& choice, std::span<con
   if (names.empty()) {
     for (const OwnStrategy& strategy : own) names.push_back(strategy.name);
   }
-  const AssignerRegistry& assigners =
-      choice.assigners != nullptr ? *choice.assigners : Builtins().assigners;
+  const AssignerRegistry& assigners = RegistriesOf(choice).assigners;
   const auto own_named = [own](const std::string& name) {
     return std::find_if(own.begin(), own.end(),
                         [&name](const OwnStrategy& strategy) { return strategy.name == name; });

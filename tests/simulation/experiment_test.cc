@@ -455,6 +455,39 @@ TEST(CircleExperiment, FiltersStartingFarOutsideStayFinite) {
   }
 }
 
+TEST(CircleExperiment, CircleOneFortyTwoKeepsItsPairsWhileAnEstimateIsOutside) {
+  // Filters 10 km off: the estimates start far outside the circle, where
+  // the circle-1.42 assigner refuses to run (its precondition); those steps
+  // keep the pairs of the step before, and once every estimate is back
+  // inside it assigns quarter-turn pairs again.
+  CircleScenario scenario = ShortCircle(100);
+  scenario.initial_sigma = 1e4;
+  const ExperimentResult result = RunCircleExperiment(scenario);
+  const StrategyOutcome& circle = Find(result, "circle-1.42");
+  const int quarter = scenario.num_sensors / 4;
+  int outside_steps = 0;
+  int inside_steps = 0;
+  for (int step = 1; step < result.steps; ++step) {
+    bool outside = false;
+    for (int robot = 0; robot < result.num_targets; ++robot) {
+      outside = outside || circle.record(step, robot).assigned_on.norm() > scenario.radius;
+    }
+    outside_steps += outside;
+    inside_steps += !outside;
+    for (int robot = 0; robot < result.num_targets; ++robot) {
+      const SensorPair& pair = circle.record(step, robot).pair;
+      if (outside) {
+        EXPECT_EQ(pair, circle.record(step - 1, robot).pair) << "step " << step;
+      } else {
+        const int gap = pair.sensor_b - pair.sensor_a;
+        EXPECT_TRUE(gap == quarter || gap == 3 * quarter) << "step " << step;
+      }
+    }
+  }
+  EXPECT_GT(outside_steps, 0);
+  EXPECT_GT(inside_steps, 0);
+}
+
 TEST(CircleExperiment, SameSeedSameNumbersOtherSeedOtherNumbers) {
   const CircleScenario scenario = ShortCircle(150);
   const ExperimentResult first = RunCircleExperiment(scenario);

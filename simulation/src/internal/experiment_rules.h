@@ -13,11 +13,20 @@
 
 #include "foa/assigner.h"
 #include "foa/error_metric.h"
+#include "foa/registry.h"
 #include "foa/scene.h"
 #include "foa/simulation/experiment.h"
 #include "foa/target_belief.h"
 
 namespace foa::simulation::internal {
+
+// Where an experiment looks its metric and its assigners up by name: the
+// choice's registries, or the built-ins (plugins::Builtins()).
+struct Registries {
+  const MetricRegistry& metrics;
+  const AssignerRegistry& assigners;
+};
+Registries RegistriesOf(const StrategyChoice& choice);
 
 // The pair of every target under `assigner` (objective kMinError, or
 // kMaxTracks for an assigner without it) on the
@@ -55,11 +64,16 @@ std::unique_ptr<PairingRule> MakeReassignRule(const Scene& scene, const ErrorMet
                                               double switch_cost = 0.0);
 // circle-1.42 (circle_experiment.h): step 0 takes `first` (the exact
 // optimum); the groups are fixed then by the least-GDOP assignment on
-// quarter-turn pairs; from step 1 ResolveGroup() per group, warm-started at
-// the previous arrangement. `scene`'s sensors must be 4n range sensors
+// quarter-turn pairs (`assigners`' "exact" on those pairs, rated by
+// `metric`); from step 1 `assigners`' "circle-1.42", warm-started at its
+// previous answer, which keeps the groups (circle_assigner.h, warning 4).
+// A step whose estimates it refuses (one outside the circle) keeps the
+// pairs of the step before. `scene`'s sensors must be 4n range sensors
 // equally spaced counter-clockwise (sensor s at angle 2 pi s / 4n), as
-// CircleScene() makes.
-std::unique_ptr<PairingRule> MakeCircleGroupRule(const Scene& scene, std::vector<SensorPair> first);
+// CircleScene() makes: the quarter-turn pairs are (g + p n, g + (p + 1) n).
+std::unique_ptr<PairingRule> MakeCircleGroupRule(const Scene& scene, const ErrorMetric& metric,
+                                                 const AssignerRegistry& assigners,
+                                                 std::vector<SensorPair> first);
 
 // One strategy of a run: its rule and what it recorded.
 struct Strategy {

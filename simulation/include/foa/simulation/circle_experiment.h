@@ -11,22 +11,24 @@
 // paper's "each initiated with a globally optimal assignment"):
 //  * static: that assignment, kept;
 //  * greedy: Table 3's greedy, least GDOP first, reassigned each step;
-//  * circle-1.42: the algorithm of 3.3 (plugins/circle, ResolveGroup()),
+//  * circle-1.42: the algorithm of 3.3 (the "circle-1.42" assigner),
 //    restricted as 3.3.1 describes: "the sensor pairs assigned to every two
 //    targets were chosen from the initial four sensors assigned to the
 //    targets". The sensors form n groups of four a quarter turn apart
 //    (sensors g, g + n, g + 2n, g + 3n of 4n); which two targets share a
 //    group is fixed once, by the least-GDOP assignment that uses only
-//    quarter-turn pairs on the step-0 estimates (ExactAssigner on those
-//    candidates). From step 1 each group runs the defective-region swaps
-//    starting from its previous arrangement (the paper's "assign the
-//    targets arbitrarily" made "as they were"), so a pair changes only when
-//    a target enters its pair's defective region. Every target then sees its
-//    pair at a sine >= sin(3 pi / 4) while the estimates are inside the
-//    circle (Theorem 16).
-// The CircleAssigner plugin takes the groups by target index and starts
-// from the same arrangement each call; the fixed grouping and the warm
-// start are this experiment's, on the plugin's ResolveGroup().
+//    quarter-turn pairs on the step-0 estimates ("exact" on those
+//    candidates). From step 1 the assigner runs warm-started at the pairs
+//    of the step before (at step 1, that assignment), which keeps the
+//    groups and starts each group's defective-region swaps from its
+//    arrangement (the paper's "assign the targets arbitrarily" made "as
+//    they were"), so a pair changes only when a target enters its pair's
+//    defective region. Every target then sees its pair at a sine >=
+//    sin(3 pi / 4) while the estimates are inside the circle (Theorem 16);
+//    a step with an estimate outside, which the assigner refuses, keeps the
+//    pairs of the step before.
+// The metric and the assigners are looked up by name (StrategyChoice's
+// registries, or the built-ins).
 //
 //   foa::simulation::CircleScenario scenario;      // the paper's 16 sensors, 8 robots
 //   scenario.steps = 1000;

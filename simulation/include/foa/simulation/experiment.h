@@ -153,10 +153,14 @@ std::optional<PaperFigures> PaperFiguresOf(const std::string& experiment,
 // circle experiment it starts, like the others, from the exact optimum.
 // With switch_cost > 0 (--switch-cost) such an assigner keeps a target's
 // pair of the step before that much cheaper (AssignmentProblem::switch_cost,
-// in the metric's unit); the experiment's own strategies ignore it.
+// in the metric's unit); the experiment's own strategies ignore it. Those
+// and the metric are looked up by name in the same registries ("exact",
+// "greedy", "line-greedy", "line-2approx", "circle-1.42";
+// "stereo-z-over-b", "range-gdop"), which must hold the built-ins.
 struct StrategyChoice {
   std::vector<std::string> names;               // empty: the experiment's own three
   const AssignerRegistry* assigners = nullptr;  // null: the built-in assigners
+  const MetricRegistry* metrics = nullptr;      // null: the built-in metrics
   double switch_cost = 0.0;                     // in [0, kMaxTrackError]
 };
 

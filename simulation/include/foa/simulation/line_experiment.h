@@ -7,7 +7,7 @@
 // direct estimator). The camera positions are known exactly.
 //
 // The strategies (docs/experiments.md says why these):
-//  * static: the exact optimum (ExactAssigner, least total Z / b) at step 0,
+//  * static: the exact optimum ("exact", least total Z / b) at step 0,
 //    kept for the whole run — the paper's "initially assigned each target
 //    to the best available pair and kept this assignment fixed";
 //  * greedy: reassigned each step by the greedy of 3.2.1 ("line-greedy":
