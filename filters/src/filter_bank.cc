@@ -34,7 +34,8 @@ FilterBank& FilterBank::operator=(FilterBank&&) noexcept = default;
 FilterBank::TargetId FilterBank::Add(const TargetBelief& prior) {
   const TargetId id = next_id_++;
   FilterOptions options = options_;
-  options.particle.seed = Mix(options_.particle.seed ^ Mix(static_cast<std::uint64_t>(id)));
+  // SplitMix64 over the ids: the finaliser of the mixed seed plus the id.
+  options.particle.seed = Mix(Mix(options_.particle.seed) + static_cast<std::uint64_t>(id));
   filters_.push_back(MakeFilter(options, prior));
   ids_.push_back(id);
   return id;

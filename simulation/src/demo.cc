@@ -12,18 +12,17 @@
 #include <utility>
 #include <vector>
 
+#include "builtins.h"
 #include "foa/assigner.h"
 #include "foa/attention_planner.h"
 #include "foa/check.h"
 #include "foa/error_metric.h"
-#include "foa/filters/filter_factory.h"
+#include "foa/filters/filter_bank.h"
 #include "foa/filters/measurement.h"
-#include "foa/filters/particle_filter.h"
 #include "foa/input_error.h"
 #include "foa/io/commands.h"
 #include "foa/simulation/common_random_numbers.h"
 #include "foa/simulation/trajectory.h"
-#include "internal/builtin_registries.h"
 #include "internal/yaml_reader.h"
 
 namespace foa::simulation {
@@ -137,9 +136,32 @@ void CheckMemory(const DemoScenario& scenario, const DemoOptions& options, int s
   throw InputError(scenario.source, "/steps", message);
 }
 
+// The particle filters of the scenario, seeded from the run's `seed`.
+filters::FilterOptions ParticleFilters(const DemoScenario& scenario, std::uint64_t seed) {
+  filters::FilterOptions filter;
+  filter.type = filters::FilterType::kParticle;
+  filter.particle.num_particles = scenario.particles_per_target;
+  filter.particle.resampling = scenario.resampling;
+  // Every world's bank gets the same seed, so target k's filter draws the
+  // same stream in every world: common random numbers.
+  filter.particle.seed = seed ^ kFilterSalt;
+  filter.initial_speed_sigma = scenario.initial_sigma;
+  if (scenario.motion.motion == TruthMotion::kRandomWalk) {
+    // The truth steps step_sigma per axis: a diffusion of step_sigma^2 / dt.
+    filter.motion = filters::MotionType::kRandomWalk;
+    filter.process_noise =
+        scenario.motion.step_sigma * scenario.motion.step_sigma / scenario.motion.dt;
+  } else {
+    filter.motion = filters::MotionType::kConstantVelocity;
+    filter.process_noise = scenario.motion.acceleration_noise;
+  }
+  return filter;
+}
+
 // One strategy's world: a particle filter per target, and the step of the
 // paper's 3.5.1 loop. It reads the truth and the noise, shared by every
-// world, and owns everything else.
+// world, and owns everything else. The planner's builder threads also step
+// its filters.
 class World {
  public:
   World(const DemoScenario& scenario, const Trajectories& truth, const CommonRandomNumbers& noise,
@@ -152,29 +174,13 @@ class World {
         planner_(planning, metrics, assigners),
         strategy_source_(std::move(strategy_source)),
         strategy_location_(std::move(strategy_location)),
-        beliefs_(scenario.targets.size()),
+        bank_(ParticleFilters(scenario, seed), planning.builder.num_threads),
         measurements_(scenario.targets.size()) {
-    filters::FilterOptions filter;
-    filter.type = filters::FilterType::kParticle;
-    filter.particle.num_particles = scenario.particles_per_target;
-    filter.particle.resampling = scenario.resampling;
-    filter.initial_speed_sigma = scenario.initial_sigma;
-    if (scenario.motion.motion == TruthMotion::kRandomWalk) {
-      // The truth steps step_sigma per axis: a diffusion of step_sigma^2 / dt.
-      filter.motion = filters::MotionType::kRandomWalk;
-      filter.process_noise =
-          scenario.motion.step_sigma * scenario.motion.step_sigma / scenario.motion.dt;
-    } else {
-      filter.motion = filters::MotionType::kConstantVelocity;
-      filter.process_noise = scenario.motion.acceleration_noise;
-    }
-    for (int k = 0; k < num_targets(); ++k) {
+    for (const TargetStart& target : scenario.targets) {
       TargetBelief prior;
-      prior.mean = scenario.targets[k].position;
+      prior.mean = target.position;
       prior.covariance = scenario.initial_sigma * scenario.initial_sigma * Mat2::Identity();
-      // The same seed for target k in every world: common random numbers.
-      filter.particle.seed = MixBits(MixBits(seed ^ kFilterSalt) + static_cast<std::uint64_t>(k));
-      filters_.push_back(filters::MakeFilter(filter, prior));
+      bank_.Add(prior);
     }
   }
 
@@ -188,18 +194,17 @@ class World {
     DemoStepRecord record;
     record.step = step;
 
-    // 1. Every filter moves to this step; its belief is what the metric reads.
+    // 1. The bank predicts every filter to this step; the beliefs are what
+    //    the metric reads.
     Clock::time_point start = Clock::now();
-    for (int k = 0; k < num_targets(); ++k) {
-      filters_[k]->Predict(scenario_.motion.dt);
-      beliefs_[k] = filters_[k]->belief();
-    }
+    bank_.Predict(scenario_.motion.dt);
+    const std::vector<TargetBelief> beliefs = bank_.Beliefs();
     record.seconds.filter = SecondsSince(start);
 
     // 2-3. The plan: the valid tracks (pairs that see the estimate, error
     //      <= delta_0), greedy on them, then the strategy from greedy's
     //      tracks (Table 4 starts from Table 3).
-    const AttentionPlanner::Summary plan = planner_.Plan(scene, beliefs_);
+    const AttentionPlanner::Summary plan = planner_.Plan(scene, beliefs);
     const AssignmentResult& assignment = plan.assignment;
     if (assignment.status == SolveStatus::kPreconditionFailed) {
       throw InputError(strategy_source_, strategy_location_, assignment.message);
@@ -235,23 +240,23 @@ class World {
       }
     }
 
-    // 5. Every filter fuses its measurements (none: it keeps predicting).
-    //    The error needs the mean only; the whole belief is kept for the
-    //    snapshot alone.
+    // 5. The bank updates every filter with its measurements (none: it
+    //    keeps predicting). The error needs the mean only; the whole belief
+    //    is kept for the snapshot alone.
+    const std::vector<filters::UpdateReport> reports = bank_.Update(measurements_);
     double squared_error = 0.0;
     if (keep_snapshot) snapshot_ = {};
     for (int k = 0; k < num_targets(); ++k) {
-      const filters::UpdateReport report = filters_[k]->Update(measurements_[k]);
-      if (report.num_fused > 0) ++record.tracked_targets;
-      if (report.weight_collapse) ++record.weight_collapses;
+      if (reports[k].num_fused > 0) ++record.tracked_targets;
+      if (reports[k].weight_collapse) ++record.weight_collapses;
       const Vec2& truth = truth_.position(step, k);
       if (keep_snapshot) {
-        TargetBelief posterior = filters_[k]->belief();
+        TargetBelief posterior = bank_.filter(k).belief();
         squared_error += (posterior.mean - truth).squaredNorm();
         snapshot_.true_positions.push_back(truth);
         snapshot_.beliefs.push_back(std::move(posterior));
       } else {
-        squared_error += (filters_[k]->PositionMean() - truth).squaredNorm();
+        squared_error += (bank_.filter(k).PositionMean() - truth).squaredNorm();
       }
     }
     record.seconds.filter += SecondsSince(start);
@@ -275,8 +280,7 @@ class World {
   AttentionPlanner planner_;
   std::string strategy_source_;    // "<file>:<line>" of the strategy, for errors
   std::string strategy_location_;  // "/strategies/<i>", for errors
-  std::vector<std::unique_ptr<filters::Filter>> filters_;
-  std::vector<TargetBelief> beliefs_;
+  filters::FilterBank bank_;
   std::vector<std::vector<filters::Measurement>> measurements_;
   std::vector<CandidateTrack> previous_tracks_;  // the last step's assignment
   double squared_error_ = 0.0;
@@ -372,9 +376,9 @@ DemoResult RunDemo(const DemoScenario& scenario, const DemoOptions& options) {
   std::string why;
   if (!options.IsValid(&why)) throw InputError("demo options", "", why);
   ValidateScenario(scenario);
-  const MetricRegistry& metrics = options.metrics ? *options.metrics : internal::Builtins().metrics;
+  const MetricRegistry& metrics = options.metrics ? *options.metrics : plugins::Builtins().metrics;
   const AssignerRegistry& assigners =
-      options.assigners ? *options.assigners : internal::Builtins().assigners;
+      options.assigners ? *options.assigners : plugins::Builtins().assigners;
   const std::string metric = CheckNames(scenario, options, metrics, assigners);
   CheckMemory(scenario, options, options.steps.value_or(scenario.steps));
 

@@ -19,7 +19,8 @@
 // Warnings:
 //  1. Deterministic for any thread count: the filters step independently,
 //     and target id i's particle filter draws from its own stream, seeded
-//     from (options.particle.seed, i).
+//     from (options.particle.seed, i). Two banks with the same options and
+//     the same additions draw the same streams (common random numbers).
 //  2. Every filter is built by MakeFilter(options, prior): any of the four
 //     kinds. Options and priors are checked there (FOA_CHECK).
 //  3. Not thread-safe: one caller at a time; the bank parallelises inside.

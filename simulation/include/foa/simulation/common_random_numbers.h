@@ -41,8 +41,7 @@ class CommonRandomNumbers {
 };
 
 // SplitMix64's finaliser (Steele, Lea and Flood, OOPSLA 2014): a bijection of
-// 64-bit words whose output bits each depend on every input bit. Also the
-// way to derive per-target seeds from a run's seed.
+// 64-bit words whose output bits each depend on every input bit.
 std::uint64_t MixBits(std::uint64_t value);
 
 }  // namespace foa::simulation

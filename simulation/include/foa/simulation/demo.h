@@ -19,8 +19,10 @@
 //
 // One step t = 1 .. steps of one world (step 0 is the prior; the first
 // assignment is made on the priors propagated one step):
-//   1. every filter predicts dt forward, and reports its belief;
-//   2. ValidTrackBuilder: the candidates, under delta_0, from the beliefs;
+//   1. the world's FilterBank predicts every filter dt forward and reports
+//      the beliefs;
+//   2. AttentionPlanner::Plan: ValidTrackBuilder's candidates, under
+//      delta_0, from the beliefs;
 //   3. greedy on the candidates; a strategy other than greedy then solves
 //      with greedy's tracks as its warm start (problem.initial), so 2-local
 //      starts from greedy as in the paper's Table 4, and `greedy_tracks` is
@@ -29,9 +31,9 @@
 //      it: a camera its bearing, atan2 of the truth + sigma * noise; a range
 //      sensor its distance, |truth - sensor| + sigma * noise (a sensor whose
 //      view is blocked in truth measures nothing);
-//   5. every filter updates with its measurements (none for an unassigned
-//      target: it keeps predicting, its covariance grows); the RMSE reads
-//      the filters' means.
+//   5. the bank updates every filter with its measurements (none for an
+//      unassigned target: it keeps predicting, its covariance grows); the
+//      RMSE reads the filters' means.
 // The README's "link foa into your tracker" walkthrough is this loop.
 //
 //   foa::simulation::DemoScenario scenario = foa::simulation::DefaultDemoScenario();
@@ -50,9 +52,9 @@
 //     ..." when the scenario was read from a file, "command line: --metric:
 //     ..."); nothing is allocated for the run, nothing is returned, so
 //     nothing is written.
-//  2. Results do not depend on num_threads: the worlds are independent and
-//     the candidate builder is deterministic for any thread count. Only the
-//     seconds differ from run to run.
+//  2. Results do not depend on num_threads: the worlds are independent, and
+//     the filter bank and the candidate builder are deterministic for any
+//     thread count. Only the seconds differ from run to run.
 //  3. "2-local never has fewer tracks than greedy" holds on the same
 //     candidates (valid_tracks >= greedy_tracks at every step), not across
 //     worlds: a world's beliefs, and so its candidates, follow from its own
@@ -105,13 +107,14 @@ struct DemoOptions {
   std::optional<std::uint64_t> seed;
   std::optional<std::string> metric;
   // Where names are looked up; null: the built-in metrics and assigners
-  // (foa::plugins::RegisterBuiltins). Registries must outlive the call.
+  // (foa::plugins::Builtins()). Registries must outlive the call.
   const MetricRegistry* metrics = nullptr;
   const AssignerRegistry* assigners = nullptr;
   // Threads, >= 1: min(num_threads, strategies) worlds run side by side,
-  // and each builds its candidates with num_threads / that many threads,
-  // rounded down (at least 1). 4 threads for 2 worlds: 2 builders each; 3
-  // threads for 2 worlds: 1 each, the third thread idle.
+  // and each steps its filters (a FilterBank) and builds its candidates
+  // with num_threads / that many threads, rounded down (at least 1). 4
+  // threads for 2 worlds: 2 each; 3 threads for 2 worlds: 1 each, the third
+  // thread idle.
   int num_threads = 1;
   // Called with (world-steps done, steps x strategies), about a hundred
   // times, possibly from a worker thread, one call at a time; see progress.h.
