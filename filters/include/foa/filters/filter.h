@@ -80,6 +80,8 @@ class Filter {
   void Predict(double dt) { Predict(dt, ControlInput{}); }
   // The same with a control input:
   //   x <- F x + G u,   P <- F P F^T + Q + G U G^T.
+  // (A filter overrides this one, with `using Filter::Predict;` so that
+  // Predict(dt) stays callable on it.)
   virtual void Predict(double dt, const ControlInput& control) = 0;
 
   // Fuses the measurements taken at the current time (see warning 1).
