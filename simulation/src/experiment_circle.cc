@@ -1,24 +1,20 @@
 // The range-sensors-on-a-circle experiment (circle_experiment.h): its
 // scenario reader and its run.
-#include <array>
 #include <chrono>
 #include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "exact/exact_assigner.h"
 #include "foa/check.h"
-#include "foa/filters/extended_kalman_filter.h"
+#include "foa/filters/filter_bank.h"
 #include "foa/filters/measurement.h"
 #include "foa/io/text_file.h"
 #include "foa/simulation/circle_experiment.h"
 #include "foa/simulation/common_random_numbers.h"
-#include "greedy/greedy_assigner.h"
 #include "internal/experiment_rules.h"
 #include "internal/experiment_scenario.h"
 #include "internal/yaml_reader.h"
-#include "metrics/range_gdop_metric.h"
 
 namespace foa::simulation {
 namespace {
@@ -219,71 +215,78 @@ ExperimentResult RunCircleExperiment(const CircleScenario& scenario,
   }
 
   // Every strategy starts from the exact optimum on the starting means.
-  const plugins::RangeGdopMetric metric;
+  const internal::Registries registries = internal::RegistriesOf(choice);
+  const std::unique_ptr<ErrorMetric> metric = registries.metrics.Create("range-gdop");
   const std::vector<SensorPair> optimum =
-      internal::AssignPairs(plugins::ExactAssigner(), scene, start, metric);
+      internal::AssignPairs(*registries.assigners.Create("exact"), scene, start, *metric);
   const internal::OwnStrategy own[] = {
       {"static", [&] { return internal::MakeStaticRule(optimum); }},
       {"greedy",
        [&] {
-         return internal::MakeReassignRule(scene, metric,
-                                           std::make_unique<plugins::GreedyAssigner>(), optimum);
+         return internal::MakeReassignRule(scene, *metric, registries.assigners.Create("greedy"),
+                                           optimum);
        }},
-      {"circle-1.42", [&] { return internal::MakeCircleGroupRule(scene, optimum); }},
+      {"circle-1.42",
+       [&] {
+         return internal::MakeCircleGroupRule(scene, *metric, registries.assigners, optimum);
+       }},
   };
   std::vector<internal::Strategy> strategies = internal::MakeStrategies(
-      choice, own, {.scene = scene, .metric = metric, .start = start, .first = optimum}, steps,
+      choice, own, {.scene = scene, .metric = *metric, .start = start, .first = optimum}, steps,
       robots);
-  std::vector<std::vector<TargetBelief>> filters(strategies.size(), start);
-  const Mat2 odometry_noise = scenario.odometry_sigma * scenario.odometry_sigma * Mat2::Identity();
+  // One bank of EKFs per strategy, predicted by the odometry (a control
+  // input: mean + measured displacement, covariance + its noise; a random
+  // walk without diffusion, since the odometry is all the motion they know)
+  // and updated by the pair's two ranges.
+  filters::FilterOptions localisation;
+  localisation.type = filters::FilterType::kExtendedKalman;
+  localisation.motion = filters::MotionType::kRandomWalk;
+  localisation.process_noise = 0.0;
+  std::vector<filters::FilterBank> banks;
+  for (std::size_t s = 0; s < strategies.size(); ++s) {
+    banks.emplace_back(localisation);
+    for (const TargetBelief& belief : start) banks.back().Add(belief);
+  }
+  std::vector<filters::ControlInput> odometry(
+      robots, {.covariance = scenario.odometry_sigma * scenario.odometry_sigma * Mat2::Identity()});
+  std::vector<std::vector<filters::Measurement>> ranges(robots);
 
-  std::vector<Vec2> odometry(robots, Vec2::Zero());
   ProgressMeter meter(progress, steps);
   for (int step = 0; step < steps; ++step) {
     // The measured displacements, the same for every strategy.
     for (int robot = 0; robot < robots && step > 0; ++robot) {
-      odometry[robot] =
+      odometry[robot].value =
           result.truth.position(step, robot) - result.truth.position(step - 1, robot) +
           scenario.odometry_sigma * noise_pair(step, internal::kOdometryStream, robot);
     }
     for (std::size_t s = 0; s < strategies.size(); ++s) {
-      std::vector<TargetBelief>& beliefs = filters[s];
-      // The prediction: the library's filters have no control input, so the
-      // odometry is applied here (mean + measured displacement, covariance +
-      // its noise); the update is the library's EKF.
-      for (int robot = 0; robot < robots && step > 0; ++robot) {
-        beliefs[robot].mean += odometry[robot];
-        *beliefs[robot].covariance += odometry_noise;
-      }
+      filters::FilterBank& bank = banks[s];
+      if (step > 0) bank.Predict(scenario.dt, odometry);
+      const std::vector<TargetBelief> beliefs = bank.Beliefs();
       const std::vector<SensorPair> pairs = strategies[s].rule->Choose(step, beliefs);
       StrategyOutcome& outcome = strategies[s].outcome;
       for (int robot = 0; robot < robots; ++robot) {
         TargetStep& record = outcome.records[static_cast<std::size_t>(step) * robots + robot];
-        TargetBelief& filter = beliefs[robot];
-        const Vec2& truth = result.truth.position(step, robot);
-        record.assigned_on = filter.mean;
+        record.assigned_on = beliefs[robot].mean;
         record.pair = pairs[robot];
-        record.fallback = true;
-        if (record.pair.tracked()) {
-          std::array<filters::Measurement, 2> ranges;
-          for (int i = 0; i < 2; ++i) {
-            const int index = i == 0 ? record.pair.sensor_a : record.pair.sensor_b;
-            const Sensor& sensor = scene.sensors[index];
-            ranges[i] = filters::Measurement::FromSensor(
-                sensor, (truth - sensor.position).norm() +
-                            scenario.range_sigma * noise.Normal(step, index, robot));
-          }
-          filters::ExtendedKalmanFilter<filters::RandomWalk> ekf(filters::RandomWalk{0.0},
-                                                                 filter.mean, *filter.covariance);
-          const filters::UpdateReport report = ekf.Update(ranges);
-          filter.mean = ekf.mean();
-          filter.covariance = ekf.covariance();
-          // Both ranges rejected leaves the prediction (a fallback); with
-          // one rejected the update uses the other.
-          record.fallback = report.num_fused == 0;
+        ranges[robot].clear();
+        if (!record.pair.tracked()) continue;
+        const Vec2& truth = result.truth.position(step, robot);
+        for (int index : {record.pair.sensor_a, record.pair.sensor_b}) {
+          const Sensor& sensor = scene.sensors[index];
+          ranges[robot].push_back(filters::Measurement::FromSensor(
+              sensor, (truth - sensor.position).norm() +
+                          scenario.range_sigma * noise.Normal(step, index, robot)));
         }
-        record.estimate = filter.mean;
-        record.squared_error = (record.estimate - truth).squaredNorm();
+      }
+      const std::vector<filters::UpdateReport> reports = bank.Update(ranges);
+      for (int robot = 0; robot < robots; ++robot) {
+        TargetStep& record = outcome.records[static_cast<std::size_t>(step) * robots + robot];
+        // No pair, or both ranges rejected, leaves the prediction (a
+        // fallback); with one rejected the update uses the other.
+        record.fallback = reports[robot].num_fused == 0;
+        record.estimate = bank.filter(robot).PositionMean();
+        record.squared_error = (record.estimate - result.truth.position(step, robot)).squaredNorm();
       }
     }
     meter.Advance();
