@@ -38,6 +38,9 @@ const StrategyOutcome& Find(const ExperimentResult& result, const std::string& n
   }
   throw std::runtime_error("no strategy " + name);
 }
+// The outcome lives in the result: a temporary result would leave the
+// reference dangling, so Find(RunLineExperiment(...), ...) does not compile.
+const StrategyOutcome& Find(ExperimentResult&& result, const std::string& name) = delete;
 
 std::string ShippedScenario(const std::string& name) {
   return io::ReadTextFile(std::string(FOA_TEST_DATA_DIR) + "/../../scenarios/" + name);
@@ -177,7 +180,8 @@ TEST(LineExperiment, TwoTargetsTakeTheHandComputedPairs) {
   // widest pair, 1/7, leaving x = 1, 3 (b 2) to the deep one: 5/2.
   LineScenario table3 = TwoTargetLine();
   table3.greedy = LineScenario::Greedy::kGreedy;
-  const StrategyOutcome& greedy = Find(RunLineExperiment(table3), "greedy");
+  const ExperimentResult table3_result = RunLineExperiment(table3);
+  const StrategyOutcome& greedy = Find(table3_result, "greedy");
   EXPECT_EQ(greedy.record(0, 0).pair, (SensorPair{0, 3}));
   EXPECT_EQ(greedy.record(0, 1).pair, (SensorPair{1, 2}));
 }
