@@ -111,5 +111,16 @@ TEST(InputErrorTest, FormatsOneLineWithOrWithoutALocation) {
   EXPECT_STREQ(InputError("command line", "", "bad").what(), "command line: bad");
 }
 
+// A message quoted from a parser (yaml-cpp's may hold a newline) or a file
+// name with a tab stays one printable line, in what() and in every part.
+TEST(InputErrorTest, EscapesControlCharactersSoItIsAlwaysOneLine) {
+  const InputError error("in\tput.yaml", "/a\nb", "invalid\nbyte \x01 and \x7f");
+  EXPECT_STREQ(error.what(), "in\\tput.yaml: /a\\nb: invalid\\nbyte \\u0001 and \\u007f");
+  EXPECT_EQ(error.source(), "in\\tput.yaml");
+  EXPECT_EQ(error.location(), "/a\\nb");
+  EXPECT_EQ(error.message(), "invalid\\nbyte \\u0001 and \\u007f");
+  EXPECT_EQ(EscapeControlCharacters("caf\xc3\xa9 \r"), "caf\xc3\xa9 \\u000d");  // UTF-8 kept
+}
+
 }  // namespace
 }  // namespace foa

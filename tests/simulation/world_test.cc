@@ -379,6 +379,12 @@ TEST(YamlReaderTest, SyntaxErrorsAndEmptyDocuments) {
   EXPECT_EQ(ErrorOf([] { YamlReader::Parse("", "e.yaml"); }), "e.yaml: empty scenario");
   EXPECT_EQ(ErrorOf([] { YamlReader::Parse("- 1\n- 2\n", "l.yaml"); }),
             "l.yaml:1: must be a map of fields");
+  // Three bytes that are not UTF-8: yaml-cpp's message holds a line break,
+  // the InputError none.
+  const std::string binary =
+      ErrorOf([] { YamlReader::Parse(std::string("\xff\x00\n", 3), "b.yaml"); });
+  EXPECT_EQ(binary.rfind("b.yaml:", 0), 0u) << binary;
+  EXPECT_EQ(binary.find_first_of("\n\r"), std::string::npos) << binary;
 }
 
 }  // namespace

@@ -178,24 +178,8 @@ std::string JoinNames(std::initializer_list<std::string_view> names) {
 }  // namespace
 
 std::string Printable(std::string_view text, std::size_t max_length) {
-  static constexpr char kHex[] = "0123456789abcdef";
-  std::string result;
-  const bool shortened = text.size() > max_length;
-  for (char c : text.substr(0, max_length)) {
-    const auto byte = static_cast<unsigned char>(c);
-    if (c == '\n') {
-      result += "\\n";
-    } else if (c == '\t') {
-      result += "\\t";
-    } else if (byte < 0x20 || byte == 0x7f) {
-      result += "\\u00";
-      result += kHex[byte >> 4];
-      result += kHex[byte & 0xf];
-    } else {
-      result += c;
-    }
-  }
-  if (shortened) result += "...";
+  std::string result = EscapeControlCharacters(text.substr(0, max_length));
+  if (text.size() > max_length) result += "...";
   return result;
 }
 
