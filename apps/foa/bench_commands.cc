@@ -8,6 +8,7 @@
 #include "circle/circle_benchmark.h"
 #include "foa/filters/particle_filter_benchmark.h"
 #include "foa/input_error.h"
+#include "foa/io/text_file.h"
 #include "foa/logger.h"
 #include "foa/simulation/demo.h"
 #include "line/line_benchmark.h"
@@ -72,15 +73,18 @@ nlohmann::ordered_json BenchAssign(const BenchOptions& options,
 // `foa bench demo`: RunDemo() without pictures; steps per second count one
 // step of every strategy's world together, as the demo's goal does.
 // `log_level_given`: whether --log-level was on the command line.
-nlohmann::ordered_json BenchDemo(const BenchOptions& options, bool log_level_given) {
+nlohmann::ordered_json BenchDemo(const BenchOptions& options, bool log_level_given,
+                                 std::optional<std::int64_t> max_input_bytes) {
   // As `foa demo` does (demo_command.cc): a bench prints its JSON line and
   // nothing else, and the filters' weight-collapse recoveries would each
   // print a warning on stderr; so unless --log-level asked for them, the
   // library logs errors only.
   if (!log_level_given) foa::logger()->set_level(spdlog::level::err);
   const foa::simulation::DemoScenario scenario =
-      options.scenario.empty() ? foa::simulation::DefaultDemoScenario()
-                               : foa::simulation::LoadDemoScenario(options.scenario);
+      options.scenario.empty()
+          ? foa::simulation::DefaultDemoScenario()
+          : foa::simulation::LoadDemoScenario(
+                options.scenario, max_input_bytes.value_or(foa::io::kDefaultMaxScenarioBytes));
   foa::simulation::DemoOptions demo;
   if (options.demo_steps > 0) demo.steps = options.demo_steps;
   demo.num_threads = options.threads;
@@ -107,8 +111,8 @@ nlohmann::ordered_json BenchDemo(const BenchOptions& options, bool log_level_giv
 
 }  // namespace
 
-std::function<std::string()> AddBenchCommands(CLI::App* app, CLI::App** bench,
-                                              const foa::AssignerRegistry& assigners) {
+std::function<std::string(std::optional<std::int64_t>)> AddBenchCommands(
+    CLI::App* app, CLI::App** bench, const foa::AssignerRegistry& assigners) {
   auto options = std::make_shared<BenchOptions>();
   *bench = app->add_subcommand("bench", "Run a benchmark and print one JSON object");
   (*bench)->require_subcommand(1);
@@ -189,13 +193,14 @@ std::function<std::string()> AddBenchCommands(CLI::App* app, CLI::App** bench,
         ->check(CLI::NonNegativeNumber);
   }
 
-  return [app, options, pf, metric, line, circle, demo, assign, &assigners]() -> std::string {
+  return [app, options, pf, metric, line, circle, demo, assign,
+          &assigners](std::optional<std::int64_t> max_input_bytes) -> std::string {
     nlohmann::ordered_json out;
     if (assign->parsed()) {
       out = BenchAssign(*options, assigners);
     } else if (demo->parsed()) {
       const CLI::Option* log_level = app->get_option_no_throw("--log-level");
-      out = BenchDemo(*options, log_level != nullptr && log_level->count() > 0);
+      out = BenchDemo(*options, log_level != nullptr && log_level->count() > 0, max_input_bytes);
     } else if (pf->parsed()) {
       const foa::filters::ParticleFilterBenchmarkResult result =
           foa::filters::RunParticleFilterBenchmark(options->particles, options->steps,

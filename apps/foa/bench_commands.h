@@ -7,16 +7,18 @@
 // only wires the options.
 #pragma once
 
-#include <functional>
-#include <string>
-
 #include <CLI/CLI.hpp>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
 
 #include "foa/registry.h"
 
 // Adds the `bench` command and its subcommands to `app`. After parsing,
-// the returned function runs the chosen benchmark and returns its JSON line;
+// the returned function runs the chosen benchmark and returns its JSON line
+// (`demo` reads its scenario file with at most the bytes it is given);
 // it is only to be called when `bench` was parsed. `assign` runs the
 // assigners of `assigners`, which must outlive the returned function.
-std::function<std::string()> AddBenchCommands(CLI::App* app, CLI::App** bench,
-                                              const foa::AssignerRegistry& assigners);
+std::function<std::string(std::optional<std::int64_t> max_input_bytes)> AddBenchCommands(
+    CLI::App* app, CLI::App** bench, const foa::AssignerRegistry& assigners);

@@ -7,6 +7,7 @@
 
 #include "foa/input_error.h"
 #include "foa/io/commands.h"
+#include "foa/io/text_file.h"
 #include "foa/logger.h"
 #include "foa/simulation/demo.h"
 #include "foa/simulation/demo_scenario.h"
@@ -42,10 +43,9 @@ struct DemoFlags {
 
 }  // namespace
 
-std::function<std::string()> AddDemoCommand(CLI::App* app, CLI::App** demo,
-                                            const foa::MetricRegistry& metrics,
-                                            const foa::AssignerRegistry& assigners,
-                                            std::vector<std::string>* plugin_paths) {
+std::function<std::string(std::optional<std::int64_t>)> AddDemoCommand(
+    CLI::App* app, CLI::App** demo, const foa::MetricRegistry& metrics,
+    const foa::AssignerRegistry& assigners, std::vector<std::string>* plugin_paths) {
   auto flags = std::make_shared<DemoFlags>();
   *demo = app->add_subcommand(
       "demo",
@@ -93,7 +93,8 @@ std::function<std::string()> AddDemoCommand(CLI::App* app, CLI::App** demo,
 
   const foa::MetricRegistry* metric_registry = &metrics;
   const foa::AssignerRegistry* assigner_registry = &assigners;
-  return [app, flags, metric_registry, assigner_registry]() -> std::string {
+  return [app, flags, metric_registry,
+          assigner_registry](std::optional<std::int64_t> max_input_bytes) -> std::string {
     // The options first, so that a typo fails before any work.
     foa::simulation::DemoOptions options;
     options.metrics = metric_registry;
@@ -118,8 +119,10 @@ std::function<std::string()> AddDemoCommand(CLI::App* app, CLI::App** demo,
     if (from_file && flags->scenario.empty()) Fail("--scenario", "needs a file name");
 
     const foa::simulation::DemoScenario scenario =
-        from_file ? foa::simulation::LoadDemoScenario(flags->scenario)
-                  : foa::simulation::DefaultDemoScenario();
+        from_file
+            ? foa::simulation::LoadDemoScenario(
+                  flags->scenario, max_input_bytes.value_or(foa::io::kDefaultMaxScenarioBytes))
+            : foa::simulation::DefaultDemoScenario();
     // A filter whose particles all miss a measurement re-spreads them with a
     // warning; the table counts these, so unless --log-level was given the
     // warnings do not break into the progress bar.

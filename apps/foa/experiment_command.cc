@@ -90,9 +90,9 @@ void AddFlags(ExperimentFlags* flags, const std::string& name, const std::string
 
 }  // namespace
 
-std::function<std::string()> AddExperimentCommand(CLI::App* app, CLI::App** experiment,
-                                                  const foa::AssignerRegistry& assigners,
-                                                  std::vector<std::string>* plugin_paths) {
+std::function<std::string(std::optional<std::int64_t>)> AddExperimentCommand(
+    CLI::App* app, CLI::App** experiment, const foa::AssignerRegistry& assigners,
+    std::vector<std::string>* plugin_paths) {
   *experiment = app->add_subcommand(
       "experiment",
       "The paper's tracking experiments: cameras on a line (3.2.3) and range sensors on a "
@@ -122,7 +122,7 @@ std::function<std::string()> AddExperimentCommand(CLI::App* app, CLI::App** expe
   }
 
   const foa::AssignerRegistry* registry = &assigners;
-  return [all, registry]() -> std::string {
+  return [all, registry](std::optional<std::int64_t> max_input_bytes) -> std::string {
     const ExperimentFlags* flags = nullptr;
     for (const ExperimentFlags& candidate : *all) {
       if (candidate.command->parsed()) flags = &candidate;
@@ -135,6 +135,7 @@ std::function<std::string()> AddExperimentCommand(CLI::App* app, CLI::App** expe
       Fail("--scenario", "needs a file name");
     }
     request.scenario_path = flags->scenario;
+    request.max_input_bytes = max_input_bytes.value_or(request.max_input_bytes);
     if (flags->steps_option->count() > 0)
       request.steps = foa::io::ParseIntegerOption("--steps", flags->steps, 1,
                                                   foa::simulation::kMaxExperimentSteps);

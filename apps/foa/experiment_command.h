@@ -5,7 +5,9 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,7 +18,9 @@
 // command runs); --strategies names are looked up in `assigners`. After
 // parsing, the returned function runs the chosen experiment, writes its
 // output folder when --out is given, and returns what goes to stdout; it is
-// only to be called when `experiment` was parsed.
-std::function<std::string()> AddExperimentCommand(CLI::App* app, CLI::App** experiment,
-                                                  const foa::AssignerRegistry& assigners,
-                                                  std::vector<std::string>* plugin_paths);
+// only to be called when `experiment` was parsed. It reads the scenario
+// file with at most the bytes it is given (foa --max-input-bytes;
+// io::kDefaultMaxScenarioBytes without).
+std::function<std::string(std::optional<std::int64_t> max_input_bytes)> AddExperimentCommand(
+    CLI::App* app, CLI::App** experiment, const foa::AssignerRegistry& assigners,
+    std::vector<std::string>* plugin_paths);

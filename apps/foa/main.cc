@@ -7,8 +7,10 @@
 // stderr ("file: /json/pointer: what is wrong") and no output file written;
 // 1 on an internal error (a broken invariant), also one line.
 #include <CLI/CLI.hpp>
+#include <cstdint>
 #include <exception>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -48,6 +50,12 @@ int Run(int argc, char** argv) {
                  "Log level of the library on stderr: trace, debug, info, warn, error, critical "
                  "or off (default warn)")
       ->type_name("LEVEL");
+  std::string max_input_bytes_text;
+  CLI::Option* max_input_bytes_option =
+      app.add_option("--max-input-bytes", max_input_bytes_text,
+                     "The most bytes an input file may hold (default 268435456, 256 MiB, for an "
+                     "instance or a warm start; 4194304, 4 MiB, for a scenario)")
+          ->type_name("N");
 
   std::vector<std::string> plugin_paths;  // of the one command that runs
   foa::io::SolveOptions options;
@@ -154,12 +162,16 @@ int Run(int argc, char** argv) {
   }
 
   foa::logger()->set_level(foa::io::ParseLogLevel("--log-level", log_level));
+  std::optional<std::int64_t> max_input_bytes;  // each reader's default when absent
+  if (max_input_bytes_option->count() > 0) {
+    max_input_bytes = foa::io::ParseByteCountOption("--max-input-bytes", max_input_bytes_text);
+  }
   for (const std::string& path : plugin_paths) foa::plugins::LoadPlugin(path, metrics, assigners);
   std::string output;
   if (demo->parsed()) {
-    output = run_demo();
+    output = run_demo(max_input_bytes);
   } else if (experiment->parsed()) {
-    output = run_experiment();
+    output = run_experiment(max_input_bytes);
   } else if (solve->parsed()) {
     if (threshold_option->count() > 0) {
       options.threshold = foa::io::ParseNumberOption("--threshold", threshold);
@@ -188,6 +200,7 @@ int Run(int argc, char** argv) {
       options.num_threads = foa::io::ParseIntegerOption("--threads", threads);
     }
     if (metric_option->count() > 0) options.metric = metric;
+    options.max_input_bytes = max_input_bytes.value_or(options.max_input_bytes);
     if (out_option->count() > 0 && out.empty()) {
       throw foa::InputError("command line", "--out", "needs a file name");
     }
@@ -201,7 +214,7 @@ int Run(int argc, char** argv) {
   } else if (list_metrics->parsed()) {
     output = foa::io::ListMetrics(metrics);
   } else if (bench->parsed()) {
-    output = run_bench();
+    output = run_bench(max_input_bytes);
   }
   if (!(std::cout << output << std::flush)) throw foa::InputError("stdout", "", "cannot write");
   return 0;

@@ -36,6 +36,8 @@ void LoadPlugin(const std::string& path, MetricRegistry& metrics, AssignerRegist
   const fs::file_status status = fs::status(path, error);
   if (!fs::exists(status)) fail("no such file");
   if (fs::is_directory(status)) fail("is a directory, not a shared library");
+  // dlopen would wait on a FIFO for a writer, and read a device without end.
+  if (!fs::is_regular_file(status)) fail("is not a regular file, so not a shared library");
 
   // An absolute path, so that dlopen never searches the library path.
   const std::string absolute = fs::absolute(path, error).string();

@@ -9,7 +9,8 @@
 //   std::unique_ptr<foa::ErrorMetric> metric = metrics.Create("long-range-penalty");
 //
 // It refuses, with an InputError(path, "--plugin", what is wrong), a missing
-// file, a file that is not a loadable shared library (the reason from the
+// file, anything but a regular file (a directory, a FIFO, a device: never
+// opened), a file that is not a loadable shared library (the reason from the
 // dynamic loader: not ELF, an unresolved symbol, ...), a library without the
 // entry point foa_register_plugin, a plugin built against another plugin ABI
 // version (the message names both versions), and a registration that throws

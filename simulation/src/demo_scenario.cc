@@ -367,8 +367,8 @@ DemoScenario ParseDemoScenario(const std::string& text, const std::string& sourc
   return scenario;
 }
 
-DemoScenario LoadDemoScenario(const std::string& path) {
-  return ParseDemoScenario(io::ReadTextFile(path), path);
+DemoScenario LoadDemoScenario(const std::string& path, std::int64_t max_input_bytes) {
+  return ParseDemoScenario(io::ReadTextFile(path, max_input_bytes), path);
 }
 
 DemoScenario DefaultDemoScenario() {

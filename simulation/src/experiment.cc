@@ -98,12 +98,14 @@ ExperimentResult RunExperiment(const ExperimentRequest& request) {
   const bool from_file = !request.scenario_path.empty();
   if (request.experiment == "line") {
     return RunLineExperiment(
-        apply(from_file ? LoadLineScenario(request.scenario_path) : LineScenario{}),
+        apply(from_file ? LoadLineScenario(request.scenario_path, request.max_input_bytes)
+                        : LineScenario{}),
         request.progress, request.strategies);
   }
   if (request.experiment == "circle") {
     return RunCircleExperiment(
-        apply(from_file ? LoadCircleScenario(request.scenario_path) : CircleScenario{}),
+        apply(from_file ? LoadCircleScenario(request.scenario_path, request.max_input_bytes)
+                        : CircleScenario{}),
         request.progress, request.strategies);
   }
   throw InputError("command line", "experiment",

@@ -162,8 +162,8 @@ CircleScenario ParseCircleScenario(const std::string& text, const std::string& s
   return scenario;
 }
 
-CircleScenario LoadCircleScenario(const std::string& path) {
-  return ParseCircleScenario(io::ReadTextFile(path), path);
+CircleScenario LoadCircleScenario(const std::string& path, std::int64_t max_input_bytes) {
+  return ParseCircleScenario(io::ReadTextFile(path, max_input_bytes), path);
 }
 
 Scene CircleScene(const CircleScenario& scenario) {

@@ -205,8 +205,8 @@ LineScenario ParseLineScenario(const std::string& text, const std::string& sourc
   return scenario;
 }
 
-LineScenario LoadLineScenario(const std::string& path) {
-  return ParseLineScenario(io::ReadTextFile(path), path);
+LineScenario LoadLineScenario(const std::string& path, std::int64_t max_input_bytes) {
+  return ParseLineScenario(io::ReadTextFile(path, max_input_bytes), path);
 }
 
 Scene LineScene(const LineScenario& scenario) {

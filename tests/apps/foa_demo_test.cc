@@ -113,6 +113,19 @@ TEST_F(FoaDemoTest, ABadScenarioNamesLineAndFieldAndWritesNothing) {
   EXPECT_EQ(std::distance(fs::directory_iterator(kept), fs::directory_iterator()), 1);
 }
 
+// The demo's scenario is held to the same rules as solve's inputs.
+TEST_F(FoaDemoTest, TheScenarioIsARegularFileWithinTheSizeLimit) {
+  const std::string out = PathOf("never");
+  ExpectBadInput({"demo", "--scenario", "/dev/zero", "--out", out}, "/dev/zero", "",
+                 "cannot read: not a regular file");
+  const std::string scenario = Write("small.yaml", "steps: 2\n");
+  ExpectBadInput({"demo", "--scenario", scenario, "--max-input-bytes", "8", "--out", out}, scenario,
+                 "", "cannot read: 9 bytes, more than the limit of 8");
+  ExpectBadInput({"experiment", "line", "--scenario", scenario, "--max-input-bytes", "8"}, scenario,
+                 "", "cannot read: 9 bytes, more than the limit of 8");
+  EXPECT_FALSE(fs::exists(out));
+}
+
 TEST_F(FoaDemoTest, BadFlagsAndNamesAreOneLineErrors) {
   const std::string out = PathOf("never");
   ExpectBadInput({"demo", "--steps", "0", "--out", out}, "command line", "--steps",

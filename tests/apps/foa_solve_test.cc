@@ -1,7 +1,9 @@
 // End-to-end tests of the `foa` command line: exit codes, the one-line
 // error contract, the output JSON, atomic --out and the --initial round trip.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -276,6 +278,29 @@ TEST_F(FoaTest, OutIsUntouchedOnFailure) {
   }
   EXPECT_EQ(ReadAll(previous), "previous contents\n");
   EXPECT_EQ(Entries(), std::vector<std::string>({"result.json"}));  // no temporary left
+}
+
+// /dev/zero would be read until memory ran out (std::bad_alloc, exit 1), a
+// FIFO would wait for a writer: every input is a regular file, and at most
+// --max-input-bytes long.
+TEST_F(FoaTest, InputsAreRegularFilesWithinTheSizeLimit) {
+  const std::string out = PathOf("result.json");
+  ExpectBadInput({"solve", "/dev/zero", "--out", out}, "/dev/zero", "",
+                 "cannot read: not a regular file");
+  const std::string fifo = PathOf("instance.json");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  ExpectBadInput({"solve", fifo, "--out", out}, fifo, "", "cannot read: not a regular file");
+  ExpectBadInput({"solve", kExplicit, "--initial", fifo, "--out", out}, fifo, "",
+                 "cannot read: not a regular file");
+  const std::string size = std::to_string(std::filesystem::file_size(kExplicit));
+  const std::string one_less = std::to_string(std::filesystem::file_size(kExplicit) - 1);
+  ExpectBadInput({"--max-input-bytes", one_less, "solve", kExplicit, "--out", out}, kExplicit, "",
+                 "cannot read: " + size + " bytes, more than the limit of " + one_less +
+                     " (--max-input-bytes raises it)");
+  EXPECT_EQ(Run({"solve", kExplicit, "--max-input-bytes", size}).exit_code, 0);
+  ExpectBadInput({"--max-input-bytes", "1e9", "solve", kExplicit}, "command line",
+                 "--max-input-bytes", "must be a number of bytes");
+  EXPECT_EQ(Entries(), std::vector<std::string>({"instance.json"}));  // no result.json
 }
 
 TEST_F(FoaTest, OutIntoAMissingDirectoryNamesThePath) {

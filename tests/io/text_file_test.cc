@@ -1,9 +1,8 @@
 #include "foa/io/text_file.h"
 
 #include <gtest/gtest.h>
-
-#include "scratch_directory.h"
 #include <stdlib.h>
+#include <sys/stat.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -13,6 +12,7 @@
 #include <vector>
 
 #include "foa/input_error.h"
+#include "scratch_directory.h"
 
 namespace foa::io {
 namespace {
@@ -77,6 +77,25 @@ TEST_F(TextFileTest, ReadErrorsNameThePath) {
                          [&] { ReadTextFile(PathOf("absent.json")); });
   ExpectInputErrorNaming(scratch_.path().string(), "Is a directory",
                          [&] { ReadTextFile(scratch_.path().string()); });
+}
+
+// Without a limit, /dev/zero would be read until memory runs out, and a FIFO
+// would block until something writes to it: only regular files are read.
+TEST_F(TextFileTest, OnlyRegularFilesAreRead) {
+  const std::string fifo = PathOf("instance.json");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  for (const std::string& path : {fifo, std::string("/dev/zero"), std::string("/dev/null")}) {
+    ExpectInputErrorNaming(path, "cannot read: not a regular file", [&] { ReadTextFile(path); });
+  }
+}
+
+TEST_F(TextFileTest, AFileAboveTheLimitIsRefusedBeforeItIsRead) {
+  const std::string path = PathOf("big.json");
+  std::ofstream(path) << std::string(1001, 'x');
+  EXPECT_EQ(ReadTextFile(path, 1001).size(), 1001u);
+  ExpectInputErrorNaming(
+      path, "cannot read: 1001 bytes, more than the limit of 1000 (--max-input-bytes raises it)",
+      [&] { ReadTextFile(path, 1000); });
 }
 
 }  // namespace

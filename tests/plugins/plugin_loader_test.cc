@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 #include <spdlog/sinks/ringbuffer_sink.h>
+#include <sys/stat.h>
 
 #include <cmath>
 #include <cstdint>
@@ -23,6 +24,7 @@
 #include "foa/testing/assigner_conformance.h"
 #include "foa/testing/metric_conformance.h"
 #include "foa/testing/random_instances.h"
+#include "scratch_directory.h"
 
 namespace foa::plugins {
 namespace {
@@ -217,6 +219,16 @@ TEST(PluginLoaderTest, RefusesAMissingFile) {
 }
 
 TEST(PluginLoaderTest, RefusesADirectory) { ExpectRefused(kData, "is a directory"); }
+
+// dlopen would block on a FIFO until something writes to it, and read a
+// device without end: only a regular file is opened.
+TEST(PluginLoaderTest, RefusesAFifoAndADeviceWithoutOpeningThem) {
+  const test_support::ScratchDirectory scratch;
+  const std::string fifo = scratch.PathOf("plugin.so");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  ExpectRefused(fifo, "is not a regular file, so not a shared library");
+  ExpectRefused("/dev/zero", "is not a regular file, so not a shared library");
+}
 
 TEST(PluginLoaderTest, RefusesAFileThatIsNotASharedLibrary) {
   const std::string path = kData + "/scene_small.json";

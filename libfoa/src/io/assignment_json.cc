@@ -166,8 +166,9 @@ std::vector<int> ParseAssignment(std::string_view text, const std::string& sourc
   return ids;
 }
 
-std::vector<int> ReadAssignment(const std::string& path, const CandidateSet& candidates) {
-  return ParseAssignment(ReadTextFile(path), path, candidates);
+std::vector<int> ReadAssignment(const std::string& path, const CandidateSet& candidates,
+                                std::int64_t max_input_bytes) {
+  return ParseAssignment(ReadTextFile(path, max_input_bytes), path, candidates);
 }
 
 }  // namespace foa::io

@@ -4,6 +4,7 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <span>
 #include <sstream>
@@ -48,6 +49,10 @@ void CheckRanges(const SolveOptions& options) {
   if (!(options.switch_cost >= 0 && options.switch_cost <= kMaxTrackError)) {
     FailOption("--switch-cost",
                "must be a number in [0, 1e300], got " + Format(options.switch_cost));
+  }
+  if (options.max_input_bytes < 0) {
+    FailOption("--max-input-bytes",
+               "must be an integer >= 0, got " + std::to_string(options.max_input_bytes));
   }
   if (options.switch_cost > 0 && options.initial_path.empty()) {
     FailOption("--switch-cost", "needs --initial, the assignment whose tracks it keeps");
@@ -143,7 +148,7 @@ SolveOutcome Solve(const SolveOptions& options, const MetricRegistry& metrics,
   std::unique_ptr<ErrorMetric> override_metric;
   if (options.metric) override_metric = metrics.Create(*options.metric, kCommandLine, "--metric");
 
-  Instance instance = ReadInstance(options.instance_path);
+  Instance instance = ReadInstance(options.instance_path, options.max_input_bytes);
   CandidateSet candidates;
   std::optional<std::string> metric_name;
   std::optional<double> threshold;
@@ -181,7 +186,7 @@ SolveOutcome Solve(const SolveOptions& options, const MetricRegistry& metrics,
                             .num_threads = options.num_threads,
                             .switch_cost = options.switch_cost};
   if (!options.initial_path.empty()) {
-    problem.initial = ReadAssignment(options.initial_path, candidates);
+    problem.initial = ReadAssignment(options.initial_path, candidates, options.max_input_bytes);
   }
 
   SolveOutcome outcome;
@@ -260,14 +265,30 @@ std::string JoinNames(const std::vector<std::string>& names) {
   return joined;
 }
 
-std::uint64_t ParseSeedOption(std::string_view option, std::string_view text) {
-  std::uint64_t seed = 0;
-  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), seed);
-  if (text.empty() || error != std::errc() || end != text.data() + text.size()) {
-    FailOption(option, "must be an integer in [0, 18446744073709551615], got '" +
+namespace {
+
+// Plain decimal digits (no sign) that fit `Integer`; otherwise "<what> in
+// [0, <max>], got '<text>'".
+template <typename Integer>
+Integer ParseDigitsOption(std::string_view option, std::string_view text, std::string_view what) {
+  Integer value = 0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (text.empty() || text[0] == '-' || error != std::errc() || end != text.data() + text.size()) {
+    FailOption(option, std::string(what) + " in [0, " +
+                           std::to_string(std::numeric_limits<Integer>::max()) + "], got '" +
                            internal::Printable(text) + "'");
   }
-  return seed;
+  return value;
+}
+
+}  // namespace
+
+std::uint64_t ParseSeedOption(std::string_view option, std::string_view text) {
+  return ParseDigitsOption<std::uint64_t>(option, text, "must be an integer");
+}
+
+std::int64_t ParseByteCountOption(std::string_view option, std::string_view text) {
+  return ParseDigitsOption<std::int64_t>(option, text, "must be a number of bytes, an integer");
 }
 
 spdlog::level::level_enum ParseLogLevel(std::string_view option, std::string_view text) {

@@ -331,6 +331,8 @@ Instance ParseInstance(std::string_view text, const std::string& source) {
   return instance;
 }
 
-Instance ReadInstance(const std::string& path) { return ParseInstance(ReadTextFile(path), path); }
+Instance ReadInstance(const std::string& path, std::int64_t max_input_bytes) {
+  return ParseInstance(ReadTextFile(path, max_input_bytes), path);
+}
 
 }  // namespace foa::io

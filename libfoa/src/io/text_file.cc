@@ -52,17 +52,35 @@ bool WriteAll(int fd, std::string_view contents) {
   return true;
 }
 
+[[noreturn]] void FailTooLarge(const std::string& path, std::int64_t bytes,
+                               std::int64_t max_bytes) {
+  throw InputError(path, "",
+                   "cannot read: " + std::to_string(bytes) + " bytes, more than the limit of " +
+                       std::to_string(max_bytes) + " (--max-input-bytes raises it)");
+}
+
 }  // namespace
 
-std::string ReadTextFile(const std::string& path) {
-  FileDescriptor file(::open(path.c_str(), O_RDONLY | O_CLOEXEC));
-  if (file.get() < 0) Fail(path, "cannot open", errno);
+std::string ReadTextFile(const std::string& path, std::int64_t max_bytes) {
+  // The type is checked before opening: opening a FIFO waits for a writer,
+  // and opening a device may act on it.
   struct stat status {};
-  if (::fstat(file.get(), &status) != 0) Fail(path, "cannot read", errno);
+  if (::stat(path.c_str(), &status) != 0) Fail(path, "cannot open", errno);
   if (S_ISDIR(status.st_mode)) Fail(path, "cannot read", EISDIR);
+  auto check = [&](const struct stat& file) {
+    if (!S_ISREG(file.st_mode)) throw InputError(path, "", "cannot read: not a regular file");
+    if (file.st_size > max_bytes) FailTooLarge(path, file.st_size, max_bytes);
+  };
+  check(status);
+  // O_NONBLOCK: should the path have become a FIFO since, open() returns
+  // at once and the fstat() below refuses it.
+  FileDescriptor file(::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK));
+  if (file.get() < 0) Fail(path, "cannot open", errno);
+  if (::fstat(file.get(), &status) != 0) Fail(path, "cannot read", errno);
+  check(status);
 
   std::string text;
-  if (S_ISREG(status.st_mode)) text.reserve(static_cast<std::size_t>(status.st_size));
+  text.reserve(static_cast<std::size_t>(status.st_size));
   char buffer[1 << 16];
   while (true) {
     const ssize_t count = ::read(file.get(), buffer, sizeof buffer);
@@ -72,6 +90,10 @@ std::string ReadTextFile(const std::string& path) {
     }
     if (count == 0) break;
     text.append(buffer, static_cast<std::size_t>(count));
+    // A file that grows while it is read is held to the limit too.
+    if (static_cast<std::int64_t>(text.size()) > max_bytes) {
+      FailTooLarge(path, static_cast<std::int64_t>(text.size()), max_bytes);
+    }
   }
   return text;
 }

@@ -29,6 +29,7 @@
 //     written as null: JSON has no infinity.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -36,6 +37,7 @@
 
 #include "foa/assigner.h"
 #include "foa/candidate_set.h"
+#include "foa/io/text_file.h"
 
 namespace foa::io {
 
@@ -52,7 +54,9 @@ std::string FormatAssignment(const AssignmentResult& result, const CandidateSet&
 std::vector<int> ParseAssignment(std::string_view text, const std::string& source,
                                  const CandidateSet& candidates);
 
-// ParseAssignment() of the file at `path`.
-std::vector<int> ReadAssignment(const std::string& path, const CandidateSet& candidates);
+// ParseAssignment() of the file at `path`, of at most `max_input_bytes`
+// (ReadTextFile).
+std::vector<int> ReadAssignment(const std::string& path, const CandidateSet& candidates,
+                                std::int64_t max_input_bytes = kDefaultMaxInputBytes);
 
 }  // namespace foa::io

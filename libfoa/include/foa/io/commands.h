@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "foa/assigner.h"
+#include "foa/io/text_file.h"
 #include "foa/registry.h"
 
 namespace foa::io {
@@ -62,6 +63,9 @@ struct SolveOptions {
   bool bound = false;
   // AssignmentProblem::switch_cost, against the warm start of initial_path.
   double switch_cost = 0.0;
+  // The most bytes the instance file, and the warm start's, may hold
+  // (ReadTextFile), >= 0.
+  std::int64_t max_input_bytes = kDefaultMaxInputBytes;
 };
 
 struct SolveOutcome {
@@ -93,6 +97,8 @@ int ParseIntegerOption(std::string_view option, std::string_view text);
 int ParseIntegerOption(std::string_view option, std::string_view text, int min, int max);
 // A seed: decimal digits, 0 to 2^64 - 1.
 std::uint64_t ParseSeedOption(std::string_view option, std::string_view text);
+// A number of bytes: decimal digits, 0 to 2^63 - 1.
+std::int64_t ParseByteCountOption(std::string_view option, std::string_view text);
 // trace, debug, info, warn, error, critical or off.
 spdlog::level::level_enum ParseLogLevel(std::string_view option, std::string_view text);
 

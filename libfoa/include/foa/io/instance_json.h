@@ -36,6 +36,7 @@
 #include <vector>
 
 #include "foa/candidate_track.h"
+#include "foa/io/text_file.h"
 #include "foa/scene.h"
 #include "foa/target_belief.h"
 
@@ -72,8 +73,9 @@ struct Instance {
 // Parses instance JSON text; `source` names it in error messages.
 Instance ParseInstance(std::string_view text, const std::string& source);
 
-// Reads and parses the file at `path` (source = path as given); an
-// unreadable file is an InputError too.
-Instance ReadInstance(const std::string& path);
+// Reads and parses the file at `path` (source = path as given), of at most
+// `max_input_bytes` (ReadTextFile); an unreadable file is an InputError too.
+Instance ReadInstance(const std::string& path,
+                      std::int64_t max_input_bytes = kDefaultMaxInputBytes);
 
 }  // namespace foa::io

@@ -66,6 +66,7 @@
 #include <vector>
 
 #include "foa/geometry.h"
+#include "foa/io/text_file.h"
 #include "foa/scene.h"
 #include "foa/simulation/experiment.h"
 #include "foa/simulation/progress.h"
@@ -99,7 +100,9 @@ struct CircleScenario {
 };
 
 CircleScenario ParseCircleScenario(const std::string& text, const std::string& source);
-CircleScenario LoadCircleScenario(const std::string& path);
+// The file at `path`, of at most `max_input_bytes` (io::ReadTextFile).
+CircleScenario LoadCircleScenario(const std::string& path,
+                                  std::int64_t max_input_bytes = io::kDefaultMaxScenarioBytes);
 
 // The scene: range sensor s at radius (cos, sin)(2 pi s / num_sensors).
 Scene CircleScene(const CircleScenario& scenario);

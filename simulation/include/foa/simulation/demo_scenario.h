@@ -58,6 +58,7 @@
 #include <vector>
 
 #include "foa/filters/resampling.h"
+#include "foa/io/text_file.h"
 #include "foa/scene.h"
 #include "foa/simulation/region.h"
 #include "foa/simulation/trajectory.h"
@@ -95,8 +96,10 @@ struct DemoScenario {
 
 // The scenario in `text`; `source` names it in errors (a file name).
 DemoScenario ParseDemoScenario(const std::string& text, const std::string& source);
-// The file at `path` (a missing file is an InputError naming it).
-DemoScenario LoadDemoScenario(const std::string& path);
+// The file at `path`, of at most `max_input_bytes` (io::ReadTextFile; a
+// missing file is an InputError naming it).
+DemoScenario LoadDemoScenario(const std::string& path,
+                              std::int64_t max_input_bytes = io::kDefaultMaxScenarioBytes);
 
 // The default scenario, compiled into the library; the same text as
 // scenarios/demo.yaml (a test checks they agree).

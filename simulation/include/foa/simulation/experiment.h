@@ -57,6 +57,7 @@
 #include <vector>
 
 #include "foa/geometry.h"
+#include "foa/io/text_file.h"
 #include "foa/registry.h"
 #include "foa/simulation/output_folder.h"
 #include "foa/simulation/progress.h"
@@ -166,6 +167,8 @@ struct ExperimentRequest {
   // A scenario file; empty for the built-in default (the same as
   // scenarios/<experiment>.yaml).
   std::string scenario_path;
+  // The most bytes the scenario file may hold (io::ReadTextFile).
+  std::int64_t max_input_bytes = io::kDefaultMaxScenarioBytes;
   std::optional<int> steps;           // overrides the scenario's, in [1, kMaxExperimentSteps]
   std::optional<std::uint64_t> seed;  // overrides the scenario's
   StrategyChoice strategies;

@@ -53,6 +53,7 @@
 #include <vector>
 
 #include "foa/geometry.h"
+#include "foa/io/text_file.h"
 #include "foa/scene.h"
 #include "foa/simulation/experiment.h"
 #include "foa/simulation/progress.h"
@@ -94,8 +95,10 @@ struct LineScenario {
 };
 
 LineScenario ParseLineScenario(const std::string& text, const std::string& source);
-// The file at `path` (a missing file is an InputError naming it).
-LineScenario LoadLineScenario(const std::string& path);
+// The file at `path`, of at most `max_input_bytes` (io::ReadTextFile; a
+// missing file is an InputError naming it).
+LineScenario LoadLineScenario(const std::string& path,
+                              std::int64_t max_input_bytes = io::kDefaultMaxScenarioBytes);
 
 // The scene: one bearing camera per camera_x, looking along +y.
 Scene LineScene(const LineScenario& scenario);
