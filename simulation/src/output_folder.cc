@@ -46,17 +46,27 @@ void OutputFolder::Write(const std::string& directory) const {
   namespace fs = std::filesystem;
   CheckDirectory(directory);
   std::error_code error;
+  // The directories this call creates, deepest first: a failure removes
+  // them again (those still empty), so it leaves no empty folder behind.
+  std::vector<fs::path> created;
+  for (fs::path level = fs::absolute(directory, error); !error && !level.empty();
+       level = level.parent_path()) {
+    if (fs::exists(level, error) || level == level.parent_path()) break;
+    created.push_back(level);
+  }
+  std::vector<fs::path> staged;
+  const auto remove_staged = [&staged, &created] {
+    std::error_code ignored;
+    for (const fs::path& path : staged) fs::remove(path, ignored);
+    for (const fs::path& path : created) fs::remove(path, ignored);  // only if empty
+  };
   fs::create_directories(directory, error);
   if (error || !fs::is_directory(directory)) {
+    remove_staged();
     throw InputError(directory, "",
                      "cannot create the output directory" +
                          (error ? ": " + error.message() : std::string(": not a directory")));
   }
-  std::vector<fs::path> staged;
-  const auto remove_staged = [&staged] {
-    std::error_code ignored;
-    for (const fs::path& path : staged) fs::remove(path, ignored);
-  };
   // Phase 1: every file complete on disk under a hidden name; a destination
   // that a file cannot replace (a directory) fails here, before any change.
   try {

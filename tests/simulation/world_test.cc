@@ -1,9 +1,12 @@
 // The simulated world's pieces: regions, ground truth, common random
 // numbers, output folders and located YAML access.
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 
 #include <algorithm>
 #include <cmath>
+#include <csignal>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -260,6 +263,36 @@ TEST_F(OutputFolderTest, AFileThatCannotBeWrittenLeavesEveryOtherUntouched) {
   EXPECT_THROW(OutputFolder::CheckDirectory(directory + "/a.csv"), InputError);
   EXPECT_NO_THROW(OutputFolder::CheckDirectory(directory));
   EXPECT_NO_THROW(OutputFolder::CheckDirectory(scratch_.PathOf("not-yet")));
+}
+
+// Run in a child process (a death test): writes `out` into `directory`
+// with files limited to 1 KiB, and exits 0 when that fails as a full disk
+// would, with the write error.
+void WriteWithFilesOfAtMostOneKilobyte(const OutputFolder& out, const std::string& directory) {
+  const rlimit limit{.rlim_cur = 1024, .rlim_max = 1024};
+  ::setrlimit(RLIMIT_FSIZE, &limit);
+  std::signal(SIGXFSZ, SIG_IGN);  // a failed write, not a killed process
+  try {
+    out.Write(directory);
+  } catch (const InputError& error) {
+    std::exit(error.message() == "cannot write: File too large" ? 0 : 1);
+  }
+  std::exit(2);
+}
+
+// A file-size limit of 1 KiB stands for a full disk: writing the 64 KiB
+// file fails (EFBIG, where a full disk gives ENOSPC) after the folders were
+// made. The folders Write() made go again; the one that was there stays.
+TEST_F(OutputFolderTest, AFullDiskLeavesNoFolderBehindThatWriteMade) {
+  const std::string kept = scratch_.PathOf("kept");
+  std::filesystem::create_directory(kept);
+  OutputFolder out;
+  out.Add("small.csv", "1");
+  out.Add("big.png", std::string(1 << 16, 'x'));
+  EXPECT_EXIT(WriteWithFilesOfAtMostOneKilobyte(out, kept + "/new/out"),
+              ::testing::ExitedWithCode(0), "");
+  EXPECT_EQ(scratch_.Entries(), std::vector<std::string>{"kept"});
+  EXPECT_TRUE(std::filesystem::is_empty(kept));
 }
 
 TEST_F(OutputFolderTest, NamesArePlainFileNames) {

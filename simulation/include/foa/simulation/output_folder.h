@@ -14,8 +14,9 @@
 //
 // Warnings:
 //  1. Write() throws foa::InputError naming the directory or file when it
-//     cannot create or write them; then no destination file has changed
-//     (the staged temporaries are removed). Only a rename failing between
+//     cannot create or write them (a full disk); then no destination file
+//     has changed: the staged temporaries are removed, and so are the
+//     directories this Write() created. Only a rename failing between
 //     two others, which a writable directory does not do, could leave the
 //     files of two runs.
 //  2. Files already in the directory that the run does not produce are left
