@@ -20,6 +20,8 @@ namespace foa::simulation {
 namespace {
 
 using internal::FormatNumber;
+using internal::FormatPoint;
+using internal::kMaxLength;
 using internal::YamlReader;
 
 constexpr long long kMaxSteps = 100'000'000;
@@ -27,6 +29,8 @@ constexpr long long kMaxParticles = 10'000'000;
 // Cameras or targets one scatter block may draw.
 constexpr long long kMaxScatterCount = 1'000'000;
 constexpr double kDefaultJitter = 0.3;
+// The shortest time step, s (the circle experiment's too).
+constexpr double kMinTimeStep = 1e-9;
 
 // The scatter draws are CommonRandomNumbers keyed by (index, stream, attempt,
 // channel) on these pseudo-sensor streams: apart from each other, from the
@@ -35,22 +39,10 @@ constexpr int kScatterCameraStream = -2;
 constexpr int kScatterTargetStream = -3;
 enum Channel { kChannelX = 0, kChannelY = 1, kChannelHeading = 2 };
 
-// "[x, y]". (Appended piece by piece: GCC 12 warns falsely, -Wrestrict, on
-// "literal" + std::string&&.)
-std::string FormatPoint(const Vec2& point) {
-  std::string text = "[";
-  text += FormatNumber(point.x());
-  text += ", ";
-  text += FormatNumber(point.y());
-  text += "]";
-  return text;
-}
-
+// A length, speed or noise level that may be 0: in [0, kMaxLength].
 double NonNegative(const YamlReader& node) {
-  const double value = node.Number();
-  if (!(value >= 0) || !std::isfinite(value)) {
-    node.Fail("must be a finite number >= 0, got " + FormatNumber(value));
-  }
+  const double value = node.NumberAtMost(kMaxLength);
+  if (!(value >= 0)) node.Fail("must be a finite number >= 0, got " + FormatNumber(value));
   return value;
 }
 
@@ -81,10 +73,12 @@ Region ReadRegion(const YamlReader& node) {
   Region region;
   if (node.Has("center") || node.Has("radius")) {
     node.RejectUnknownKeys({"center", "radius"});
-    region = Region::Circle(node.Child("center").Point(), node.Child("radius").Positive());
+    const Vec2 center = node.Child("center").Point();  // in file order, for the first error
+    region = Region::Circle(center, node.Child("radius").Positive());
   } else {
     node.RejectUnknownKeys({"min", "max"});
-    region = Region::Box(node.Child("min").Point(), node.Child("max").Point());
+    const Vec2 min = node.Child("min").Point();
+    region = Region::Box(min, node.Child("max").Point());
   }
   std::string why;
   if (!region.IsValid(&why)) node.Fail(why);
@@ -194,17 +188,19 @@ struct Grid {
 // The rows x cols grid over a width x height box with rows * cols >= count
 // whose cells are closest to square: for each number of columns, the fewest
 // rows that hold `count`; of those, the cell with the smallest long/short side
-// ratio, the fewest columns on a tie. O(count).
+// ratio, the fewest columns on a tie. O(count). The ratio is compared as
+// |log(width / cols) - log(height / rows)|, which stays finite where the
+// ratio itself overflows (a box of 10^9 by 10^-300); the single column holds
+// every camera whatever the comparisons say.
 Grid ChooseGrid(int count, double width, double height) {
-  Grid best;
+  Grid best{count, 1};
   double best_elongation = std::numeric_limits<double>::infinity();
   for (int cols = 1; cols <= count; ++cols) {
     const int rows = (count + cols - 1) / cols;
-    const double cell_width = width / cols;
-    const double cell_height = height / rows;
-    const double elongation = std::max(cell_width / cell_height, cell_height / cell_width);
-    // The relative margin keeps a tie a tie despite rounding (5/4 against 1/(4/5)).
-    if (elongation < best_elongation * (1 - 1e-12)) {
+    const double elongation =
+        std::abs((std::log(width) - std::log(cols)) - (std::log(height) - std::log(rows)));
+    // The margin keeps a tie a tie despite rounding (5/4 against 1/(4/5)).
+    if (elongation < best_elongation - 1e-12) {
       best = {rows, cols};
       best_elongation = elongation;
     }
@@ -236,8 +232,11 @@ void ScatterCameras(const YamlReader& node, const Region& region, const CommonRa
     const double dx = 2.0 * draws.Uniform(k, kScatterCameraStream, 0, kChannelX) - 1.0;
     const double dy = 2.0 * draws.Uniform(k, kScatterCameraStream, 0, kChannelY) - 1.0;
     Sensor camera = prototype;
+    // Clamped: a cell's far edge may round past the box's by an ulp.
     camera.position = Vec2(region.min.x() + (col + 0.5 + jitter * dx) * cell.x(),
-                           region.min.y() + (row + 0.5 + jitter * dy) * cell.y());
+                           region.min.y() + (row + 0.5 + jitter * dy) * cell.y())
+                          .cwiseMax(region.min)
+                          .cwiseMin(region.max);
     camera.heading = kTwoPi * draws.Uniform(k, kScatterCameraStream, 0, kChannelHeading);
     sensors->push_back(camera);
   }
@@ -292,7 +291,9 @@ Occluder ReadOccluder(const YamlReader& node) {
   if (shapes != 1) node.Fail("must have exactly one of disc, polygon, segment");
   if (const auto disc = node.Find("disc")) {
     disc->RejectUnknownKeys({"center", "radius"});
-    return Checked(Disc{disc->Child("center").Point(), disc->Child("radius").Number()}, *disc);
+    // A negative radius is foa::IsValid's to report, at the disc.
+    return Checked(
+        Disc{disc->Child("center").Point(), disc->Child("radius").NumberAtMost(kMaxLength)}, *disc);
   }
   if (const auto polygon = node.Find("polygon")) {
     Polygon shape;
@@ -329,7 +330,8 @@ DemoScenario ParseDemoScenario(const std::string& text, const std::string& sourc
   TrajectoryOptions& motion = scenario.motion;
   motion.region = Region::Box({0, 0}, {100, 100});
   if (const auto region = root.Find("region")) motion.region = ReadRegion(*region);
-  if (const auto dt = root.Find("dt")) motion.dt = dt->Positive();
+  // At least kMinTimeStep: the filters' diffusion step_sigma^2 / dt stays finite.
+  if (const auto dt = root.Find("dt")) motion.dt = dt->Number(kMinTimeStep, kMaxLength);
   if (const auto motion_node = root.Find("motion")) ReadMotion(*motion_node, &motion);
   std::string why;
   FOA_CHECK(motion.IsValid(&why)) << "every motion field was range-checked above: " << why;

@@ -23,13 +23,12 @@
 namespace foa::simulation {
 namespace {
 
+using internal::kMaxLength;
 using internal::YamlReader;
 
 // The exact optimum of step 0 (branch and bound) grows fast with the size:
 // 32 sensors and 16 robots take a few seconds.
 constexpr long long kMaxSensors = 32;
-// Far larger than any sensible value, small enough that squares stay finite.
-constexpr double kMaxLength = 1e9;
 
 }  // namespace
 
@@ -81,7 +80,7 @@ CircleScenario ParseCircleScenario(const std::string& text, const std::string& s
     scenario.steps = internal::ReadSteps(*steps);
   }
   if (std::optional<YamlReader> seed = root.Find("seed")) scenario.seed = seed->Seed();
-  if (std::optional<YamlReader> dt = root.Find("dt")) scenario.dt = dt->Number(1e-9, 1e9);
+  if (std::optional<YamlReader> dt = root.Find("dt")) scenario.dt = dt->Number(1e-9, kMaxLength);
 
   std::optional<YamlReader> sensor_count;
   std::optional<YamlReader> sensor_radius;

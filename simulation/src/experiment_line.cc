@@ -24,6 +24,7 @@
 namespace foa::simulation {
 namespace {
 
+using internal::kMaxLength;
 using internal::YamlReader;
 
 // The exact optimum of step 0 (branch and bound) grows fast with the size:
@@ -144,7 +145,7 @@ LineScenario ParseLineScenario(const std::string& text, const std::string& sourc
       }
       scenario.camera_x.clear();
       for (const YamlReader& element : elements) {
-        const double x = element.Number(-1e9, 1e9);
+        const double x = element.Number(-kMaxLength, kMaxLength);
         if (std::find(scenario.camera_x.begin(), scenario.camera_x.end(), x) !=
             scenario.camera_x.end()) {
           element.Fail("a second camera at the same position");
@@ -177,7 +178,7 @@ LineScenario ParseLineScenario(const std::string& text, const std::string& sourc
       }
     }
     if (std::optional<YamlReader> step = targets->Find("step_sigma")) {
-      scenario.step_sigma = step->Number(0, 1e9);
+      scenario.step_sigma = step->Number(0, kMaxLength);
     }
     if (std::optional<YamlReader> start = targets->Find("start")) {
       // Without `count` the list sets it.

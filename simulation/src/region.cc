@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "foa/check.h"
+
 namespace foa::simulation {
 
 Region Region::Box(const Vec2& min, const Vec2& max) {
@@ -29,6 +31,8 @@ bool Region::Contains(const Vec2& point) const {
 
 Vec2 Region::UniformPoint(const std::function<double(int attempt, int axis)>& uniform) const {
   const Vec2 size = max - min;
+  // An infinite size puts every draw at infinity (or NaN), never inside.
+  FOA_CHECK(size.allFinite()) << "the region's size overflows";
   for (int attempt = 0;; ++attempt) {
     const Vec2 point = min + Vec2(uniform(attempt, 0), uniform(attempt, 1)).cwiseProduct(size);
     if (Contains(point)) return point;
@@ -43,10 +47,11 @@ bool Region::IsValid(std::string* why) const {
   if (shape == Shape::kDisc) {
     if (!center.allFinite()) return fail("the centre must be finite");
     if (!(radius > 0) || !std::isfinite(radius)) return fail("the radius must be finite and > 0");
-    return true;
+  } else {
+    if (!min.allFinite() || !max.allFinite()) return fail("the corners must be finite");
+    if (!(min.array() < max.array()).all()) return fail("min must be below max on both axes");
   }
-  if (!min.allFinite() || !max.allFinite()) return fail("the corners must be finite");
-  if (!(min.array() < max.array()).all()) return fail("min must be below max on both axes");
+  if (!(max - min).allFinite()) return fail("the size overflows");
   return true;
 }
 

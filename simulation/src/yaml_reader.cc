@@ -33,6 +33,17 @@ std::string FormatNumber(double value) {
   return text.str();
 }
 
+// (Appended piece by piece: GCC 12 warns falsely, -Wrestrict, on
+// "literal" + std::string&&.)
+std::string FormatPoint(const Vec2& point) {
+  std::string text = "[";
+  text += FormatNumber(point.x());
+  text += ", ";
+  text += FormatNumber(point.y());
+  text += "]";
+  return text;
+}
+
 YamlReader::YamlReader(YAML::Node node, std::string source, std::string path, int line)
     : node_(std::move(node)), source_(std::move(source)), path_(std::move(path)), line_(line) {}
 
@@ -123,11 +134,15 @@ double YamlReader::Number(double min, double max) const {
   return value;
 }
 
-double YamlReader::Positive() const {
+double YamlReader::NumberAtMost(double max) const {
   const double value = Number();
-  if (!(value > 0) || !std::isfinite(value)) {
-    Fail("must be a finite number > 0, got " + FormatNumber(value));
-  }
+  if (value > max) Fail("must be at most " + FormatNumber(max) + ", got " + FormatNumber(value));
+  return value;
+}
+
+double YamlReader::Positive() const {
+  const double value = NumberAtMost(kMaxLength);
+  if (!(value > 0)) Fail("must be a finite number > 0, got " + FormatNumber(value));
   return value;
 }
 
@@ -168,8 +183,11 @@ std::string YamlReader::String() const {
 Vec2 YamlReader::Point() const {
   if (!node_.IsSequence() || node_.size() != 2) Fail("must be a point [x, y]");
   const std::vector<YamlReader> xy = Elements();
-  Vec2 point(xy[0].Number(), xy[1].Number());
-  if (!point.allFinite()) Fail("must be a point of finite coordinates");
+  const Vec2 point(xy[0].Number(), xy[1].Number());
+  if (!(point.cwiseAbs().array() <= kMaxLength).all()) {
+    Fail("must be a point of finite coordinates in [" + FormatNumber(-kMaxLength) + ", " +
+         FormatNumber(kMaxLength) + "], got " + FormatPoint(point));
+  }
   return point;
 }
 

@@ -113,6 +113,20 @@ TEST_F(FoaDemoTest, ABadScenarioNamesLineAndFieldAndWritesNothing) {
   EXPECT_EQ(std::distance(fs::directory_iterator(kept), fs::directory_iterator()), 1);
 }
 
+// A box of +-1e308 is infinitely wide: scattered cameras came out at
+// infinity, and the error, found in the run, named neither line nor field.
+// Refused where it is written now, and nothing is written.
+TEST_F(FoaDemoTest, NumbersThatOverflowAreRefusedAtTheirLine) {
+  const std::string scenario = Write("huge.yaml",
+                                     "scatter_cameras: {count: 6}\n"
+                                     "region: {min: [-1e308, -1e308], max: [1e308, 1e308]}\n"
+                                     "targets: [{position: [1, 0]}]\n");
+  const std::string out = PathOf("never");
+  ExpectBadInput({"demo", "--scenario", scenario, "--out", out}, scenario + ":2", "/region/min",
+                 "got [-1e+308, -1e+308]");
+  EXPECT_FALSE(fs::exists(out));
+}
+
 // The demo's scenario is held to the same rules as solve's inputs.
 TEST_F(FoaDemoTest, TheScenarioIsARegularFileWithinTheSizeLimit) {
   const std::string out = PathOf("never");

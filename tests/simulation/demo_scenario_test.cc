@@ -363,7 +363,7 @@ const ErrorCase kErrorCases[] = {
      "must be an integer in [0, 18446744073709551615], got '18446744073709551616'", true},
     {"threshold_negative", WithBase("threshold: -0.5\n"),
      "test.yaml:6: /threshold: ", "must be a number >= 0 or .inf, got -0.5", true},
-    {"dt_zero", WithBase("dt: 0\n"), "test.yaml:6: /dt: ", "must be a finite number > 0"},
+    {"dt_zero", WithBase("dt: 0\n"), "test.yaml:6: /dt: ", "must be in [1e-09, 1e+09], got 0"},
     {"step_sigma_negative", WithBase("motion: {step_sigma: -1}\n"),
      "test.yaml:6: /motion/step_sigma: ", "must be a finite number >= 0, got -1", true},
     {"acceleration_noise_negative",
@@ -429,6 +429,41 @@ const ErrorCase kErrorCases[] = {
      "test.yaml:6: /metric: ", "must be a non-empty string", true},
     {"empty_name", WithBase("name: \"\"\n"), "test.yaml:6: /name: ", "must be a non-empty string",
      true},
+    // Numbers whose derived quantities would overflow (docs/reliability.md):
+    // every coordinate, length, speed and noise level is at most 1e9. A box
+    // of +-1e308 is 2e308 wide, an infinite size (and scatter_targets would
+    // never draw a point inside it, nor scatter_cameras a finite camera).
+    {"box_region_size_overflows",
+     std::string("region: {min: [-1e308, -1e308], max: [1e308, 1e308]}\n") + kBase,
+     "test.yaml:1: /region/min: ",
+     "must be a point of finite coordinates in [-1e+09, 1e+09], got [-1e+308, -1e+308]", true},
+    {"box_region_size_overflows_with_scattered_cameras",
+     "region: {min: [-1e308, -1e308], max: [1e308, 1e308]}\nscatter_cameras: {count: 6}\n"
+     "targets: [{position: [1, 0]}]\n",
+     "test.yaml:1: /region/min: ", "must be a point of finite coordinates"},
+    {"disc_region_radius_overflows", WithBase("region: {center: [0, 0], radius: 1e308}\n"),
+     "test.yaml:6: /region/radius: ", "must be at most 1e+09, got 1e+308", true},
+    // A target at [50, 1e200] in such a region: its squared error overflows.
+    {"region_whose_squared_errors_overflow",
+     "region: {min: [0, 0], max: [1e300, 1e300]}\ncameras: [{position: [0, 0]}, {position: [10, "
+     "0]}]\ntargets: [{position: [50, 1e200]}]\n",
+     "test.yaml:1: /region/max: ", "got [1e+300, 1e+300]"},
+    {"target_far_outside_the_cameras", WithBase("  - {position: [50, 1e200]}\n"),
+     "test.yaml:6: /targets/1/position: ", "got [50, 1e+200]"},
+    {"initial_sigma_squared_overflows", WithBase("filter: {initial_sigma: 1e200}\n"),
+     "test.yaml:6: /filter/initial_sigma: ", "must be at most 1e+09, got 1e+200", true},
+    {"step_sigma_squared_overflows", WithBase("motion: {step_sigma: 1e200}\n"),
+     "test.yaml:6: /motion/step_sigma: ", "must be at most 1e+09, got 1e+200", true},
+    {"dt_so_short_the_diffusion_overflows", WithBase("dt: 1e-300\n"),
+     "test.yaml:6: /dt: ", "must be in [1e-09, 1e+09], got 1e-300", true},
+    {"camera_far_outside_the_region",
+     "cameras:\n  - {position: [0, 0]}\n  - {position: [1.79e308, 0]}\n",
+     "test.yaml:3: /cameras/1/position: ", "got [1.79e+308, 0]"},
+    {"occluder_larger_than_the_scene",
+     WithBase("occluders:\n  - {disc: {center: [50, 50], radius: 1e300}}\n"),
+     "test.yaml:7: /occluders/0/disc/radius: ", "must be at most 1e+09, got 1e+300", true},
+    {"speed_overflows", WithBase("scatter_targets: {count: 1, speed: 1e300}\n"),
+     "test.yaml:6: /scatter_targets/speed: ", "must be at most 1e+09, got 1e+300", true},
 };
 
 INSTANTIATE_TEST_SUITE_P(Cases, DemoScenarioErrorTest, testing::ValuesIn(kErrorCases),
@@ -483,6 +518,22 @@ TEST(DemoScenarioScatterTest, TallRegionGetsOneColumn) {
       "scatter_cameras: {count: 3, jitter: 0}\n"
       "targets: [{position: [1, 1]}]\n");
   EXPECT_EQ(Positions(scenario.scene.sensors), (std::vector<Vec2>{{5, 15}, {5, 45}, {5, 75}}));
+}
+
+// A box 1e9 wide and 1e-305 high: every cell's width / height overflows to
+// inf, which once left the 1 x 1 grid chosen and 5 of 6 cameras above it.
+// Compared as logs, 6 columns of one row win, and every camera is inside.
+TEST(DemoScenarioScatterTest, CamerasStayInsideARegionTooFlatForTheCellRatio) {
+  const DemoScenario scenario = Parse(
+      "region: {min: [0, 0], max: [1e9, 1e-305]}\n"
+      "scatter_cameras: {count: 6}\n"
+      "targets: [{position: [1, 0]}]\n");
+  ASSERT_EQ(scenario.scene.sensors.size(), 6u);
+  for (const Sensor& camera : scenario.scene.sensors) {
+    EXPECT_TRUE(scenario.motion.region.Contains(camera.position)) << camera.position.transpose();
+  }
+  EXPECT_LT(scenario.scene.sensors[0].position.x(), 1e9 / 6);
+  EXPECT_GT(scenario.scene.sensors[5].position.x(), 5e9 / 6);
 }
 
 // A 100 x 100 box and 20 cameras: 4 columns x 5 rows (25 x 20 cells) and 5 x 4

@@ -69,6 +69,20 @@ TEST(RegionTest, InvalidRegionsSayWhy) {
   EXPECT_TRUE(Region::Circle({0, 0}, 1).IsValid(&why));
 }
 
+// Corners of +-1e308 are finite, the box between them 2e308 wide: no
+// uniform draw min + u (max - min) is ever inside it. Such a region is not
+// valid, and drawing from it is a broken precondition, not a loop without
+// end.
+TEST(RegionTest, ARegionWhoseSizeOverflowsIsInvalidAndDrawsNothing) {
+  const Region huge = Region::Box({-1e308, -1e308}, {1e308, 1e308});
+  std::string why;
+  EXPECT_FALSE(huge.IsValid(&why));
+  EXPECT_EQ(why, "the size overflows");
+  EXPECT_FALSE(Region::Circle({0, 0}, 1e308).IsValid(&why));
+  EXPECT_EQ(why, "the size overflows");
+  EXPECT_THROW(huge.UniformPoint([](int, int) { return 0.5; }), InvariantError);
+}
+
 TEST(CommonRandomNumbersTest, MixBitsIsSplitMix64) {
   // SplitMix64 seeded with 0 first returns 0xe220a8397b1dcdaf: the finaliser
   // applied to 0 + the golden-ratio increment.

@@ -18,6 +18,10 @@
 //     decimal digits (at most 18), never octal or hex.
 //  4. Keys and values quoted in messages have control characters replaced,
 //     so every error is one line.
+//  5. Lengths are bounded: a point's coordinates and a Positive() number are
+//     at most kMaxLength in magnitude, so that what a run derives from them
+//     (a region's size, a squared distance, a sum of squared errors over
+//     every target and step) stays far from overflowing a double.
 #pragma once
 
 #include <yaml-cpp/yaml.h>
@@ -35,6 +39,13 @@ namespace foa::simulation::internal {
 
 // A number as messages show it: "0.31", "1e-06", "inf".
 std::string FormatNumber(double value);
+// A point as messages show it: "[41, 15]".
+std::string FormatPoint(const Vec2& point);
+
+// The largest coordinate, length, speed or noise level a scenario may give,
+// in its unit (m, m/s, ...): 10^9. Its square, 10^18, summed over 10^14
+// target-steps (10^6 targets, 10^8 steps) is 10^32.
+inline constexpr double kMaxLength = 1e9;
 
 class YamlReader {
  public:
@@ -62,13 +73,15 @@ class YamlReader {
   // them); ranges are closed [min, max].
   double Number() const;
   double Number(double min, double max) const;
-  // A number > 0 (and finite).
+  // A number <= max: "must be at most <max>" above it.
+  double NumberAtMost(double max) const;
+  // A number in (0, kMaxLength]: a length, a speed, a noise level.
   double Positive() const;
   long long Integer(long long min, long long max) const;
   // A seed: decimal digits, 0 to 2^64 - 1.
   std::uint64_t Seed() const;
   std::string String() const;
-  // A point [x, y] of two finite numbers.
+  // A point [x, y] of two numbers in [-kMaxLength, kMaxLength].
   Vec2 Point() const;
   // One of `choices`; otherwise the error lists them.
   std::string Choice(std::initializer_list<std::string_view> choices) const;

@@ -46,6 +46,8 @@
 //     degree to the triangulation, whose crossing does not depend on it.
 //  3. The cameras look along +y with a 180 degree field of view; the region
 //     must lie in front of them (min y > 0, the paper's clearance).
+//  4. Coordinates and lengths are at most 1e9 m in magnitude, so that
+//     squared errors summed over a run stay finite.
 #pragma once
 
 #include <cstdint>

@@ -35,9 +35,11 @@ struct Region {
   // A point uniform in the region from uniform(attempt, axis) draws in
   // (0, 1): directly in a box; in a disc by rejection from its bounding
   // square (accepted with probability pi / 4, about 1.27 attempts a point).
+  // The size must be finite (IsValid); otherwise FOA_CHECK throws.
   Vec2 UniformPoint(const std::function<double(int attempt, int axis)>& uniform) const;
   // Finite corners with min < max on both axes, or a finite centre and a
-  // finite radius > 0; otherwise why in *why.
+  // finite radius > 0, and a finite size (max - min, the bounding box's for
+  // a disc); otherwise why in *why.
   bool IsValid(std::string* why) const;
 };
 
