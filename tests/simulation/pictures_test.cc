@@ -283,6 +283,61 @@ TEST(SceneSnapshotTest, ManyParticlesAndOddGeometryStillDraw) {
   EXPECT_TRUE(DecodedPng(RenderSceneSnapshot(bare, ImageFormat::kPng)).ok());
 }
 
+// Geometry far beyond the region, down to the largest double: B stays the
+// fixture's (a sensor more than the region's larger side away does not
+// widen it), nothing near the region moves, and cairo, which once refused
+// the transform ("invalid matrix") or drew garbage, gets coordinates it can
+// hold. The far camera's track line is cut at the plot's edge.
+TEST(SceneSnapshotTest, FarGeometryIsClippedAndTheRegionKeepsItsScale) {
+  SnapshotFixture fixture;
+  fixture.scene.sensors.push_back(Sensor::Bearing({1.79e308, 40}));
+  fixture.scene.sensors.push_back(Sensor::Range({-1e6, -1e6}));
+  // A wall from the far camera's line to past the largest double's half,
+  // and a triangle with one vertex at 1e300: inside the plot, its sides
+  // run straight up from (30, 0) and (34, 0).
+  fixture.scene.occluders.push_back(Segment{{-1e300, 20}, {1e300, 20}});
+  fixture.scene.occluders.push_back(Polygon{{{30, 0}, {34, 0}, {32, 1e300}}});
+  fixture.snapshot.tracks.push_back({3, 1, 0});
+  for (const ImageFormat format : {ImageFormat::kPng, ImageFormat::kSvg}) {
+    EXPECT_FALSE(RenderSceneSnapshot(fixture.snapshot, format).empty());
+  }
+  const DecodedPng image(RenderSceneSnapshot(fixture.snapshot, ImageFormat::kPng));
+  ASSERT_TRUE(image.ok());
+  EXPECT_TRUE(HasColour(image, U(20), V(40), internal::kSensorColour));
+  EXPECT_TRUE(HasColour(image, U(50), V(70), internal::kOccluderColour));
+  EXPECT_TRUE(HasColour(image, U(10), V(20), internal::kOccluderColour));  // the wall
+  EXPECT_TRUE(HasColour(image, U(32), V(55), internal::kOccluderColour));  // the triangle
+  EXPECT_TRUE(HasColour(image, U(27), V(55), internal::kBackgroundColour));
+  EXPECT_TRUE(HasColour(image, U(10), V(50), internal::kBackgroundColour));
+  // Track (3, 1, 0): camera 3 at (1.79e308, 40) to the truth (80, 40) runs
+  // along y = 40 from the plot's right edge.
+  EXPECT_TRUE(HasColour(image, U(100), V(40), internal::PaletteColour(0)));
+}
+
+// A disc of radius 1e300 covers the whole plot; one of radius 1e12 + 40
+// about (50, -1e12) ends at y = 40, nearly straight across it. cairo_arc
+// would take ever longer on such radii (1e300 never ends); the first fills
+// the plot, the second is its arc across the plot.
+TEST(SceneSnapshotTest, DiscsFarLargerThanThePlotAreDrawnWithoutHanging) {
+  SnapshotFixture fixture;
+  fixture.snapshot.tracks.clear();
+  fixture.scene.occluders = {Disc{{50, 50}, 1e300}};
+  const DecodedPng covered(RenderSceneSnapshot(fixture.snapshot, ImageFormat::kPng));
+  ASSERT_TRUE(covered.ok());
+  EXPECT_TRUE(HasColour(covered, U(10), V(50), internal::kOccluderColour));
+  EXPECT_TRUE(HasColour(covered, U(100), V(80), internal::kOccluderColour));
+
+  fixture.scene.occluders = {Disc{{50, -1e12}, 1e12 + 40}};
+  const DecodedPng below(RenderSceneSnapshot(fixture.snapshot, ImageFormat::kPng));
+  ASSERT_TRUE(below.ok());
+  EXPECT_TRUE(HasColour(below, U(10), V(39), internal::kOccluderColour));
+  EXPECT_TRUE(HasColour(below, U(100), V(38), internal::kOccluderColour));
+  // Behind both cameras, so outside their shaded wedges.
+  EXPECT_TRUE(HasColour(below, U(10), V(42), internal::kBackgroundColour));
+  EXPECT_TRUE(HasColour(below, U(10), V(50), internal::kBackgroundColour));
+  EXPECT_FALSE(RenderSceneSnapshot(fixture.snapshot, ImageFormat::kSvg).empty());
+}
+
 TEST(SceneSnapshotTest, BrokenPreconditionsAreChecked) {
   SnapshotFixture fixture;
   EXPECT_THROW(RenderSceneSnapshot(fixture.snapshot, ImageFormat::kPng, {99, 700}), InvariantError);

@@ -74,12 +74,15 @@ struct SnapshotTrack {
 // track lines share palette colour i.
 //
 // World to picture: B is the region's bounding box, widened to hold every
-// sensor, then by 5% of its larger side on each side (1 m when that side is
-// 0). B is scaled by s = min(plot width / B width, plot height / B height)
-// pixels per metre and centred in the plot rectangle, y up:
+// sensor no farther from it than its larger side (every sensor when the
+// region is empty), then by 5% of its larger side on each side (1 m when
+// that side is 0). B is scaled by s = min(plot width / B width, plot height
+// / B height) pixels per metre and centred in the plot rectangle, y up:
 //   u = u_c + s (x - x_c),   v = v_c - s (y - y_c),
 // (u_c, v_c) the plot rectangle's centre, (x_c, y_c) B's centre. Whatever
-// falls outside B is cut off.
+// falls outside B is cut off: lines, polygons and discs are clipped before
+// cairo sees them, so any finite geometry draws, however far or large (a
+// disc of radius 1e300 fills the plot, at once).
 struct SceneSnapshot {
   std::string title;
   // Cameras (with fields of view, ranges) and occluders; never null.
