@@ -7,5 +7,5 @@ add_executable(foa_cli foa/main.cc foa/bench_commands.cc foa/demo_command.cc
 set_target_properties(foa_cli PROPERTIES OUTPUT_NAME foa)
 target_link_libraries(foa_cli PRIVATE foa::plugins foa_plugin_loader foa_plugin_assign_benchmark
                       foa::io foa::filters
-                      foa::simulation CLI11::CLI11 nlohmann_json::nlohmann_json)
+                      foa::simulation CLI11::CLI11 nlohmann_json::nlohmann_json glog::glog)
 foa_set_warnings(foa_cli)

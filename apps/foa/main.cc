@@ -6,6 +6,8 @@
 // Exit status: 0 on success; 2 on bad input or options, with one line on
 // stderr ("file: /json/pointer: what is wrong") and no output file written;
 // 1 on an internal error (a broken invariant), also one line.
+#include <glog/logging.h>
+
 #include <CLI/CLI.hpp>
 #include <cstdint>
 #include <exception>
@@ -161,7 +163,12 @@ int Run(int argc, char** argv) {
     return kExitBadInput;
   }
 
-  foa::logger()->set_level(foa::io::ParseLogLevel("--log-level", log_level));
+  const spdlog::level::level_enum level = foa::io::ParseLogLevel("--log-level", log_level);
+  foa::logger()->set_level(level);
+  // Ceres, the experiments' triangulation, logs through glog straight to
+  // stderr in glog's format: that a refinement failed, which foa counts as
+  // a fallback. Such messages are for --log-level debug and trace only.
+  FLAGS_minloglevel = level <= spdlog::level::debug ? google::GLOG_INFO : google::GLOG_FATAL;
   std::optional<std::int64_t> max_input_bytes;  // each reader's default when absent
   if (max_input_bytes_option->count() > 0) {
     max_input_bytes = foa::io::ParseByteCountOption("--max-input-bytes", max_input_bytes_text);

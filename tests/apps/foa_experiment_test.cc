@@ -57,6 +57,29 @@ TEST_F(FoaTest, ExperimentSameSeedSameNumbers) {
             different.Json()["strategies"]["line-2approx"]["mse"]);
 }
 
+// Bearings of 1e-300 degrees: the whitened residuals overflow, Ceres gives
+// up on every refinement (the experiment keeps the crossing) and says so
+// through glog, once per refinement. That is for --log-level debug only:
+// at the default, and at off, stderr stays empty.
+TEST_F(FoaTest, CeresSpeaksOnlyAtLogLevelDebug) {
+  const std::string scenario = Write("tiny-sigma.yaml", "cameras: {sigma_deg: 1e-300}\n");
+  const std::vector<std::string> run = {"experiment", "line", "--scenario", scenario,
+                                        "--steps",    "20",   "--json"};
+  for (const std::vector<std::string>& level : std::vector<std::vector<std::string>>{
+           {}, {"--log-level", "off"}, {"--log-level", "error"}}) {
+    std::vector<std::string> arguments = level;
+    arguments.insert(arguments.end(), run.begin(), run.end());
+    const Outcome quiet = Run(arguments);
+    EXPECT_EQ(quiet.exit_code, 0) << quiet.err;
+    EXPECT_EQ(quiet.err, "") << (level.empty() ? "default" : level[1]);
+  }
+  std::vector<std::string> arguments = {"--log-level", "debug"};
+  arguments.insert(arguments.end(), run.begin(), run.end());
+  const Outcome verbose = Run(arguments);
+  EXPECT_EQ(verbose.exit_code, 0) << verbose.err;
+  EXPECT_NE(verbose.err, "");
+}
+
 TEST_F(FoaTest, ExperimentTablePrintsThePapersFigures) {
   const Outcome run = Run({"experiment", "line", "--steps", "100"});
   ASSERT_EQ(run.exit_code, 0) << run.err;
