@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "foa/input_error.h"
+#include "heap_meter.h"
 
 namespace foa::io {
 namespace {
@@ -122,6 +123,19 @@ TEST(FormatAssignmentTest, EmptyAssignment) {
   EXPECT_TRUE(json["tracks"].empty());
   EXPECT_EQ(json["max_error"], 0.0);
   EXPECT_EQ(json["untracked_targets"], nlohmann::json({0, 1, 2}));
+}
+
+// A million untracked targets make 7.9 MB of text ("0, 1, ..., 999999").
+// Built with strings that grow by doubling, the answer once held four
+// times that at its peak; made in one piece, twice (the list, then the text
+// it goes into).
+TEST(FormatAssignmentTest, AMillionUntrackedTargetsTakeTwiceTheirTextAtMost) {
+  const CandidateSet candidates(2, 1'000'000, {});
+  const AssignmentResult result = SolveWith(candidates, {});
+  const test_support::HeapMeter meter;
+  const std::string text = FormatAssignment(result, candidates, "greedy", Objective::kMaxTracks);
+  EXPECT_GT(text.size(), 7'888'890u);
+  EXPECT_LE(meter.PeakBytes(), 2 * text.size() + (64 << 10)) << text.size();
 }
 
 TEST(FormatAssignmentTest, ErrorsRoundTripExactly) {

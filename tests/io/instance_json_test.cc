@@ -7,6 +7,7 @@
 #include <string>
 
 #include "foa/input_error.h"
+#include "heap_meter.h"
 
 namespace foa::io {
 namespace {
@@ -215,6 +216,25 @@ TEST(InstanceErrorTest, AbsurdSizes) {
       AsExplicit(ParseInstance(R"({"num_sensors": 10000000, "num_targets": 0, "tracks": []})", "x"))
           .num_sensors,
       kMaxCount);
+}
+
+// A scene's sensors are read as the parser streams them: a JSON tree of
+// 100,000 sensor objects would take some 500 bytes each, ten times their
+// text. Streamed, the peak is the sensors themselves, at most three vectors'
+// worth while the last one regrows (old and new capacity, at most 3n).
+TEST(SceneInstanceTest, ManySensorsAreReadWithoutATreeOfThem) {
+  constexpr int kSensors = 100'000;
+  std::string text = R"({"sensors": [)";
+  for (int i = 0; i < kSensors; ++i) {
+    text += (i > 0 ? ", " : "") + std::string(R"({"kind": "bearing", "position": [)") +
+            std::to_string(i) + ", 0]}";
+  }
+  text += R"(], "targets": [{"position": [0.5, 1]}]})";
+  const test_support::HeapMeter meter;
+  const Instance instance = ParseInstance(text, "scene.json");
+  EXPECT_EQ(AsScene(instance).scene.num_sensors(), kSensors);
+  EXPECT_EQ(AsScene(instance).scene.sensors.back().position, Vec2(kSensors - 1, 0));
+  EXPECT_LE(meter.PeakBytes(), 3 * kSensors * sizeof(Sensor) + (1 << 20)) << text.size();
 }
 
 TEST(SceneInstanceTest, ReadsEveryFieldAndTheDefaults) {

@@ -1,6 +1,8 @@
 #include "foa/io/assignment_json.h"
 
+#include <charconv>
 #include <climits>
+#include <span>
 
 #include "foa/io/text_file.h"
 #include "json_reader.h"
@@ -26,6 +28,28 @@ void AppendMember(std::string* out, std::string_view indent, std::string_view ke
   *out += ": ";
   *out += value;
   *out += last ? "\n" : ",\n";
+}
+
+// "[a, b, c]" in one allocation of its exact size: a list of 10^7 untracked
+// targets is 89 MB of text, which a string growing by doubling would hold
+// in up to twice that.
+std::string IntegerList(std::span<const int> values) {
+  char digits[16];
+  const auto format = [&digits](int value) {
+    return static_cast<std::size_t>(std::to_chars(digits, digits + sizeof digits, value).ptr -
+                                    digits);
+  };
+  std::size_t size = values.empty() ? 2 : 2 * values.size();  // brackets and ", "s
+  for (int value : values) size += format(value);
+  std::string list;
+  list.reserve(size);
+  list += "[";
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (i > 0) list += ", ";
+    list.append(digits, format(values[i]));
+  }
+  list += "]";
+  return list;
 }
 
 std::string Stats(const AssignmentResult& result, const CandidateSet& candidates) {
@@ -100,14 +124,13 @@ std::string FormatAssignment(const AssignmentResult& result, const CandidateSet&
   }
   tracks += result.track_ids.empty() ? "]" : "\n  ]";
 
-  std::string untracked = "[";
-  for (std::size_t i = 0; i < result.untracked_targets.size(); ++i) {
-    if (i > 0) untracked += ", ";
-    untracked += std::to_string(result.untracked_targets[i]);
-  }
-  untracked += "]";
+  const std::string untracked = IntegerList(result.untracked_targets);
+  const std::string stats = Stats(result, candidates);
 
-  std::string text = "{\n";
+  // The lists are most of the text: reserved once, it is never copied.
+  std::string text;
+  text.reserve(tracks.size() + untracked.size() + stats.size() + 1024);
+  text += "{\n";
   AppendMember(&text, "  ", "assigner", Scalar(assigner));
   AppendMember(&text, "  ", "objective", Scalar(ObjectiveName(objective)));
   if (metric) AppendMember(&text, "  ", "metric", Scalar(*metric));
@@ -118,8 +141,9 @@ std::string FormatAssignment(const AssignmentResult& result, const CandidateSet&
   AppendMember(&text, "  ", "max_error", Scalar(result.max_error));
   AppendMember(&text, "  ", "untracked_targets", untracked);
   AppendMember(&text, "  ", "seconds", Scalar(result.seconds));
-  AppendMember(&text, "  ", "stats", Stats(result, candidates), /*last=*/true);
-  return text + "}\n";
+  AppendMember(&text, "  ", "stats", stats, /*last=*/true);
+  text += "}\n";
+  return text;
 }
 
 std::vector<int> ParseAssignment(std::string_view text, const std::string& source,
@@ -158,7 +182,7 @@ std::vector<int> ParseAssignment(std::string_view text, const std::string& sourc
         claim(target_owner, candidate.target, "target");
         ids.push_back(id);
       }};
-  const Json root = internal::ParseDocument(text, source, &streamed);
+  const Json root = internal::ParseDocument(text, source, std::span(&streamed, 1));
   if (!root.is_object()) {
     reader.Fail("", "an assignment must be a JSON object, got " + Describe(root));
   }

@@ -256,32 +256,43 @@ Occluder ReadOccluder(const JsonReader& reader, const Json& value, const std::st
   return occluder;
 }
 
-// Reads the array member `key` of the scene, element by element.
+// The lists of a scene, read element by element as the parser streams them
+// (never a JSON tree of them: a sensor's tree takes ten times its text).
+struct SceneLists {
+  std::vector<Sensor> sensors;
+  std::vector<TargetBelief> beliefs;
+  std::vector<Occluder> occluders;
+};
+
+// The streamed array `key` of a scene: each element read by read_element
+// into *elements, at most kMaxCount of them.
 template <typename Element, typename ReadElement>
-std::vector<Element> ReadList(const JsonReader& reader, const Json& array,
-                              const std::string& pointer, std::string_view what,
-                              ReadElement read_element) {
-  reader.ExpectArray(array, pointer, what, kMaxCount);
-  std::vector<Element> elements;
-  elements.reserve(array.size());
-  for (std::size_t i = 0; i < array.size(); ++i) {
-    elements.push_back(read_element(reader, array[i], ChildPointer(pointer, i)));
-  }
-  return elements;
+internal::StreamedArray StreamList(const JsonReader& reader, const char* key,
+                                   ReadElement read_element, std::vector<Element>* elements) {
+  return {key, [&reader, key, read_element, elements](const Json& element, std::size_t index) {
+            const std::string pointer = ChildPointer("", key);
+            if (index >= static_cast<std::size_t>(kMaxCount)) {
+              reader.Fail(pointer,
+                          "has more elements than the limit of " + std::to_string(kMaxCount));
+            }
+            elements->push_back(read_element(reader, element, ChildPointer(pointer, index)));
+          }};
 }
 
-SceneInstance ReadScene(const JsonReader& reader, const Json& root) {
+SceneInstance ReadScene(const JsonReader& reader, const Json& root, SceneLists&& lists) {
   reader.ExpectObject(root, "", "a scene instance",
                       {"sensors", "targets", "occluders", "metric", "threshold", "description"});
-  SceneInstance instance;
-  instance.scene.sensors = ReadList<Sensor>(reader, reader.Require(root, "", "sensors"), "/sensors",
-                                            "sensors", ReadSensor);
-  instance.beliefs = ReadList<TargetBelief>(reader, reader.Require(root, "", "targets"), "/targets",
-                                            "targets", ReadTarget);
+  // The lists' elements are in `lists`; the tree holds empty placeholders,
+  // or what the member was when it was no array.
+  reader.ExpectArray(reader.Require(root, "", "sensors"), "/sensors", "sensors", kMaxCount);
+  reader.ExpectArray(reader.Require(root, "", "targets"), "/targets", "targets", kMaxCount);
   if (const Json* occluders = JsonReader::Find(root, "occluders")) {
-    instance.scene.occluders =
-        ReadList<Occluder>(reader, *occluders, "/occluders", "occluders", ReadOccluder);
+    reader.ExpectArray(*occluders, "/occluders", "occluders", kMaxCount);
   }
+  SceneInstance instance;
+  instance.scene.sensors = std::move(lists.sensors);
+  instance.beliefs = std::move(lists.beliefs);
+  instance.scene.occluders = std::move(lists.occluders);
   if (const Json* metric = JsonReader::Find(root, "metric")) {
     instance.metric = reader.String(*metric, "/metric");
   }
@@ -300,14 +311,19 @@ SceneInstance ReadScene(const JsonReader& reader, const Json& root) {
 Instance ParseInstance(std::string_view text, const std::string& source) {
   const JsonReader reader(source);
   std::vector<RawTrack> raw;
-  const internal::StreamedArray streamed{
-      "tracks", [&reader, &raw](const Json& element, std::size_t index) {
-        if (index >= kMaxTracks) {
-          reader.Fail("/tracks", "more than " + std::to_string(kMaxTracks) + " tracks");
-        }
-        raw.push_back(ReadRawTrack(reader, element, index));
-      }};
-  const Json root = internal::ParseDocument(text, source, &streamed);
+  SceneLists lists;
+  const internal::StreamedArray streamed[] = {
+      {"tracks",
+       [&reader, &raw](const Json& element, std::size_t index) {
+         if (index >= kMaxTracks) {
+           reader.Fail("/tracks", "more than " + std::to_string(kMaxTracks) + " tracks");
+         }
+         raw.push_back(ReadRawTrack(reader, element, index));
+       }},
+      StreamList(reader, "sensors", ReadSensor, &lists.sensors),
+      StreamList(reader, "targets", ReadTarget, &lists.beliefs),
+      StreamList(reader, "occluders", ReadOccluder, &lists.occluders)};
+  const Json root = internal::ParseDocument(text, source, streamed);
 
   if (!root.is_object()) {
     reader.Fail("", "an instance must be a JSON object, got " + Describe(root));
@@ -326,7 +342,7 @@ Instance ParseInstance(std::string_view text, const std::string& source) {
   if (has_tracks) {
     instance.form = ReadExplicit(reader, root, raw);
   } else {
-    instance.form = ReadScene(reader, root);
+    instance.form = ReadScene(reader, root, std::move(lists));
   }
   return instance;
 }

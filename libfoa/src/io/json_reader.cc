@@ -14,7 +14,8 @@ namespace {
 // being read always at hand (see json_reader.h).
 class TreeBuilder {
  public:
-  TreeBuilder(std::string_view text, const std::string& source, const StreamedArray* streamed)
+  TreeBuilder(std::string_view text, const std::string& source,
+              std::span<const StreamedArray> streamed)
       : text_size_(text.size()), source_(source), streamed_(streamed) {}
 
   bool null() { return Complete(Json(nullptr)); }
@@ -69,10 +70,11 @@ class TreeBuilder {
 
  private:
   struct Frame {
-    Json* container = nullptr;  // null for the streamed array
-    std::string key;            // objects: the member being read
-    std::size_t index = 0;      // arrays: the element being read
-    bool has_child = false;     // objects: a key has been read
+    Json* container = nullptr;                // null for a streamed array
+    const StreamedArray* streamed = nullptr;  // the streamed array
+    std::string key;                          // objects: the member being read
+    std::size_t index = 0;                    // arrays: the element being read
+    bool has_child = false;                   // objects: a key has been read
   };
 
   [[noreturn]] void Fail(const std::string& pointer, const std::string& message) const {
@@ -93,9 +95,14 @@ class TreeBuilder {
     return pointer;
   }
 
-  bool IsStreamedMember() const {
-    return streamed_ != nullptr && stack_.size() == 1 && stack_[0].container->is_object() &&
-           stack_[0].key == streamed_->key;
+  // The streamed array whose member of the top-level object opens now, or
+  // null.
+  const StreamedArray* StreamedMember() const {
+    if (stack_.size() != 1 || !stack_[0].container->is_object()) return nullptr;
+    for (const StreamedArray& member : streamed_) {
+      if (stack_[0].key == member.key) return &member;
+    }
+    return nullptr;
   }
 
   // Places a new value in its parent and returns where it lives.
@@ -122,8 +129,8 @@ class TreeBuilder {
   void Finished() {
     if (stack_.empty()) return;
     Frame& top = stack_.back();
-    if (top.container == nullptr) {
-      streamed_->on_element(element_, top.index);
+    if (top.streamed != nullptr) {
+      top.streamed->on_element(element_, top.index);
       element_ = Json();
     }
     ++top.index;
@@ -141,9 +148,11 @@ class TreeBuilder {
       Fail(PointerOf(stack_.size()),
            "nesting deeper than " + std::to_string(kMaxNesting) + " levels");
     }
-    if (container.is_array() && IsStreamedMember()) {
+    if (const StreamedArray* member = container.is_array() ? StreamedMember() : nullptr) {
       Insert(Json::array());  // the placeholder: the member exists and is an array
-      stack_.push_back(Frame{});
+      Frame frame;
+      frame.streamed = member;
+      stack_.push_back(std::move(frame));
       return true;
     }
     Frame frame;
@@ -160,7 +169,7 @@ class TreeBuilder {
 
   std::size_t text_size_;
   const std::string& source_;
-  const StreamedArray* streamed_;
+  std::span<const StreamedArray> streamed_;
   Json root_;
   Json element_;  // the streamed element being built
   std::vector<Frame> stack_;
@@ -202,7 +211,7 @@ std::string ChildPointer(std::string_view parent, std::size_t index) {
 }
 
 Json ParseDocument(std::string_view text, const std::string& source,
-                   const StreamedArray* streamed) {
+                   std::span<const StreamedArray> streamed) {
   // nlohmann's lexer reads a NUL byte as the end of the input and would
   // ignore whatever follows; JSON text never contains one.
   if (const std::size_t nul = text.find('\0'); nul != std::string_view::npos) {

@@ -8,9 +8,10 @@
 //    the limit keeps our readers and messages sane on hostile input),
 //  * rejects duplicate object keys and numbers that overflow a double
 //    (1e999 would otherwise become +inf; JSON has no infinity),
-//  * streams one array member of the top-level object, if asked: each of its
+//  * streams array members of the top-level object, if asked: each of their
 //    elements is built alone, handed to a callback and dropped, so a file of
-//    10^6 tracks never holds a 10^6-element tree.
+//    10^6 tracks or sensors never holds a 10^6-element tree (a JSON tree
+//    takes about ten times the bytes of its text).
 //
 // JsonReader then reads typed fields from the tree, throwing InputError with
 // the field's pointer and a one-line message.
@@ -20,6 +21,7 @@
 #include <functional>
 #include <initializer_list>
 #include <nlohmann/json.hpp>
+#include <span>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -44,14 +46,16 @@ std::string Printable(std::string_view text, std::size_t max_length = 80);
 // A top-level array member whose elements go to `on_element` one by one
 // (element value, its index) instead of into the tree. The tree keeps an
 // empty array under `key`, so "present and an array" can still be checked.
+// A member that is not an array is kept in the tree as it is.
 struct StreamedArray {
   std::string key;
   std::function<void(const Json& element, std::size_t index)> on_element;
 };
 
 // Parses `text`; any syntax error, excess nesting, duplicate key or overflow
-// throws InputError(source, pointer, ...). `streamed` may be null.
-Json ParseDocument(std::string_view text, const std::string& source, const StreamedArray* streamed);
+// throws InputError(source, pointer, ...). `streamed` may be empty.
+Json ParseDocument(std::string_view text, const std::string& source,
+                   std::span<const StreamedArray> streamed);
 
 // Reads typed fields out of a parsed tree; every failure throws
 // InputError(source, pointer, message).

@@ -24,10 +24,13 @@
 //     not silently fall back to a default), and so are duplicate keys.
 //  3. Sizes are limited before anything is allocated: at most kMaxCount
 //     sensors and targets, nesting at most 64 deep. The explicit form's
-//     tracks are read one at a time, without a JSON tree of them; a scene's
-//     candidates are bounded by ValidTrackBuilder::Options.
+//     tracks, and a scene's sensors, targets and occluders, are read one at
+//     a time, without a JSON tree of them (such a tree takes about ten
+//     times the bytes of its text); a scene's candidates are bounded by
+//     ValidTrackBuilder::Options.
 #pragma once
 
+#include <cstdint>
 #include <limits>
 #include <optional>
 #include <string>
