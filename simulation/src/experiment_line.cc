@@ -216,7 +216,9 @@ Scene LineScene(const LineScenario& scenario) {
     Sensor camera = Sensor::Bearing({x, 0.0});
     camera.heading = kPi / 2;
     camera.field_of_view = kPi;
-    if (scenario.bearing_sigma_deg > 0) camera.sigma = Radians(scenario.bearing_sigma_deg);
+    // Exact bearings (0, or degrees too few to be a radian in a double)
+    // keep the declared 1 degree (line_experiment.h, warning 2).
+    if (Radians(scenario.bearing_sigma_deg) > 0) camera.sigma = Radians(scenario.bearing_sigma_deg);
     scene.sensors.push_back(camera);
   }
   return scene;

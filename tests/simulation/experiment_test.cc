@@ -198,6 +198,23 @@ TEST(LineExperiment, ExactBearingsTriangulateExactly) {
   EXPECT_EQ(Find(result, "static").reassignments, 0);
 }
 
+// 5e-324 degrees is 0 radians in a double: the cameras once declared a
+// sigma of 0 to the triangulation, a broken precondition (exit 1). Below
+// the smallest radian the bearings are exact, as with sigma_deg 0.
+TEST(LineExperiment, ABearingSigmaBelowTheSmallestRadianIsExact) {
+  LineScenario tiny = ShortLine(50);
+  tiny.bearing_sigma_deg = 5e-324;
+  LineScenario exact = tiny;
+  exact.bearing_sigma_deg = 0;
+  const ExperimentResult tiny_result = RunLineExperiment(tiny);
+  const ExperimentResult exact_result = RunLineExperiment(exact);
+  ASSERT_EQ(tiny_result.strategies.size(), exact_result.strategies.size());
+  for (std::size_t s = 0; s < tiny_result.strategies.size(); ++s) {
+    EXPECT_EQ(tiny_result.strategies[s].squared_errors, exact_result.strategies[s].squared_errors)
+        << tiny_result.strategies[s].name;
+  }
+}
+
 TEST(LineExperiment, DegenerateTriangulationsKeepThePreviousEstimate) {
   // 40 degrees of bearing noise: many ray pairs cross behind a camera or
   // not at all. Those steps keep the previous estimate; nothing is NaN.

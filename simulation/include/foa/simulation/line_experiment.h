@@ -43,7 +43,8 @@
 // Warnings:
 //  1. A bad file throws foa::InputError "<file>:<line>: /<field>: <what>".
 //  2. sigma_deg 0 simulates exact bearings; the cameras still declare 1
-//     degree to the triangulation, whose crossing does not depend on it.
+//     degree to the triangulation, whose crossing does not depend on it. So
+//     does a sigma_deg so small that it is 0 radians (5e-324).
 //  3. The cameras look along +y with a 180 degree field of view; the region
 //     must lie in front of them (min y > 0, the paper's clearance).
 //  4. Coordinates and lengths are at most 1e9 m in magnitude, so that
