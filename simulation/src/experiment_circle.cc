@@ -19,13 +19,12 @@
 namespace foa::simulation {
 namespace {
 
+using internal::kMaxLength;
 using internal::YamlReader;
 
 // The exact optimum of step 0 (branch and bound) grows fast with the size:
 // 32 sensors and 16 robots take a few seconds.
 constexpr long long kMaxSensors = 32;
-// Far larger than any sensible value, small enough that squares stay finite.
-constexpr double kMaxLength = 1e9;
 
 }  // namespace
 
@@ -77,7 +76,7 @@ CircleScenario ParseCircleScenario(const std::string& text, const std::string& s
     scenario.steps = internal::ReadSteps(*steps);
   }
   if (std::optional<YamlReader> seed = root.Find("seed")) scenario.seed = seed->Seed();
-  if (std::optional<YamlReader> dt = root.Find("dt")) scenario.dt = dt->Number(1e-9, 1e9);
+  if (std::optional<YamlReader> dt = root.Find("dt")) scenario.dt = dt->Number(1e-9, kMaxLength);
 
   std::optional<YamlReader> sensor_count;
   std::optional<YamlReader> sensor_radius;
@@ -158,8 +157,8 @@ CircleScenario ParseCircleScenario(const std::string& text, const std::string& s
   return scenario;
 }
 
-CircleScenario LoadCircleScenario(const std::string& path) {
-  return ParseCircleScenario(io::ReadTextFile(path), path);
+CircleScenario LoadCircleScenario(const std::string& path, std::int64_t max_input_bytes) {
+  return ParseCircleScenario(io::ReadTextFile(path, max_input_bytes), path);
 }
 
 Scene CircleScene(const CircleScenario& scenario) {

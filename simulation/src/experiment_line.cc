@@ -19,6 +19,7 @@
 namespace foa::simulation {
 namespace {
 
+using internal::kMaxLength;
 using internal::YamlReader;
 
 // The exact optimum of step 0 (branch and bound) grows fast with the size:
@@ -139,7 +140,7 @@ LineScenario ParseLineScenario(const std::string& text, const std::string& sourc
       }
       scenario.camera_x.clear();
       for (const YamlReader& element : elements) {
-        const double x = element.Number(-1e9, 1e9);
+        const double x = element.Number(-kMaxLength, kMaxLength);
         if (std::find(scenario.camera_x.begin(), scenario.camera_x.end(), x) !=
             scenario.camera_x.end()) {
           element.Fail("a second camera at the same position");
@@ -172,7 +173,7 @@ LineScenario ParseLineScenario(const std::string& text, const std::string& sourc
       }
     }
     if (std::optional<YamlReader> step = targets->Find("step_sigma")) {
-      scenario.step_sigma = step->Number(0, 1e9);
+      scenario.step_sigma = step->Number(0, kMaxLength);
     }
     if (std::optional<YamlReader> start = targets->Find("start")) {
       // Without `count` the list sets it.
@@ -200,8 +201,8 @@ LineScenario ParseLineScenario(const std::string& text, const std::string& sourc
   return scenario;
 }
 
-LineScenario LoadLineScenario(const std::string& path) {
-  return ParseLineScenario(io::ReadTextFile(path), path);
+LineScenario LoadLineScenario(const std::string& path, std::int64_t max_input_bytes) {
+  return ParseLineScenario(io::ReadTextFile(path, max_input_bytes), path);
 }
 
 Scene LineScene(const LineScenario& scenario) {
@@ -210,7 +211,9 @@ Scene LineScene(const LineScenario& scenario) {
     Sensor camera = Sensor::Bearing({x, 0.0});
     camera.heading = kPi / 2;
     camera.field_of_view = kPi;
-    if (scenario.bearing_sigma_deg > 0) camera.sigma = Radians(scenario.bearing_sigma_deg);
+    // Exact bearings (0, or degrees too few to be a radian in a double)
+    // keep the declared 1 degree (line_experiment.h, warning 2).
+    if (Radians(scenario.bearing_sigma_deg) > 0) camera.sigma = Radians(scenario.bearing_sigma_deg);
     scene.sensors.push_back(camera);
   }
   return scene;

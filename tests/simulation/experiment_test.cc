@@ -38,6 +38,9 @@ const StrategyOutcome& Find(const ExperimentResult& result, const std::string& n
   }
   throw std::runtime_error("no strategy " + name);
 }
+// The outcome lives in the result: a temporary result would leave the
+// reference dangling, so Find(RunLineExperiment(...), ...) does not compile.
+const StrategyOutcome& Find(ExperimentResult&& result, const std::string& name) = delete;
 
 std::string ShippedScenario(const std::string& name) {
   return io::ReadTextFile(std::string(FOA_TEST_DATA_DIR) + "/../../scenarios/" + name);
@@ -177,7 +180,8 @@ TEST(LineExperiment, TwoTargetsTakeTheHandComputedPairs) {
   // widest pair, 1/7, leaving x = 1, 3 (b 2) to the deep one: 5/2.
   LineScenario table3 = TwoTargetLine();
   table3.greedy = LineScenario::Greedy::kGreedy;
-  const StrategyOutcome& greedy = Find(RunLineExperiment(table3), "greedy");
+  const ExperimentResult table3_result = RunLineExperiment(table3);
+  const StrategyOutcome& greedy = Find(table3_result, "greedy");
   EXPECT_EQ(greedy.record(0, 0).pair, (SensorPair{0, 3}));
   EXPECT_EQ(greedy.record(0, 1).pair, (SensorPair{1, 2}));
 }
@@ -192,6 +196,23 @@ TEST(LineExperiment, ExactBearingsTriangulateExactly) {
     EXPECT_EQ(strategy.fallbacks, 0) << strategy.name;
   }
   EXPECT_EQ(Find(result, "static").reassignments, 0);
+}
+
+// 5e-324 degrees is 0 radians in a double: the cameras once declared a
+// sigma of 0 to the triangulation, a broken precondition (exit 1). Below
+// the smallest radian the bearings are exact, as with sigma_deg 0.
+TEST(LineExperiment, ABearingSigmaBelowTheSmallestRadianIsExact) {
+  LineScenario tiny = ShortLine(50);
+  tiny.bearing_sigma_deg = 5e-324;
+  LineScenario exact = tiny;
+  exact.bearing_sigma_deg = 0;
+  const ExperimentResult tiny_result = RunLineExperiment(tiny);
+  const ExperimentResult exact_result = RunLineExperiment(exact);
+  ASSERT_EQ(tiny_result.strategies.size(), exact_result.strategies.size());
+  for (std::size_t s = 0; s < tiny_result.strategies.size(); ++s) {
+    EXPECT_EQ(tiny_result.strategies[s].squared_errors, exact_result.strategies[s].squared_errors)
+        << tiny_result.strategies[s].name;
+  }
 }
 
 TEST(LineExperiment, DegenerateTriangulationsKeepThePreviousEstimate) {

@@ -1,9 +1,12 @@
 // The simulated world's pieces: regions, ground truth, common random
 // numbers, output folders and located YAML access.
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 
 #include <algorithm>
 #include <cmath>
+#include <csignal>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -64,6 +67,20 @@ TEST(RegionTest, InvalidRegionsSayWhy) {
   EXPECT_FALSE(Region::Circle({0, 0}, 0).IsValid(&why));
   EXPECT_NE(why.find("radius"), std::string::npos);
   EXPECT_TRUE(Region::Circle({0, 0}, 1).IsValid(&why));
+}
+
+// Corners of +-1e308 are finite, the box between them 2e308 wide: no
+// uniform draw min + u (max - min) is ever inside it. Such a region is not
+// valid, and drawing from it is a broken precondition, not a loop without
+// end.
+TEST(RegionTest, ARegionWhoseSizeOverflowsIsInvalidAndDrawsNothing) {
+  const Region huge = Region::Box({-1e308, -1e308}, {1e308, 1e308});
+  std::string why;
+  EXPECT_FALSE(huge.IsValid(&why));
+  EXPECT_EQ(why, "the size overflows");
+  EXPECT_FALSE(Region::Circle({0, 0}, 1e308).IsValid(&why));
+  EXPECT_EQ(why, "the size overflows");
+  EXPECT_THROW(huge.UniformPoint([](int, int) { return 0.5; }), InvariantError);
 }
 
 TEST(CommonRandomNumbersTest, MixBitsIsSplitMix64) {
@@ -262,6 +279,36 @@ TEST_F(OutputFolderTest, AFileThatCannotBeWrittenLeavesEveryOtherUntouched) {
   EXPECT_NO_THROW(OutputFolder::CheckDirectory(scratch_.PathOf("not-yet")));
 }
 
+// Run in a child process (a death test): writes `out` into `directory`
+// with files limited to 1 KiB, and exits 0 when that fails as a full disk
+// would, with the write error.
+void WriteWithFilesOfAtMostOneKilobyte(const OutputFolder& out, const std::string& directory) {
+  const rlimit limit{.rlim_cur = 1024, .rlim_max = 1024};
+  ::setrlimit(RLIMIT_FSIZE, &limit);
+  std::signal(SIGXFSZ, SIG_IGN);  // a failed write, not a killed process
+  try {
+    out.Write(directory);
+  } catch (const InputError& error) {
+    std::exit(error.message() == "cannot write: File too large" ? 0 : 1);
+  }
+  std::exit(2);
+}
+
+// A file-size limit of 1 KiB stands for a full disk: writing the 64 KiB
+// file fails (EFBIG, where a full disk gives ENOSPC) after the folders were
+// made. The folders Write() made go again; the one that was there stays.
+TEST_F(OutputFolderTest, AFullDiskLeavesNoFolderBehindThatWriteMade) {
+  const std::string kept = scratch_.PathOf("kept");
+  std::filesystem::create_directory(kept);
+  OutputFolder out;
+  out.Add("small.csv", "1");
+  out.Add("big.png", std::string(1 << 16, 'x'));
+  EXPECT_EXIT(WriteWithFilesOfAtMostOneKilobyte(out, kept + "/new/out"),
+              ::testing::ExitedWithCode(0), "");
+  EXPECT_EQ(scratch_.Entries(), std::vector<std::string>{"kept"});
+  EXPECT_TRUE(std::filesystem::is_empty(kept));
+}
+
 TEST_F(OutputFolderTest, NamesArePlainFileNames) {
   OutputFolder out;
   EXPECT_THROW(out.Add("a/b.csv", ""), InvariantError);
@@ -379,6 +426,12 @@ TEST(YamlReaderTest, SyntaxErrorsAndEmptyDocuments) {
   EXPECT_EQ(ErrorOf([] { YamlReader::Parse("", "e.yaml"); }), "e.yaml: empty scenario");
   EXPECT_EQ(ErrorOf([] { YamlReader::Parse("- 1\n- 2\n", "l.yaml"); }),
             "l.yaml:1: must be a map of fields");
+  // Three bytes that are not UTF-8: yaml-cpp's message holds a line break,
+  // the InputError none.
+  const std::string binary =
+      ErrorOf([] { YamlReader::Parse(std::string("\xff\x00\n", 3), "b.yaml"); });
+  EXPECT_EQ(binary.rfind("b.yaml:", 0), 0u) << binary;
+  EXPECT_EQ(binary.find_first_of("\n\r"), std::string::npos) << binary;
 }
 
 }  // namespace

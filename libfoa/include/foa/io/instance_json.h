@@ -24,10 +24,13 @@
 //     not silently fall back to a default), and so are duplicate keys.
 //  3. Sizes are limited before anything is allocated: at most kMaxCount
 //     sensors and targets, nesting at most 64 deep. The explicit form's
-//     tracks are read one at a time, without a JSON tree of them; a scene's
-//     candidates are bounded by ValidTrackBuilder::Options.
+//     tracks, and a scene's sensors, targets and occluders, are read one at
+//     a time, without a JSON tree of them (such a tree takes about ten
+//     times the bytes of its text); a scene's candidates are bounded by
+//     ValidTrackBuilder::Options.
 #pragma once
 
+#include <cstdint>
 #include <limits>
 #include <optional>
 #include <string>
@@ -36,6 +39,7 @@
 #include <vector>
 
 #include "foa/candidate_track.h"
+#include "foa/io/text_file.h"
 #include "foa/scene.h"
 #include "foa/target_belief.h"
 
@@ -72,8 +76,9 @@ struct Instance {
 // Parses instance JSON text; `source` names it in error messages.
 Instance ParseInstance(std::string_view text, const std::string& source);
 
-// Reads and parses the file at `path` (source = path as given); an
-// unreadable file is an InputError too.
-Instance ReadInstance(const std::string& path);
+// Reads and parses the file at `path` (source = path as given), of at most
+// `max_input_bytes` (ReadTextFile); an unreadable file is an InputError too.
+Instance ReadInstance(const std::string& path,
+                      std::int64_t max_input_bytes = kDefaultMaxInputBytes);
 
 }  // namespace foa::io

@@ -43,9 +43,12 @@
 // Warnings:
 //  1. A bad file throws foa::InputError "<file>:<line>: /<field>: <what>".
 //  2. sigma_deg 0 simulates exact bearings; the cameras still declare 1
-//     degree to the triangulation, whose crossing does not depend on it.
+//     degree to the triangulation, whose crossing does not depend on it. So
+//     does a sigma_deg so small that it is 0 radians (5e-324).
 //  3. The cameras look along +y with a 180 degree field of view; the region
 //     must lie in front of them (min y > 0, the paper's clearance).
+//  4. Coordinates and lengths are at most 1e9 m in magnitude, so that
+//     squared errors summed over a run stay finite.
 #pragma once
 
 #include <cstdint>
@@ -53,6 +56,7 @@
 #include <vector>
 
 #include "foa/geometry.h"
+#include "foa/io/text_file.h"
 #include "foa/scene.h"
 #include "foa/simulation/experiment.h"
 #include "foa/simulation/progress.h"
@@ -94,8 +98,10 @@ struct LineScenario {
 };
 
 LineScenario ParseLineScenario(const std::string& text, const std::string& source);
-// The file at `path` (a missing file is an InputError naming it).
-LineScenario LoadLineScenario(const std::string& path);
+// The file at `path`, of at most `max_input_bytes` (io::ReadTextFile; a
+// missing file is an InputError naming it).
+LineScenario LoadLineScenario(const std::string& path,
+                              std::int64_t max_input_bytes = io::kDefaultMaxScenarioBytes);
 
 // The scene: one bearing camera per camera_x, looking along +y.
 Scene LineScene(const LineScenario& scenario);
