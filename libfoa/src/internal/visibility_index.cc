@@ -187,7 +187,8 @@ void VisibilityIndex::SensorsSeeing(const Vec2& point, std::vector<int>* sensors
     }
     return;
   }
-  const Box reach{point - Vec2::Constant(range_), point + Vec2::Constant(range_)};
+  Box reach{point - Vec2::Constant(range_), point + Vec2::Constant(range_)};
+  Widen(&reach.lo, &reach.hi);  // a sensor at exactly R is in reach whatever the rounding
   ForEachInBox(sensors_, reach, [&](int s) { sensors->push_back(s); });
   sensors->insert(sensors->end(), unlimited_.begin(), unlimited_.end());
   std::sort(sensors->begin(), sensors->end());

@@ -27,9 +27,10 @@
 // Warnings:
 //  1. The cell count is capped at 4 (S + O) + 16 (the cell side grows to fit),
 //     so a tiny range over a huge extent cannot exhaust memory.
-//  2. Bounding boxes are widened by a relative 1e-9, so that rounding in
-//     BlocksSight can never make an occluder block a sight whose box it
-//     misses: the index only ever tests more occluders than it must.
+//  2. Boxes are widened by a relative 1e-9, so that rounding can never make
+//     an occluder block a sight whose box it misses, nor a sensor see a
+//     point whose reach misses it: the index only ever tests more than it
+//     must.
 #pragma once
 
 #include <cstdint>
