@@ -31,6 +31,13 @@ find_package(nlohmann_json 3.11 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FOA_CBC REQUIRED IMPORTED_TARGET cbc)
 
+# Test support comes first: each plugin folder declares its own tests.
+if(FOA_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  enable_testing()
+  include(FoaAddTest)
+endif()
+
 add_subdirectory(libfoa)
 add_subdirectory(filters)
 add_subdirectory(plugins)
@@ -45,9 +52,6 @@ if(FOA_BUILD_APPS)
   add_subdirectory(apps)
 endif()
 if(FOA_BUILD_TESTS)
-  find_package(GTest REQUIRED)
-  enable_testing()
-  include(FoaAddTest)
   add_subdirectory(tests)
 endif()
 

@@ -9,8 +9,8 @@
 #include <map>
 #include <memory>
 
-#include "builtins.h"
 #include "foa/assigner.h"
+#include "foa/plugins/builtins.h"
 #include "foa/registry.h"
 #include "foa/testing/random_instances.h"
 #include "naive_two_local.h"

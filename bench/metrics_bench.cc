@@ -13,8 +13,8 @@
 #include <utility>
 #include <vector>
 
-#include "metrics/expected_posterior_metric.h"
-#include "metrics/particle_expected_metric.h"
+#include "foa/plugins/metrics/expected_posterior_metric.h"
+#include "foa/plugins/metrics/particle_expected_metric.h"
 #include "runs/metric_benchmark.h"
 
 namespace foa {

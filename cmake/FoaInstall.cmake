@@ -7,19 +7,13 @@
 # reads the same in a consumer as in this tree (foaConfig.cmake.in).
 include(CMakePackageConfigHelpers)
 
-set(FOA_PLUGIN_FOLDERS metrics greedy two_local three_local exact lagrangian loader
-    geometric line line_greedy match_assign line_ptas circle)
 set(foa_core_targets foa_core foa_io)
 set(foa_filters_targets foa_filters)
-set(foa_plugins_targets foa_plugins)
+# Each plugin folder's headers are installed by its foa_add_plugin() call.
+get_property(foa_plugin_targets GLOBAL PROPERTY FOA_PLUGIN_TARGETS)
+set(foa_plugins_targets foa_plugins ${foa_plugin_targets})
 set(foa_simulation_targets foa_simulation foa_simulation_world foa_simulation_pictures
     foa_simulation_demo foa_simulation_experiment)
-foreach(folder IN LISTS FOA_PLUGIN_FOLDERS)
-  list(APPEND foa_plugins_targets foa_plugin_${folder})
-  install(DIRECTORY ${PROJECT_SOURCE_DIR}/plugins/${folder}/
-          DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/foa/plugins/${folder}
-          FILES_MATCHING PATTERN "*.h")
-endforeach()
 
 set(FOA_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/foa)
 foreach(component core filters plugins simulation)
@@ -34,8 +28,6 @@ endforeach()
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/libfoa/include/ ${PROJECT_SOURCE_DIR}/filters/include/
                   ${PROJECT_SOURCE_DIR}/simulation/include/
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(FILES ${PROJECT_SOURCE_DIR}/plugins/builtins.h
-        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/foa/plugins)
 if(TARGET foa_cli)
   install(TARGETS foa_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()

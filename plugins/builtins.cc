@@ -1,25 +1,25 @@
-#include "builtins.h"
+#include "foa/plugins/builtins.h"
 
 #include <cmath>
 #include <memory>
 
-#include "circle/circle_assigner.h"
-#include "exact/exact_assigner.h"
-#include "geometric/precondition.h"
-#include "greedy/greedy_assigner.h"
-#include "lagrangian/lagrangian_assigner.h"
-#include "line/line_two_approx_assigner.h"
-#include "line_greedy/line_greedy_assigner.h"
-#include "line_ptas/line_ptas_assigner.h"
-#include "match_assign/match_assign_assigner.h"
-#include "metrics/bearing_gdop_metric.h"
-#include "metrics/expected_posterior_metric.h"
-#include "metrics/particle_expected_metric.h"
-#include "metrics/posterior_metrics.h"
-#include "metrics/range_gdop_metric.h"
-#include "metrics/stereo_metric.h"
-#include "three_local/three_local_assigner.h"
-#include "two_local/two_local_assigner.h"
+#include "foa/plugins/circle/circle_assigner.h"
+#include "foa/plugins/exact/exact_assigner.h"
+#include "foa/plugins/geometric/precondition.h"
+#include "foa/plugins/greedy/greedy_assigner.h"
+#include "foa/plugins/lagrangian/lagrangian_assigner.h"
+#include "foa/plugins/line/line_two_approx_assigner.h"
+#include "foa/plugins/line_greedy/line_greedy_assigner.h"
+#include "foa/plugins/line_ptas/line_ptas_assigner.h"
+#include "foa/plugins/match_assign/match_assign_assigner.h"
+#include "foa/plugins/metrics/bearing_gdop_metric.h"
+#include "foa/plugins/metrics/expected_posterior_metric.h"
+#include "foa/plugins/metrics/particle_expected_metric.h"
+#include "foa/plugins/metrics/posterior_metrics.h"
+#include "foa/plugins/metrics/range_gdop_metric.h"
+#include "foa/plugins/metrics/stereo_metric.h"
+#include "foa/plugins/three_local/three_local_assigner.h"
+#include "foa/plugins/two_local/two_local_assigner.h"
 
 namespace foa::plugins {
 

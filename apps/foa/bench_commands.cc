@@ -8,6 +8,7 @@
 #include "foa/io/text_file.h"
 #include "foa/logger.h"
 #include "foa/simulation/demo.h"
+#include "option_checks.h"
 #include "runs/assign_benchmark.h"
 #include "runs/circle_benchmark.h"
 #include "runs/line_benchmark.h"
@@ -122,25 +123,25 @@ std::function<std::string(std::optional<std::int64_t>)> AddBenchCommands(
       "Particle filter: a constant-velocity target seen by two bearing sensors (sigma 1 deg) "
       "each step; weighting and systematic resampling every step");
   pf->add_option("--particles", options->particles, "Particles, 1 to 10^8 (default 100000)")
-      ->check(CLI::Range(1, 100'000'000));
+      ->check(IntegerIn(1, 100'000'000));
   pf->add_option("--steps", options->steps, "Filter steps, 1 to 10^7 (default 100)")
-      ->check(CLI::Range(1, 10'000'000));
+      ->check(IntegerIn(1, 10'000'000));
   pf->add_option("--threads", options->threads, "Weighting threads, 1 to 1024 (default 1)")
-      ->check(CLI::Range(1, 1024));
+      ->check(IntegerIn(1, 1024));
 
   CLI::App* metric = (*bench)->add_subcommand(
       "metric", "expected-posterior on N candidate (pair, target) triples, 20 sensors a target");
   metric
       ->add_option("--candidates", options->candidates,
                    "Candidates, 1 to 10^8, rounded up to whole targets (default 1000000)")
-      ->check(CLI::Range(1LL, 100'000'000LL));
+      ->check(IntegerIn(1, 100'000'000));
   CLI::App* line = (*bench)->add_subcommand(
       "line", "line-2approx's core on N targets and 2N cameras, beside a sort of N doubles");
   CLI::App* circle = (*bench)->add_subcommand(
       "circle", "circle-1.42's core on N targets and 2N range sensors, beside a sort of N doubles");
   for (CLI::App* command : {line, circle}) {
     command->add_option("--targets", options->targets, "Targets, 1 to 10^7 (default 1000000)")
-        ->check(CLI::Range(1, 10'000'000));
+        ->check(IntegerIn(1, 10'000'000));
   }
   CLI::App* demo = (*bench)->add_subcommand(
       "demo",
@@ -150,31 +151,31 @@ std::function<std::string(std::optional<std::int64_t>)> AddBenchCommands(
                    "Demo scenario YAML (default: the embedded scenarios/demo.yaml)")
       ->type_name("FILE");
   demo->add_option("--steps", options->demo_steps, "Steps, 1 to 10^7 (default: the scenario's)")
-      ->check(CLI::Range(1, 10'000'000));
+      ->check(IntegerIn(1, 10'000'000));
   demo->add_option("--threads", options->threads,
                    "Threads: the worlds side by side, then the builder, 1 to 1024 (default 1)")
-      ->check(CLI::Range(1, 1024));
+      ->check(IntegerIn(1, 1024));
   CLI::App* assign = (*bench)->add_subcommand(
       "assign",
       "Assigners side by side on a generated instance: tracks, total error, proven gap "
       "(every answer certified), seconds, and the processor");
   foa::bench::AssignBenchmarkOptions& a = options->assign;
   assign->add_option("--targets", a.targets, "Targets N, 1 to 10^6 (default 1000)")
-      ->check(CLI::Range(1, 1'000'000));
+      ->check(IntegerIn(1, 1'000'000));
   assign->add_option("--family", a.family,
                      "nearest: 2N sensors, pairs of each target's nearest; scattered: cameras "
                      "in the square, candidates under a threshold (default nearest)");
   assign
       ->add_option("--nearest", a.nearest, "nearest: sensors a target pairs, 2 to 100 (default 20)")
-      ->check(CLI::Range(2, 100));
+      ->check(IntegerIn(2, 100));
   assign->add_option("--cameras", a.cameras, "scattered: cameras, 2 to 10^7 (default 2N)")
-      ->check(CLI::Range(2, 10'000'000));
+      ->check(IntegerIn(2, 10'000'000));
   assign->add_option("--threshold", a.threshold, "scattered: delta_0 > 0 (default 2 / N)")
-      ->check(CLI::PositiveNumber);
+      ->check(NumberIn({0, true}, {kInfinity, false}));
   assign
       ->add_option("--blocked", a.blocked,
                    "scattered: fraction of (camera, target) views blocked, [0, 1) (default 0)")
-      ->check(CLI::Range(0.0, 0.999999));
+      ->check(NumberIn({0, false}, {1, true}));
   assign
       ->add_option("--assigners", a.assigners,
                    "Comma-separated assigners (default greedy,2-local,lagrangian)")
@@ -184,13 +185,14 @@ std::function<std::string(std::optional<std::int64_t>)> AddBenchCommands(
   assign->add_option("--gap", options->gap,
                      "Stop gap of the assigners that take one, in [0, 1) (default 1e-3)");
   assign->add_option("--time-limit", a.time_limit_seconds, "Seconds per assigner (default inf)")
-      ->check(CLI::PositiveNumber);
+      ->check(NumberIn({0, true}, {kInfinity, false}));
   assign->add_option("--threads", a.num_threads, "Threads per assigner, 1 to 1024 (default 1)")
-      ->check(CLI::Range(1, 1024));
-  assign->add_option("--seed", a.seed, "Seed of the instance (default 1)");
+      ->check(IntegerIn(1, 1024));
+  assign->add_option("--seed", a.seed, "Seed of the instance (default 1)")
+      ->check(Digits<std::uint64_t>());
   for (CLI::App* command : {pf, metric, line, circle}) {
     command->add_option("--seed", options->seed, "Seed of the generated workload (default 1)")
-        ->check(CLI::NonNegativeNumber);
+        ->check(Digits<std::uint64_t>());
   }
 
   return [app, options, pf, metric, line, circle, demo, assign,

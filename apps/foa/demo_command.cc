@@ -11,6 +11,7 @@
 #include "foa/logger.h"
 #include "foa/simulation/demo.h"
 #include "foa/simulation/demo_scenario.h"
+#include "option_checks.h"
 #include "plugin_option.h"
 #include "progress_bar.h"
 
@@ -20,15 +21,15 @@ constexpr char kDefaultOut[] = "foa-demo-out";
 // As many steps as a scenario file may ask for.
 constexpr int kMaxSteps = 100'000'000;
 
-// The flags as typed: numbers are parsed strictly after CLI11 is done, so
-// every error names its option in the one-line format of docs/cli.md.
+// The flags, typed and checked by CLI11 (option_checks.h); an option given
+// overrides the scenario's value.
 struct DemoFlags {
   std::string scenario;
-  std::string steps;
-  std::string seed;
+  int steps = 0;
+  std::uint64_t seed = 0;
   std::string out = kDefaultOut;
   std::string metric;
-  std::string threads;
+  int threads = 1;
   bool json = false;
   CLI::Option* scenario_option = nullptr;
   CLI::Option* steps_option = nullptr;
@@ -64,13 +65,15 @@ std::function<std::string(std::optional<std::int64_t>)> AddDemoCommand(
   flags->steps_option =
       (*demo)
           ->add_option("--steps", flags->steps, "Time steps, 1 to 10^8, instead of the scenario's")
-          ->type_name("N");
+          ->type_name("N")
+          ->check(IntegerIn(1, kMaxSteps));
   flags->seed_option = (*demo)
                            ->add_option("--seed", flags->seed,
                                         "Seed of the truth, the noise and the filters, instead "
                                         "of the scenario's (scattered cameras and target "
                                         "starts stay the file's)")
-                           ->type_name("S");
+                           ->type_name("S")
+                           ->check(Digits<std::uint64_t>());
   (*demo)
       ->add_option(
           "--out", flags->out,
@@ -80,10 +83,11 @@ std::function<std::string(std::optional<std::int64_t>)> AddDemoCommand(
   flags->threads_option =
       (*demo)
           ->add_option("--threads", flags->threads,
-                       "Threads, 1 to " + std::to_string(foa::io::kMaxThreads) +
+                       "Threads, 1 to " + std::to_string(foa::kMaxThreads) +
                            " (default 1): the strategies side by side, then the candidate "
                            "builder; the results do not depend on it")
-          ->type_name("N");
+          ->type_name("N")
+          ->check(IntegerIn(1, foa::kMaxThreads));
   flags->metric_option = (*demo)
                              ->add_option("--metric", flags->metric,
                                           "Error metric instead of the scenario's (default "
@@ -99,15 +103,9 @@ std::function<std::string(std::optional<std::int64_t>)> AddDemoCommand(
     foa::simulation::DemoOptions options;
     options.metrics = metric_registry;
     options.assigners = assigner_registry;
-    if (flags->steps_option->count() > 0) {
-      options.steps = foa::io::ParseIntegerOption("--steps", flags->steps, 1, kMaxSteps);
-    }
-    if (flags->seed_option->count() > 0)
-      options.seed = foa::io::ParseSeedOption("--seed", flags->seed);
-    if (flags->threads_option->count() > 0) {
-      options.num_threads =
-          foa::io::ParseIntegerOption("--threads", flags->threads, 1, foa::io::kMaxThreads);
-    }
+    if (flags->steps_option->count() > 0) options.steps = flags->steps;
+    if (flags->seed_option->count() > 0) options.seed = flags->seed;
+    options.num_threads = flags->threads;
     if (flags->metric_option->count() > 0) {
       if (flags->metric.empty()) Fail("--metric", "needs a metric name");
       options.metric = flags->metric;

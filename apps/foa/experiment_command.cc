@@ -1,6 +1,7 @@
 #include "experiment_command.h"
 
 #include <array>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <utility>
@@ -8,22 +9,22 @@
 #include "foa/input_error.h"
 #include "foa/io/commands.h"
 #include "foa/simulation/experiment.h"
+#include "option_checks.h"
 #include "plugin_option.h"
 #include "progress_bar.h"
 
 namespace {
 
-// One subcommand, `line` or `circle`, and its options as typed: numbers are
-// parsed strictly after CLI11 is done, so that every error names its option
-// in the one-line format of docs/cli.md.
+// One subcommand, `line` or `circle`, and its options, typed and checked by
+// CLI11 (option_checks.h).
 struct ExperimentFlags {
   CLI::App* command = nullptr;
   std::string scenario;
-  std::string steps;
-  std::string seed;
+  int steps = 0;
+  std::uint64_t seed = 0;
   std::string out;
   std::vector<std::string> strategies;
-  std::string switch_cost;
+  double switch_cost = 0;
   bool json = false;
   CLI::Option* scenario_option = nullptr;
   CLI::Option* steps_option = nullptr;
@@ -52,13 +53,15 @@ void AddFlags(ExperimentFlags* flags, const std::string& name, const std::string
           ->add_option("--steps", flags->steps,
                        "Time steps, 1 to " + std::to_string(foa::simulation::kMaxExperimentSteps) +
                            ", instead of the scenario's (default 10000)")
-          ->type_name("N");
+          ->type_name("N")
+          ->check(IntegerIn(1, foa::simulation::kMaxExperimentSteps));
   flags->seed_option =
       command
           ->add_option("--seed", flags->seed,
                        "Seed of the truth, the starts and the noise, instead of the "
                        "scenario's (default 1); the same seed gives the same numbers")
-          ->type_name("S");
+          ->type_name("S")
+          ->check(Digits<std::uint64_t>());
   flags->out_option =
       command
           ->add_option("--out", flags->out,
@@ -81,7 +84,8 @@ void AddFlags(ExperimentFlags* flags, const std::string& name, const std::string
                        "The --strategies assigners keep a target's pair of the step before C "
                        "cheaper (in the metric's unit), so they reassign only where that "
                        "gains more (default 0)")
-          ->type_name("C");
+          ->type_name("C")
+          ->check(Number());
   AddPluginOption(command, plugin_paths);
   command->add_flag("--json", flags->json,
                     "Print one JSON object (experiment, steps, seed, strategies: mse, "
@@ -138,11 +142,8 @@ std::function<std::string(std::optional<std::int64_t>)> AddExperimentCommand(
     }
     request.scenario_path = flags->scenario;
     request.max_input_bytes = max_input_bytes.value_or(request.max_input_bytes);
-    if (flags->steps_option->count() > 0)
-      request.steps = foa::io::ParseIntegerOption("--steps", flags->steps, 1,
-                                                  foa::simulation::kMaxExperimentSteps);
-    if (flags->seed_option->count() > 0)
-      request.seed = foa::io::ParseSeedOption("--seed", flags->seed);
+    if (flags->steps_option->count() > 0) request.steps = flags->steps;
+    if (flags->seed_option->count() > 0) request.seed = flags->seed;
     if (flags->strategies_option->count() > 0) {
       for (const std::string& name : flags->strategies) {
         if (name.empty()) Fail("--strategies", "names an empty strategy");
@@ -152,8 +153,7 @@ std::function<std::string(std::optional<std::int64_t>)> AddExperimentCommand(
     request.strategies.metrics = metric_registry;
     request.strategies.assigners = assigner_registry;
     if (flags->switch_cost_option->count() > 0) {
-      request.strategies.switch_cost =
-          foa::io::ParseNumberOption("--switch-cost", flags->switch_cost);
+      request.strategies.switch_cost = flags->switch_cost;
     }
     if (flags->out_option->count() > 0) {
       if (flags->out.empty()) Fail("--out", "needs a directory name");

@@ -17,14 +17,15 @@
 #include <vector>
 
 #include "bench_commands.h"
-#include "builtins.h"
 #include "demo_command.h"
 #include "experiment_command.h"
 #include "foa/input_error.h"
 #include "foa/io/commands.h"
 #include "foa/io/text_file.h"
 #include "foa/logger.h"
-#include "loader/plugin_loader.h"
+#include "foa/plugins/builtins.h"
+#include "foa/plugins/loader/plugin_loader.h"
+#include "option_checks.h"
 #include "param_option.h"
 #include "plugin_option.h"
 
@@ -52,18 +53,21 @@ int Run(int argc, char** argv) {
   app.add_option("--log-level", log_level,
                  "Log level of the library on stderr: trace, debug, info, warn, error, critical "
                  "or off (default warn)")
-      ->type_name("LEVEL");
-  std::string max_input_bytes_text;
+      ->type_name("LEVEL")
+      ->check(LogLevelName());
+  std::int64_t max_input_bytes_value = 0;
   CLI::Option* max_input_bytes_option =
-      app.add_option("--max-input-bytes", max_input_bytes_text,
+      app.add_option("--max-input-bytes", max_input_bytes_value,
                      "The most bytes an input file may hold (default 268435456, 256 MiB, for an "
                      "instance or a warm start; 4194304, 4 MiB, for a scenario)")
-          ->type_name("N");
+          ->type_name("N")
+          ->check(Digits<std::int64_t>("a number of bytes, an integer"));
 
   std::vector<std::string> plugin_paths;  // of the one command that runs
   foa::io::SolveOptions options;
-  std::string threshold, time_limit, threads, metric, out, epsilon, gap, iterations, swap_size,
-      switch_cost;
+  std::string metric, out;
+  double epsilon = 0, gap = 0;
+  int iterations = 0, swap_size = 0;
   std::vector<std::string> params;
   CLI::App* solve = app.add_subcommand(
       "solve", "Solve one instance and print the assignment JSON (or write it with --out)");
@@ -91,33 +95,37 @@ int Run(int argc, char** argv) {
                    "Warm start: an assignment JSON, e.g. a previous output; every track must be "
                    "a candidate, no two sharing a sensor or target")
       ->type_name("ASSIGNMENT.json");
-  CLI::Option* switch_cost_option = solve->add_option(
-      "--switch-cost", switch_cost,
-      "With --initial: a target keeping its track of the initial assignment costs C less, so "
-      "the answer reassigns only where that gains more than C (default 0); stats report "
-      "reassignments and penalized_error");
-  switch_cost_option->type_name("C");
-  CLI::Option* threshold_option = solve->add_option(
-      "--threshold", threshold,
-      "Largest error of a candidate track, >= 0 (default inf). Scene form: the smaller of this "
-      "and the file's threshold; explicit form: drops listed tracks above it");
-  threshold_option->type_name("X");
+  solve
+      ->add_option(
+          "--switch-cost", options.switch_cost,
+          "With --initial: a target keeping its track of the initial assignment costs C less, so "
+          "the answer reassigns only where that gains more than C (default 0); stats report "
+          "reassignments and penalized_error")
+      ->type_name("C")
+      ->check(Number());
+  solve
+      ->add_option(
+          "--threshold", options.threshold,
+          "Largest error of a candidate track, >= 0 (default inf). Scene form: the smaller of this "
+          "and the file's threshold; explicit form: drops listed tracks above it")
+      ->type_name("X")
+      ->check(Number());
   CLI::Option* epsilon_option = solve->add_option(
       "--epsilon", epsilon,
       "line-ptas only (--param epsilon=X): epsilon in (0, 1], ceil(1 / epsilon^2) blocks per "
       "side; the answer is within 1 + O(epsilon) of the least error, at a cost polynomial of "
       "degree about 1 / epsilon^4 (default 0.5)");
-  epsilon_option->type_name("X");
+  epsilon_option->type_name("X")->check(Number());
   CLI::Option* gap_option = solve->add_option(
       "--gap", gap,
       "lagrangian only (--param gap=X): stop once the proven relative gap to the optimum is at "
       "most X, in [0, 1) (default 1e-3)");
-  gap_option->type_name("X");
+  gap_option->type_name("X")->check(Number());
   CLI::Option* iterations_option = solve->add_option(
       "--iterations", iterations,
       "lagrangian only (--param iterations=N): at most N price steps of each kind, an integer "
       ">= 0 (default 2000)");
-  iterations_option->type_name("N");
+  iterations_option->type_name("N")->check(Integer());
   solve->add_flag("--bound", options.bound,
                   "Prove how far the answer may be from the optimum, for any assigner: adds "
                   "upper_bound (tracks), lower_bound (min-error total error) and gap to stats");
@@ -125,18 +133,22 @@ int Run(int argc, char** argv) {
       "--swap-size", swap_size,
       "3-local only (--param swap-size=N): the most tracks one swap brings in, 3 (2-out-3-in, "
       "within 9/5 of the most tracks) or 4 (also 3-out-4-in, within 5/3, slower) (default 3)");
-  swap_size_option->type_name("N");
+  swap_size_option->type_name("N")->check(IntegerIn(3, 4));
   AddParamOption(solve, &params);
-  CLI::Option* time_limit_option = solve->add_option(
-      "--time-limit", time_limit,
-      "Wall-clock budget of the assigner in seconds, > 0 (default inf); searches that stop "
-      "early say so in stats");
-  time_limit_option->type_name("S");
-  CLI::Option* threads_option = solve->add_option(
-      "--threads", threads,
-      "Threads building a scene's candidates and solving independent components, 1 to " +
-          std::to_string(foa::io::kMaxThreads) + " (default 1); the answer does not depend on it");
-  threads_option->type_name("N");
+  solve
+      ->add_option(
+          "--time-limit", options.time_limit_seconds,
+          "Wall-clock budget of the assigner in seconds, > 0 (default inf); searches that stop "
+          "early say so in stats")
+      ->type_name("S")
+      ->check(Number());
+  solve
+      ->add_option(
+          "--threads", options.num_threads,
+          "Threads building a scene's candidates and solving independent components, 1 to " +
+              std::to_string(foa::kMaxThreads) + " (default 1); the answer does not depend on it")
+      ->type_name("N")
+      ->check(Integer());
   CLI::Option* metric_option = solve->add_option(
       "--metric", metric,
       "Error metric for a scene, overriding the file's: " + foa::io::JoinNames(metrics.names()) +
@@ -168,16 +180,14 @@ int Run(int argc, char** argv) {
     return kExitBadInput;
   }
 
-  const spdlog::level::level_enum level = foa::io::ParseLogLevel("--log-level", log_level);
+  const spdlog::level::level_enum level = spdlog::level::from_str(log_level);
   foa::logger()->set_level(level);
   // Ceres, the experiments' triangulation, logs through glog straight to
   // stderr in glog's format: that a refinement failed, which foa counts as
   // a fallback. Such messages are for --log-level debug and trace only.
   FLAGS_minloglevel = level <= spdlog::level::debug ? google::GLOG_INFO : google::GLOG_FATAL;
   std::optional<std::int64_t> max_input_bytes;  // each reader's default when absent
-  if (max_input_bytes_option->count() > 0) {
-    max_input_bytes = foa::io::ParseByteCountOption("--max-input-bytes", max_input_bytes_text);
-  }
+  if (max_input_bytes_option->count() > 0) max_input_bytes = max_input_bytes_value;
   for (const std::string& path : plugin_paths) foa::plugins::LoadPlugin(path, metrics, assigners);
   std::string output;
   if (demo->parsed()) {
@@ -185,34 +195,17 @@ int Run(int argc, char** argv) {
   } else if (experiment->parsed()) {
     output = run_experiment(max_input_bytes);
   } else if (solve->parsed()) {
-    if (threshold_option->count() > 0) {
-      options.threshold = foa::io::ParseNumberOption("--threshold", threshold);
-    }
     if (epsilon_option->count() > 0) {
-      SetAssignerParameter("--epsilon", "epsilon", foa::io::ParseNumberOption("--epsilon", epsilon),
-                           &options);
+      SetAssignerParameter("--epsilon", "epsilon", epsilon, &options);
     }
-    if (gap_option->count() > 0) {
-      SetAssignerParameter("--gap", "gap", foa::io::ParseNumberOption("--gap", gap), &options);
-    }
+    if (gap_option->count() > 0) SetAssignerParameter("--gap", "gap", gap, &options);
     if (iterations_option->count() > 0) {
-      SetAssignerParameter("--iterations", "iterations",
-                           foa::io::ParseIntegerOption("--iterations", iterations), &options);
+      SetAssignerParameter("--iterations", "iterations", iterations, &options);
     }
     if (swap_size_option->count() > 0) {
-      SetAssignerParameter("--swap-size", "swap-size",
-                           foa::io::ParseIntegerOption("--swap-size", swap_size, 3, 4), &options);
+      SetAssignerParameter("--swap-size", "swap-size", swap_size, &options);
     }
     SetParamOptions(params, &options);
-    if (switch_cost_option->count() > 0) {
-      options.switch_cost = foa::io::ParseNumberOption("--switch-cost", switch_cost);
-    }
-    if (time_limit_option->count() > 0) {
-      options.time_limit_seconds = foa::io::ParseNumberOption("--time-limit", time_limit);
-    }
-    if (threads_option->count() > 0) {
-      options.num_threads = foa::io::ParseIntegerOption("--threads", threads);
-    }
     if (metric_option->count() > 0) options.metric = metric;
     options.max_input_bytes = max_input_bytes.value_or(options.max_input_bytes);
     if (out_option->count() > 0 && out.empty()) {

@@ -1,6 +1,9 @@
 #include "param_option.h"
 
+#include <optional>
+
 #include "foa/input_error.h"
+#include "option_checks.h"
 
 namespace {
 
@@ -40,7 +43,12 @@ void SetParamOptions(const std::vector<std::string>& texts, foa::io::SolveOption
     }
     const std::string name = text.substr(0, equals);
     const std::string location = ParamLocation(name);
-    SetAssignerParameter(location, name,
-                         foa::io::ParseNumberOption(location, text.substr(equals + 1)), options);
+    const std::string value = text.substr(equals + 1);
+    const std::optional<double> number = ToNumber(value);
+    if (!number) {
+      throw foa::InputError("command line", location,
+                            "must be a number, got '" + foa::io::OneLine(value) + "'");
+    }
+    SetAssignerParameter(location, name, *number, options);
   }
 }

@@ -23,5 +23,5 @@ void SetAssignerParameter(const std::string& option, const std::string& name, do
 
 // SetAssignerParameter() for each "NAME=VALUE" of `texts`, the --param
 // values. InputError at "--param" for a text that is not NAME=VALUE, at
-// "--param NAME" for a VALUE that is not a number (ParseNumberOption).
+// "--param NAME" for a VALUE that is not a number (ToNumber).
 void SetParamOptions(const std::vector<std::string>& texts, foa::io::SolveOptions* options);

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "circle/circle_assignment.h"
 #include "foa/check.h"
+#include "foa/plugins/circle/circle_assignment.h"
 #include "foa/testing/random_instances.h"
 
 namespace foa::bench {

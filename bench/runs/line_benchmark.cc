@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "foa/check.h"
+#include "foa/plugins/line/line_assignment.h"
 #include "foa/testing/random_instances.h"
-#include "line/line_assignment.h"
 
 namespace foa::bench {
 

@@ -8,8 +8,8 @@
 
 #include "foa/check.h"
 #include "foa/geometry.h"
+#include "foa/plugins/metrics/expected_posterior_metric.h"
 #include "foa/testing/random_instances.h"
-#include "metrics/expected_posterior_metric.h"
 
 namespace foa::bench {
 namespace {

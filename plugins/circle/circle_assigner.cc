@@ -1,12 +1,12 @@
-#include "circle/circle_assigner.h"
+#include "foa/plugins/circle/circle_assigner.h"
 
 #include <optional>
 #include <string>
 
-#include "circle/circle_assignment.h"
 #include "foa/check.h"
-#include "geometric/precondition.h"
-#include "geometric/sensor_triple.h"
+#include "foa/plugins/circle/circle_assignment.h"
+#include "foa/plugins/geometric/precondition.h"
+#include "foa/plugins/geometric/sensor_triple.h"
 
 namespace foa::plugins {
 

@@ -1,9 +1,9 @@
-#include "circle/circle_assignment.h"
+#include "foa/plugins/circle/circle_assignment.h"
 
 #include <algorithm>
 
 #include "foa/measurement_information.h"
-#include "geometric/precondition.h"
+#include "foa/plugins/geometric/precondition.h"
 
 namespace foa::plugins {
 namespace {

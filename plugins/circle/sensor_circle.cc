@@ -1,4 +1,4 @@
-#include "circle/sensor_circle.h"
+#include "foa/plugins/circle/sensor_circle.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "exact/exact_assigner.h"
+#include "foa/plugins/exact/exact_assigner.h"
 
 #include <algorithm>
 #include <chrono>
@@ -22,8 +22,8 @@
 #include "OsiClpSolverInterface.hpp"
 #include "exact/stop_at_deadline.h"
 #include "foa/check.h"
-#include "greedy/greedy_assigner.h"
-#include "two_local/two_local_assigner.h"
+#include "foa/plugins/greedy/greedy_assigner.h"
+#include "foa/plugins/two_local/two_local_assigner.h"
 
 namespace foa::plugins {
 namespace {

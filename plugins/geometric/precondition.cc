@@ -1,4 +1,4 @@
-#include "geometric/precondition.h"
+#include "foa/plugins/geometric/precondition.h"
 
 #include <cstdio>
 

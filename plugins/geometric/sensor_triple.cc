@@ -1,4 +1,4 @@
-#include "geometric/sensor_triple.h"
+#include "foa/plugins/geometric/sensor_triple.h"
 
 namespace foa::plugins {
 

@@ -1,1 +1,1 @@
-foa_add_plugin(greedy greedy_assigner.cc)
+foa_add_plugin(NAME greedy SOURCES greedy_assigner.cc TESTS greedy_assigner_test.cc)

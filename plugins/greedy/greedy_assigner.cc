@@ -1,4 +1,4 @@
-#include "greedy/greedy_assigner.h"
+#include "foa/plugins/greedy/greedy_assigner.h"
 
 #include <algorithm>
 #include <array>

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <limits>
 
-#include "greedy/greedy_assigner.h"
+#include "foa/plugins/greedy/greedy_assigner.h"
 
 namespace foa::plugins {
 namespace {

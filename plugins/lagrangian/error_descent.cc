@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "greedy/greedy_assigner.h"
+#include "foa/plugins/greedy/greedy_assigner.h"
 
 namespace foa::plugins {
 namespace {

@@ -1,4 +1,4 @@
-#include "lagrangian/lagrangian_assigner.h"
+#include "foa/plugins/lagrangian/lagrangian_assigner.h"
 
 #include <algorithm>
 #include <chrono>
@@ -6,11 +6,11 @@
 #include <limits>
 #include <numeric>
 
-#include "greedy/greedy_assigner.h"
+#include "foa/plugins/greedy/greedy_assigner.h"
+#include "foa/plugins/two_local/two_local_assigner.h"
 #include "lagrangian/ejection_chains.h"
 #include "lagrangian/error_descent.h"
 #include "lagrangian/lp_prices.h"
-#include "two_local/two_local_assigner.h"
 
 namespace foa::plugins {
 namespace {

@@ -1,4 +1,4 @@
-#include "line/camera_line.h"
+#include "foa/plugins/line/camera_line.h"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-#include "line/line_assignment.h"
+#include "foa/plugins/line/line_assignment.h"
 
 #include <algorithm>
 #include <cmath>

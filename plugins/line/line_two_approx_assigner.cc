@@ -1,7 +1,7 @@
-#include "line/line_two_approx_assigner.h"
+#include "foa/plugins/line/line_two_approx_assigner.h"
 
-#include "line/camera_line.h"
-#include "line/line_assignment.h"
+#include "foa/plugins/line/camera_line.h"
+#include "foa/plugins/line/line_assignment.h"
 
 namespace foa::plugins {
 

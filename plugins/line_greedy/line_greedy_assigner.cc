@@ -1,6 +1,6 @@
-#include "line_greedy/line_greedy_assigner.h"
+#include "foa/plugins/line_greedy/line_greedy_assigner.h"
 
-#include "line/camera_line.h"
+#include "foa/plugins/line/camera_line.h"
 
 namespace foa::plugins {
 

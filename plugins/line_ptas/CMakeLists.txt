@@ -1,2 +1,5 @@
-foa_add_plugin(line_ptas edge_type_matrices.cc line_ptas_assigner.cc)
-target_link_libraries(foa_plugin_line_ptas PUBLIC foa_plugin_line)
+foa_add_plugin(NAME line_ptas
+  SOURCES edge_type_matrices.cc line_ptas_assigner.cc
+  DEPENDS foa_plugin_line
+  TESTS line_ptas_assigner_test.cc
+  TEST_LIBS foa_plugin_exact foa_plugin_metrics)

@@ -31,7 +31,7 @@
 #include <span>
 #include <vector>
 
-#include "line/line_assignment.h"
+#include "foa/plugins/line/line_assignment.h"
 
 namespace foa::plugins {
 

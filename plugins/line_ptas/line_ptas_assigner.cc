@@ -1,4 +1,4 @@
-#include "line_ptas/line_ptas_assigner.h"
+#include "foa/plugins/line_ptas/line_ptas_assigner.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,9 +7,9 @@
 #include <optional>
 
 #include "foa/check.h"
-#include "geometric/precondition.h"
+#include "foa/plugins/geometric/precondition.h"
+#include "foa/plugins/line/camera_line.h"
 #include "line/ascending_order.h"
-#include "line/camera_line.h"
 #include "line_ptas/edge_type_matrices.h"
 
 namespace foa::plugins {

@@ -1,4 +1,4 @@
-#include "loader/plugin_loader.h"
+#include "foa/plugins/loader/plugin_loader.h"
 
 #include <dlfcn.h>
 

@@ -10,5 +10,8 @@ set_target_properties(foa_lemon_matching PROPERTIES CXX_STANDARD 17 CXX_STANDARD
 target_include_directories(foa_lemon_matching PRIVATE ${PROJECT_SOURCE_DIR}/plugins)
 foa_set_warnings(foa_lemon_matching)
 
-foa_add_plugin(match_assign match_assign_assigner.cc $<TARGET_OBJECTS:foa_lemon_matching>)
-target_link_libraries(foa_plugin_match_assign PUBLIC foa_plugin_line)
+foa_add_plugin(NAME match_assign
+  SOURCES match_assign_assigner.cc $<TARGET_OBJECTS:foa_lemon_matching>
+  DEPENDS foa_plugin_line
+  TESTS match_assign_assigner_test.cc
+  TEST_LIBS foa_plugin_exact foa_plugin_metrics)

@@ -1,9 +1,9 @@
-#include "match_assign/match_assign_assigner.h"
+#include "foa/plugins/match_assign/match_assign_assigner.h"
 
 #include <cmath>
 
-#include "line/camera_line.h"
-#include "line/line_assignment.h"
+#include "foa/plugins/line/camera_line.h"
+#include "foa/plugins/line/line_assignment.h"
 #include "match_assign/lemon_matching.h"
 
 namespace foa::plugins {

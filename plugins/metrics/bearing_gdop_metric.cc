@@ -1,4 +1,4 @@
-#include "metrics/bearing_gdop_metric.h"
+#include "foa/plugins/metrics/bearing_gdop_metric.h"
 
 #include "foa/measurement_information.h"
 

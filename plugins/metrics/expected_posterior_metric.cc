@@ -1,4 +1,4 @@
-#include "metrics/expected_posterior_metric.h"
+#include "foa/plugins/metrics/expected_posterior_metric.h"
 
 #include "foa/check.h"
 #include "foa/posterior_covariance_metric.h"

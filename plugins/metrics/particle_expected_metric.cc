@@ -1,4 +1,4 @@
-#include "metrics/particle_expected_metric.h"
+#include "foa/plugins/metrics/particle_expected_metric.h"
 
 #include <limits>
 

@@ -1,4 +1,4 @@
-#include "metrics/posterior_metrics.h"
+#include "foa/plugins/metrics/posterior_metrics.h"
 
 #include "foa/posterior_covariance_metric.h"
 

@@ -1,4 +1,4 @@
-#include "metrics/range_gdop_metric.h"
+#include "foa/plugins/metrics/range_gdop_metric.h"
 
 #include "foa/measurement_information.h"
 

@@ -1,4 +1,4 @@
-#include "metrics/stereo_metric.h"
+#include "foa/plugins/metrics/stereo_metric.h"
 
 #include <cmath>
 

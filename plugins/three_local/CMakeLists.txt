@@ -1,2 +1,4 @@
-foa_add_plugin(three_local three_local_assigner.cc)
-target_link_libraries(foa_plugin_three_local PUBLIC foa_plugin_greedy foa_plugin_two_local)
+foa_add_plugin(NAME three_local
+  SOURCES three_local_assigner.cc
+  DEPENDS foa_plugin_greedy foa_plugin_two_local
+  TESTS three_local_assigner_test.cc)

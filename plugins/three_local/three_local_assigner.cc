@@ -1,4 +1,4 @@
-#include "three_local/three_local_assigner.h"
+#include "foa/plugins/three_local/three_local_assigner.h"
 
 #include <algorithm>
 #include <array>
@@ -9,7 +9,7 @@
 #include <utility>
 
 #include "foa/check.h"
-#include "greedy/greedy_assigner.h"
+#include "foa/plugins/greedy/greedy_assigner.h"
 #include "two_local/disjoint_pair_finder.h"
 
 namespace foa::plugins {

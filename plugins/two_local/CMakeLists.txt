@@ -1,2 +1,4 @@
-foa_add_plugin(two_local two_local_assigner.cc disjoint_pair_finder.cc)
-target_link_libraries(foa_plugin_two_local PUBLIC foa_plugin_greedy)
+foa_add_plugin(NAME two_local
+  SOURCES two_local_assigner.cc disjoint_pair_finder.cc
+  DEPENDS foa_plugin_greedy
+  TESTS two_local_assigner_test.cc)

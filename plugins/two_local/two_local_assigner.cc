@@ -1,10 +1,10 @@
-#include "two_local/two_local_assigner.h"
+#include "foa/plugins/two_local/two_local_assigner.h"
 
 #include <algorithm>
 #include <chrono>
 #include <string>
 
-#include "greedy/greedy_assigner.h"
+#include "foa/plugins/greedy/greedy_assigner.h"
 #include "two_local/disjoint_pair_finder.h"
 
 namespace foa::plugins {

@@ -12,7 +12,6 @@
 #include <utility>
 #include <vector>
 
-#include "builtins.h"
 #include "foa/assigner.h"
 #include "foa/attention_planner.h"
 #include "foa/check.h"
@@ -21,6 +20,7 @@
 #include "foa/filters/measurement.h"
 #include "foa/input_error.h"
 #include "foa/io/commands.h"
+#include "foa/plugins/builtins.h"
 #include "foa/simulation/common_random_numbers.h"
 #include "foa/simulation/trajectory.h"
 #include "internal/yaml_reader.h"
@@ -295,8 +295,8 @@ bool DemoOptions::IsValid(std::string* why) const {
     return false;
   };
   if (steps && *steps < 1) return fail("steps: must be >= 1, got " + std::to_string(*steps));
-  if (num_threads < 1 || num_threads > io::kMaxThreads) {
-    return fail("num_threads: must be in [1, " + std::to_string(io::kMaxThreads) + "], got " +
+  if (num_threads < 1 || num_threads > kMaxThreads) {
+    return fail("num_threads: must be in [1, " + std::to_string(kMaxThreads) + "], got " +
                 std::to_string(num_threads));
   }
   return true;

@@ -5,10 +5,10 @@
 #include <set>
 #include <utility>
 
-#include "builtins.h"
 #include "foa/candidate_set.h"
 #include "foa/check.h"
 #include "foa/input_error.h"
+#include "foa/plugins/builtins.h"
 #include "foa/valid_track_builder.h"
 
 namespace foa::simulation::internal {

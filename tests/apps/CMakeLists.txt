@@ -3,6 +3,7 @@
 # registered names the listings must show. foa_plugin_test also gets the
 # example plugin and the test plugins of tests/plugins/ (foa_use_test_plugins).
 if(TARGET foa_cli)
+  foa_add_test(NAME option_checks_test SOURCES option_checks_test.cc LIBS foa_cli_options)
   foa_add_test(NAME foa_solve_test SOURCES foa_solve_test.cc
                LIBS foa::plugins nlohmann_json::nlohmann_json)
   foa_add_test(NAME foa_plugin_test SOURCES foa_plugin_test.cc

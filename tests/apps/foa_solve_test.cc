@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "builtins.h"
+#include "foa/plugins/builtins.h"
 #include "foa_cli_fixture.h"
 
 namespace {

@@ -7,11 +7,11 @@
 #include <string>
 #include <vector>
 
-#include "builtins.h"
 #include "foa/error_metric.h"
 #include "foa/input_error.h"
+#include "foa/plugins/builtins.h"
+#include "foa/plugins/metrics/particle_expected_metric.h"
 #include "foa/registry.h"
-#include "metrics/particle_expected_metric.h"
 #include "runs/assign_benchmark.h"
 #include "runs/benchmark_timing.h"
 #include "runs/circle_benchmark.h"

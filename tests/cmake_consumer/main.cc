@@ -4,8 +4,8 @@
 // dependencies (yaml-cpp, cairo) found through the package.
 #include <cstdio>
 
-#include "builtins.h"
 #include "foa/assigner.h"
+#include "foa/plugins/builtins.h"
 #include "foa/simulation/demo_scenario.h"
 
 int main() {

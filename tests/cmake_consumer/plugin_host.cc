@@ -13,11 +13,11 @@
 #include <string>
 #include <vector>
 
-#include "builtins.h"
+#include "foa/plugins/builtins.h"
+#include "foa/plugins/loader/plugin_loader.h"
 #include "foa/testing/assigner_conformance.h"
 #include "foa/testing/metric_conformance.h"
 #include "foa/testing/random_instances.h"
-#include "loader/plugin_loader.h"
 
 namespace {
 

@@ -33,6 +33,12 @@ test "$(extract_cpp "$repository/README.md" "$scratch/tracker" \
         "## Link foa into your tracker")" -ge 1
 test "$(extract_cpp "$repository/docs/plugins.md" "$scratch/plugins_doc/example")" -ge 1
 cmake --install "$build" --prefix "$scratch/prefix" > /dev/null
+# A plugin's private headers (beside its sources, not under its include/)
+# stay out of the installed tree.
+for header in "$repository"/plugins/*/*.h; do
+  folder=$(basename "$(dirname "$header")")
+  test ! -e "$scratch/prefix/include/foa/plugins/$folder/$(basename "$header")"
+done
 cmake -S "$source_dir" -B "$scratch/build" -DCMAKE_PREFIX_PATH="$scratch/prefix" \
   -DFOA_TRACKER_SOURCE="$scratch/tracker_1.cc" \
   -DFOA_DOC_EXAMPLES_DIR="$scratch/plugins_doc" \

@@ -1,10 +1,7 @@
-foa_add_test(NAME metrics_test SOURCES metrics_test.cc LIBS foa_plugin_metrics)
-foa_add_test(NAME greedy_assigner_test SOURCES greedy_assigner_test.cc LIBS foa_plugin_greedy)
-foa_add_test(NAME two_local_assigner_test SOURCES two_local_assigner_test.cc
-             LIBS foa_plugin_two_local)
-foa_add_test(NAME three_local_assigner_test SOURCES three_local_assigner_test.cc
-             LIBS foa_plugin_three_local)
-foa_add_test(NAME exact_assigner_test SOURCES exact_assigner_test.cc LIBS foa_plugin_exact)
+# The tests of the plugins as a whole (each plugin's own tests are declared
+# in its folder, plugins/<name>/tests/), and the helpers those share:
+# geometric_instances.h (scenes and oracles of the geometric assigners) and
+# metric_test_utils.h.
 foa_add_test(NAME assigner_conformance_test SOURCES assigner_conformance_test.cc
              LIBS foa::plugins)
 
@@ -44,24 +41,6 @@ foa_add_test(NAME plugin_loader_test SOURCES plugin_loader_test.cc
 foa_use_test_plugins(plugin_loader_test)
 foa_add_test(NAME link_time_plugin_test SOURCES link_time_plugin_test.cc
              LIBS foa::plugins foa::io nlohmann_json::nlohmann_json)
-foa_add_test(NAME covariance_metrics_test SOURCES covariance_metrics_test.cc
-             LIBS foa_plugin_metrics)
 
-# The geometric assigners (issue 4): one test per plugin folder, each against
-# the exact optimum (foa_plugin_exact) on candidates from foa_plugin_metrics.
-foa_add_test(NAME geometric_test SOURCES geometric_test.cc LIBS foa_plugin_geometric)
-foa_add_test(NAME line_two_approx_assigner_test SOURCES line_two_approx_assigner_test.cc
-             LIBS foa_plugin_line foa_plugin_exact foa_plugin_metrics)
-foa_add_test(NAME line_greedy_assigner_test SOURCES line_greedy_assigner_test.cc
-             LIBS foa_plugin_line_greedy foa_plugin_line foa_plugin_exact foa_plugin_metrics)
-foa_add_test(NAME match_assign_assigner_test SOURCES match_assign_assigner_test.cc
-             LIBS foa_plugin_match_assign foa_plugin_line foa_plugin_exact foa_plugin_metrics)
-foa_add_test(NAME line_ptas_assigner_test SOURCES line_ptas_assigner_test.cc
-             LIBS foa_plugin_line_ptas foa_plugin_line foa_plugin_exact foa_plugin_metrics)
-foa_add_test(NAME circle_assigner_test SOURCES circle_assigner_test.cc
-             LIBS foa_plugin_circle foa_plugin_exact foa_plugin_metrics)
-foa_add_test(NAME lagrangian_assigner_test SOURCES lagrangian_assigner_test.cc
-             LIBS foa_plugin_lagrangian foa_plugin_exact)
-foa_add_test(NAME lp_prices_test SOURCES lp_prices_test.cc LIBS foa_plugin_lagrangian)
 foa_add_test(NAME switch_cost_test SOURCES switch_cost_test.cc LIBS foa::plugins)
 foa_add_test(NAME attention_planner_test SOURCES attention_planner_test.cc LIBS foa::plugins)

@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
-#include "builtins.h"
 #include "foa/assigner.h"
 #include "foa/geometry.h"
+#include "foa/plugins/builtins.h"
 #include "foa/registry.h"
 #include "foa/testing/random_instances.h"
 #include "geometric_instances.h"

@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "builtins.h"
 #include "foa/input_error.h"
+#include "foa/plugins/builtins.h"
 #include "foa/testing/random_instances.h"
 
 namespace foa {

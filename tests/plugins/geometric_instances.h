@@ -17,17 +17,17 @@
 #include <span>
 #include <vector>
 
-#include "exact/exact_assigner.h"
 #include "foa/assigner.h"
 #include "foa/candidate_set.h"
 #include "foa/geometry.h"
+#include "foa/plugins/exact/exact_assigner.h"
+#include "foa/plugins/metrics/range_gdop_metric.h"
+#include "foa/plugins/metrics/stereo_metric.h"
 #include "foa/scene.h"
 #include "foa/target_belief.h"
 #include "foa/testing/assigner_conformance.h"
 #include "foa/testing/random_instances.h"
 #include "foa/valid_track_builder.h"
-#include "metrics/range_gdop_metric.h"
-#include "metrics/stereo_metric.h"
 
 namespace foa::plugins::testing {
 
@@ -202,6 +202,16 @@ inline void ExpectConformanceForBothObjectives(const Assigner& assigner,
   ::foa::testing::ExpectAssignerConformance(assigner, problem);
   problem.objective = Objective::kMaxTracks;
   ::foa::testing::ExpectAssignerConformance(assigner, problem);
+}
+
+// ExpectConformanceForBothObjectives() on eight random line scenes, seeds
+// first_seed to first_seed + 7: 1 to 3 targets, 2n to 2n + 2 cameras.
+inline void ExpectConformanceOnRandomLines(const Assigner& assigner, std::uint64_t first_seed) {
+  for (std::uint64_t seed = first_seed; seed < first_seed + 8; ++seed) {
+    const int targets = 1 + static_cast<int>(seed % 3);
+    const int cameras = 2 * targets + static_cast<int>(seed % 3);
+    ExpectConformanceForBothObjectives(assigner, RandomLineInstance(cameras, targets, seed));
+  }
 }
 
 inline AssignmentResult SolveInstance(const Assigner& assigner, const GeometricInstance& instance) {

@@ -11,10 +11,10 @@
 #include <span>
 #include <string>
 
-#include "builtins.h"
 #include "foa/error_metric.h"
 #include "foa/input_error.h"
 #include "foa/io/commands.h"
+#include "foa/plugins/builtins.h"
 #include "foa/posterior_covariance_metric.h"
 #include "foa/registry.h"
 

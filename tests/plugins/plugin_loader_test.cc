@@ -3,7 +3,7 @@
 // metric by hand and through the conformance kit, its assigner through the
 // assigner kit, the logger hand-over, plugins of metrics alone and of
 // assigners alone, and each way a load is refused.
-#include "loader/plugin_loader.h"
+#include "foa/plugins/loader/plugin_loader.h"
 
 #include <gtest/gtest.h>
 #include <spdlog/sinks/ringbuffer_sink.h>
@@ -16,12 +16,12 @@
 #include <string>
 #include <vector>
 
-#include "builtins.h"
 #include "foa/assigner.h"
 #include "foa/error_metric.h"
 #include "foa/input_error.h"
 #include "foa/logger.h"
 #include "foa/plugin_api.h"
+#include "foa/plugins/builtins.h"
 #include "foa/testing/assigner_conformance.h"
 #include "foa/testing/metric_conformance.h"
 #include "foa/testing/random_instances.h"

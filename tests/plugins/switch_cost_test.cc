@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "builtins.h"
 #include "foa/assigner.h"
+#include "foa/plugins/builtins.h"
 #include "foa/registry.h"
 #include "foa/testing/assigner_conformance.h"
 #include "foa/testing/brute_force.h"

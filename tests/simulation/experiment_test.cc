@@ -16,18 +16,18 @@
 #include <string>
 #include <vector>
 
-#include "circle/circle_assignment.h"
-#include "exact/exact_assigner.h"
 #include "foa/check.h"
 #include "foa/input_error.h"
 #include "foa/io/text_file.h"
+#include "foa/plugins/circle/circle_assignment.h"
+#include "foa/plugins/exact/exact_assigner.h"
+#include "foa/plugins/metrics/range_gdop_metric.h"
+#include "foa/plugins/metrics/stereo_metric.h"
 #include "foa/simulation/circle_experiment.h"
 #include "foa/simulation/common_random_numbers.h"
 #include "foa/simulation/line_experiment.h"
 #include "foa/simulation/region.h"
 #include "foa/valid_track_builder.h"
-#include "metrics/range_gdop_metric.h"
-#include "metrics/stereo_metric.h"
 
 namespace foa::simulation {
 namespace {

@@ -95,6 +95,10 @@ struct AssignerTraits {
   }
 };
 
+// The most threads any stage of foa takes (AssignmentProblem::num_threads,
+// ValidTrackBuilder, FilterBank): more than a machine has cores is a typo.
+inline constexpr int kMaxThreads = 1024;
+
 struct AssignmentProblem {
   const CandidateSet& candidates;
   Objective objective = Objective::kMaxTracks;
@@ -109,7 +113,8 @@ struct AssignmentProblem {
   // Prove how far the answer may be from the optimum (header): fills
   // result.certificate and stats.upper_bound, lower_bound and gap.
   bool bound = false;
-  // Threads solving the components of a decomposable assigner, >= 1.
+  // Threads solving the components of a decomposable assigner, in [1,
+  // kMaxThreads].
   int num_threads = 1;
   // In [0, kMaxTrackError]: a target keeping its track of `initial` costs
   // this much less (header). Needs an assigner without traits.needs_scene.

@@ -1,8 +1,6 @@
 #include "foa/io/commands.h"
 
 #include <algorithm>
-#include <array>
-#include <charconv>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -240,77 +238,10 @@ std::string ListMetrics(const MetricRegistry& metrics) {
   return text;
 }
 
-double ParseNumberOption(std::string_view option, std::string_view text) {
-  double value = 0;
-  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (error != std::errc() || end != text.data() + text.size()) {
-    FailOption(option, "must be a number, got '" + internal::Printable(text) + "'");
-  }
-  return value;
-}
-
-int ParseIntegerOption(std::string_view option, std::string_view text) {
-  int value = 0;
-  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (error == std::errc::result_out_of_range) {
-    FailOption(option, "'" + internal::Printable(text) + "' is too large");
-  }
-  if (error != std::errc() || end != text.data() + text.size()) {
-    FailOption(option, "must be an integer, got '" + internal::Printable(text) + "'");
-  }
-  return value;
-}
-
-int ParseIntegerOption(std::string_view option, std::string_view text, int min, int max) {
-  const int value = ParseIntegerOption(option, text);
-  if (value < min || value > max) {
-    FailOption(option, "must be an integer in [" + std::to_string(min) + ", " +
-                           std::to_string(max) + "], got " + std::to_string(value));
-  }
-  return value;
-}
-
 std::string JoinNames(const std::vector<std::string>& names) {
   std::string joined;
   for (const std::string& name : names) joined += (joined.empty() ? "" : ", ") + name;
   return joined;
-}
-
-namespace {
-
-// Plain decimal digits (no sign) that fit `Integer`; otherwise "<what> in
-// [0, <max>], got '<text>'".
-template <typename Integer>
-Integer ParseDigitsOption(std::string_view option, std::string_view text, std::string_view what) {
-  Integer value = 0;
-  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (text.empty() || text[0] == '-' || error != std::errc() || end != text.data() + text.size()) {
-    FailOption(option, std::string(what) + " in [0, " +
-                           std::to_string(std::numeric_limits<Integer>::max()) + "], got '" +
-                           internal::Printable(text) + "'");
-  }
-  return value;
-}
-
-}  // namespace
-
-std::uint64_t ParseSeedOption(std::string_view option, std::string_view text) {
-  return ParseDigitsOption<std::uint64_t>(option, text, "must be an integer");
-}
-
-std::int64_t ParseByteCountOption(std::string_view option, std::string_view text) {
-  return ParseDigitsOption<std::int64_t>(option, text, "must be a number of bytes, an integer");
-}
-
-spdlog::level::level_enum ParseLogLevel(std::string_view option, std::string_view text) {
-  // In spdlog's order: level_enum(i) is kLevels[i].
-  static constexpr std::array<std::string_view, 7> kLevels = {"trace", "debug",    "info", "warn",
-                                                              "error", "critical", "off"};
-  for (std::size_t i = 0; i < kLevels.size(); ++i) {
-    if (text == kLevels[i]) return static_cast<spdlog::level::level_enum>(i);
-  }
-  FailOption(option, "unknown level '" + internal::Printable(text) +
-                         "' (known: trace, debug, info, warn, error, critical, off)");
 }
 
 std::string OneLine(std::string_view message) {

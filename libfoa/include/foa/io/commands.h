@@ -6,21 +6,19 @@
 //   foa::plugins::RegisterBuiltins(metrics, assigners);
 //   foa::io::SolveOptions options;
 //   options.instance_path = "scene.json";
-//   options.threshold = foa::io::ParseNumberOption("--threshold", "2.5");
+//   options.threshold = 2.5;
 //   foa::io::SolveOutcome outcome = foa::io::Solve(options, metrics, assigners);
 //   std::cout << outcome.json;
 //
 // Warnings:
-//  1. Bad input — the instance, the warm start, an option value, an unknown
-//     name — throws foa::InputError whose location is the JSON pointer or the
+//  1. Bad input — the instance, the warm start, an option out of range, an
+//     unknown name — throws foa::InputError whose location is the JSON pointer or the
 //     option ("--threshold"); the application prints what() as one line
 //     (OneLine) and exits with status 2. A broken invariant
 //     (foa::InvariantError) is a bug: exit status 1.
 //  2. Solve() writes no file: the caller decides where the JSON goes
 //     (stdout, or WriteTextFileAtomically()).
 #pragma once
-
-#include <spdlog/common.h>
 
 #include <cstdint>
 #include <limits>
@@ -35,9 +33,6 @@
 #include "foa/registry.h"
 
 namespace foa::io {
-
-// The most worker threads --threads accepts.
-inline constexpr int kMaxThreads = 1024;
 
 // What `foa solve` was asked; the defaults are the command line's.
 struct SolveOptions {
@@ -92,20 +87,6 @@ SolveOutcome Solve(const SolveOptions& options, const MetricRegistry& metrics,
 std::string ListAssigners(const AssignerRegistry& assigners);
 // Text for `foa metrics`: every registered metric with its description.
 std::string ListMetrics(const MetricRegistry& metrics);
-
-// The value of a numeric option: a decimal number, "inf" allowed; anything
-// else is InputError("command line", option, ...). Ranges are Solve()'s.
-double ParseNumberOption(std::string_view option, std::string_view text);
-// The value of an integer option (an int).
-int ParseIntegerOption(std::string_view option, std::string_view text);
-// The same, in [min, max]: "must be an integer in [min, max], got TEXT".
-int ParseIntegerOption(std::string_view option, std::string_view text, int min, int max);
-// A seed: decimal digits, 0 to 2^64 - 1.
-std::uint64_t ParseSeedOption(std::string_view option, std::string_view text);
-// A number of bytes: decimal digits, 0 to 2^63 - 1.
-std::int64_t ParseByteCountOption(std::string_view option, std::string_view text);
-// trace, debug, info, warn, error, critical or off.
-spdlog::level::level_enum ParseLogLevel(std::string_view option, std::string_view text);
 
 // "a, b, c": names for a help text or a message.
 std::string JoinNames(const std::vector<std::string>& names);
