@@ -9,9 +9,11 @@ add_library(foa_bench_runs STATIC
   runs/assign_benchmark.cc
   runs/benchmark_timing.cc
   runs/circle_benchmark.cc
+  runs/city_scene.cc
   runs/line_benchmark.cc
   runs/metric_benchmark.cc
   runs/particle_filter_benchmark.cc
+  runs/scale_benchmark.cc
 )
 target_include_directories(foa_bench_runs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(foa_bench_runs PUBLIC foa::plugins foa::filters)

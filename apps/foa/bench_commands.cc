@@ -14,6 +14,7 @@
 #include "runs/line_benchmark.h"
 #include "runs/metric_benchmark.h"
 #include "runs/particle_filter_benchmark.h"
+#include "runs/scale_benchmark.h"
 
 namespace {
 
@@ -27,6 +28,7 @@ struct BenchOptions {
   std::string scenario;  // empty: the embedded default
   int demo_steps = 0;    // 0: the scenario's
   foa::bench::AssignBenchmarkOptions assign;
+  foa::bench::ScaleBenchmarkOptions scale;
   std::string objective = "min-error";
   double gap = 1e-3;
 };
@@ -71,6 +73,45 @@ nlohmann::ordered_json BenchAssign(const BenchOptions& options,
           {"assigners", rows}};
 }
 
+// `foa bench scale`: per size and assigner, the stages of one decision and
+// the memory; then, per assigner, how the decision time grows from one size
+// to the next.
+nlohmann::ordered_json BenchScale(const BenchOptions& options, const foa::MetricRegistry& metrics,
+                                  const foa::AssignerRegistry& assigners) {
+  const foa::bench::ScaleBenchmarkResult result =
+      foa::bench::RunScaleBenchmark(options.scale, metrics, assigners);
+  nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+  nlohmann::ordered_json growth = nlohmann::ordered_json::array();
+  const std::size_t per_size = options.scale.assigners.size();
+  for (std::size_t i = 0; i < result.rows.size(); ++i) {
+    const foa::bench::ScaleRow& row = result.rows[i];
+    rows.push_back({{"cameras", row.cameras},
+                    {"targets", row.targets},
+                    {"candidates", row.candidates},
+                    {"assigner", row.assigner},
+                    {"tracks", row.tracks},
+                    {"build_seconds", row.build_seconds},
+                    {"metric_seconds", row.metric_seconds},
+                    {"assign_seconds", row.assign_seconds},
+                    {"decision_seconds", row.decision_seconds()},
+                    {"cpu_seconds", row.cpu_seconds},
+                    {"peak_rss_bytes", row.peak_rss_bytes}});
+    if (i >= per_size) {
+      const foa::bench::ScaleRow& smaller = result.rows[i - per_size];
+      growth.push_back({{"assigner", row.assigner},
+                        {"from_cameras", smaller.cameras},
+                        {"to_cameras", row.cameras},
+                        {"decision_ratio", row.decision_seconds() / smaller.decision_seconds()}});
+    }
+  }
+  return {{"processor", result.processor},
+          {"metric", options.scale.metric},
+          {"threshold", options.scale.threshold},
+          {"threads", options.scale.num_threads},
+          {"rows", rows},
+          {"growth", growth}};
+}
+
 // `foa bench demo`: RunDemo() without pictures; steps per second count one
 // step of every strategy's world together, as the demo's goal does.
 // `log_level_given`: whether --log-level was on the command line.
@@ -113,7 +154,8 @@ nlohmann::ordered_json BenchDemo(const BenchOptions& options, bool log_level_giv
 }  // namespace
 
 std::function<std::string(std::optional<std::int64_t>)> AddBenchCommands(
-    CLI::App* app, CLI::App** bench, const foa::AssignerRegistry& assigners) {
+    CLI::App* app, CLI::App** bench, const foa::MetricRegistry& metrics,
+    const foa::AssignerRegistry& assigners) {
   auto options = std::make_shared<BenchOptions>();
   *bench = app->add_subcommand("bench", "Run a benchmark and print one JSON object");
   (*bench)->require_subcommand(1);
@@ -155,6 +197,31 @@ std::function<std::string(std::optional<std::int64_t>)> AddBenchCommands(
   demo->add_option("--threads", options->threads,
                    "Threads: the worlds side by side, then the builder, 1 to 1024 (default 1)")
       ->check(IntegerIn(1, 1024));
+  CLI::App* scale = (*bench)->add_subcommand(
+      "scale",
+      "One decision (builder, metric, assignment) on city-density scenes of 10^2 to 10^5 "
+      "cameras and a quarter as many targets, per assigner, with the memory and the growth");
+  foa::bench::ScaleBenchmarkOptions& s = options->scale;
+  scale
+      ->add_option("--cameras", s.cameras,
+                   "Comma-separated sizes, ascending, each 4 to 10^6 (default "
+                   "100,1000,10000,100000)")
+      ->delimiter(',')
+      ->check(IntegerIn(4, 1'000'000));
+  scale
+      ->add_option("--assigners", s.assigners, "Comma-separated assigners (default greedy,2-local)")
+      ->delimiter(',');
+  scale->add_option("--metric", s.metric, "Error metric (default posterior-det)");
+  scale
+      ->add_option("--threshold", s.threshold,
+                   "delta_0 > 0, the metric's unit (default 3: about 70 pairs a target)")
+      ->check(NumberIn({0, true}, {kInfinity, false}));
+  scale
+      ->add_option("--threads", s.num_threads,
+                   "Builder and assigner threads, 1 to 1024 (default 1)")
+      ->check(IntegerIn(1, 1024));
+  scale->add_option("--seed", s.seed, "Seed of the scenes (default 1)")
+      ->check(Digits<std::uint64_t>());
   CLI::App* assign = (*bench)->add_subcommand(
       "assign",
       "Assigners side by side on a generated instance: tracks, total error, proven gap "
@@ -195,10 +262,12 @@ std::function<std::string(std::optional<std::int64_t>)> AddBenchCommands(
         ->check(Digits<std::uint64_t>());
   }
 
-  return [app, options, pf, metric, line, circle, demo, assign,
+  return [app, options, pf, metric, line, circle, demo, assign, scale, &metrics,
           &assigners](std::optional<std::int64_t> max_input_bytes) -> std::string {
     nlohmann::ordered_json out;
-    if (assign->parsed()) {
+    if (scale->parsed()) {
+      out = BenchScale(*options, metrics, assigners);
+    } else if (assign->parsed()) {
       out = BenchAssign(*options, assigners);
     } else if (demo->parsed()) {
       const CLI::Option* log_level = app->get_option_no_throw("--log-level");

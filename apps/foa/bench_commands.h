@@ -1,7 +1,7 @@
-// `foa bench pf|metric|line|circle|demo|assign`: the benchmarks whose
+// `foa bench pf|metric|line|circle|demo|assign|scale`: the benchmarks whose
 // figures docs/PERFORMANCE.md quotes, each printing one JSON object on
 // stdout. The timed routines live in bench/runs/ (particle filter, metric,
-// line, circle, assign) and the demo times its own parts
+// line, circle, assign, scale) and the demo times its own parts
 // (foa/simulation/demo.h); this only wires the options.
 #pragma once
 
@@ -16,7 +16,9 @@
 // Adds the `bench` command and its subcommands to `app`. After parsing,
 // the returned function runs the chosen benchmark and returns its JSON line
 // (`demo` reads its scenario file with at most the bytes it is given);
-// it is only to be called when `bench` was parsed. `assign` runs the
-// assigners of `assigners`, which must outlive the returned function.
+// it is only to be called when `bench` was parsed. `assign` and `scale` run
+// the names of `metrics` and `assigners`, which must outlive the returned
+// function.
 std::function<std::string(std::optional<std::int64_t> max_input_bytes)> AddBenchCommands(
-    CLI::App* app, CLI::App** bench, const foa::AssignerRegistry& assigners);
+    CLI::App* app, CLI::App** bench, const foa::MetricRegistry& metrics,
+    const foa::AssignerRegistry& assigners);

@@ -169,7 +169,7 @@ int Run(int argc, char** argv) {
   const auto run_experiment =
       AddExperimentCommand(&app, &experiment, metrics, assigners, &plugin_paths);
   CLI::App* bench = nullptr;
-  const auto run_bench = AddBenchCommands(&app, &bench, assigners);
+  const auto run_bench = AddBenchCommands(&app, &bench, metrics, assigners);
 
   try {
     app.parse(argc, argv);

@@ -115,6 +115,25 @@ TEST_F(FoaTest, BenchDemoSilencesTheFiltersWarnings) {
   EXPECT_EQ(quiet.Json()["steps"], 30);
 }
 
+TEST_F(FoaTest, BenchScaleGivesEverySizeAndItsGrowth) {
+  const Outcome run =
+      Run({"bench", "scale", "--cameras", "40,400", "--assigners", "greedy", "--threshold", "1"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const nlohmann::json json = run.Json();
+  ASSERT_EQ(json["rows"].size(), 2u);
+  EXPECT_EQ(json["rows"][0]["cameras"], 40);
+  EXPECT_EQ(json["rows"][1]["targets"], 100);
+  const double small = json["rows"][0]["decision_seconds"];
+  const double large = json["rows"][1]["decision_seconds"];
+  EXPECT_DOUBLE_EQ(json["rows"][1]["decision_seconds"].get<double>(),
+                   json["rows"][1]["build_seconds"].get<double>() +
+                       json["rows"][1]["assign_seconds"].get<double>());
+  ASSERT_EQ(json["growth"].size(), 1u);  // from 40 to 400 cameras
+  EXPECT_EQ(json["growth"][0]["from_cameras"], 40);
+  EXPECT_DOUBLE_EQ(json["growth"][0]["decision_ratio"].get<double>(), large / small);
+  EXPECT_FALSE(json["processor"].get<std::string>().empty());
+}
+
 TEST_F(FoaTest, BenchOptionsOutOfRangeAreOneLineErrors) {
   for (const std::vector<std::string>& arguments :
        {std::vector<std::string>{"bench", "pf", "--particles", "0"},
@@ -124,6 +143,10 @@ TEST_F(FoaTest, BenchOptionsOutOfRangeAreOneLineErrors) {
         {"bench", "metric", "--seed", "-1"},
         {"bench", "line", "--targets", "0"},
         {"bench", "circle", "--targets", "100000000"},
+        {"bench", "scale", "--cameras", "400,40"},
+        {"bench", "scale", "--cameras", "3"},
+        {"bench", "scale", "--threshold", "0"},
+        {"bench", "scale", "--assigners", "nonesuch"},
         {"bench"}}) {
     const Outcome run = Run(arguments);
     EXPECT_EQ(run.exit_code, 2) << arguments.back();

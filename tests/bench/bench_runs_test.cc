@@ -12,12 +12,15 @@
 #include "foa/plugins/builtins.h"
 #include "foa/plugins/metrics/particle_expected_metric.h"
 #include "foa/registry.h"
+#include "foa/valid_track_builder.h"
 #include "runs/assign_benchmark.h"
 #include "runs/benchmark_timing.h"
 #include "runs/circle_benchmark.h"
+#include "runs/city_scene.h"
 #include "runs/line_benchmark.h"
 #include "runs/metric_benchmark.h"
 #include "runs/particle_filter_benchmark.h"
+#include "runs/scale_benchmark.h"
 
 namespace foa::bench {
 namespace {
@@ -141,6 +144,72 @@ TEST(AssignBenchmarkTest, CertifiesEveryRowOfTheNearestFamily) {
   }
   options.assigners = {"no-such"};
   EXPECT_THROW(RunAssignBenchmark(options, assigners), InputError);
+}
+
+TEST(CitySceneTest, HasTheDocumentedCountsInsideItsSquare) {
+  const CityScene city = MakeCityScene(400, 3);
+  EXPECT_DOUBLE_EQ(city.side, std::sqrt(500.0 * 400));  // 500 m^2 a camera
+  ASSERT_EQ(city.scene.num_sensors(), 400);
+  EXPECT_EQ(city.scene.occluders.size(), 10u);  // one building per 40 cameras
+  ASSERT_EQ(city.beliefs.size(), 100u);
+  for (const Sensor& camera : city.scene.sensors) {
+    EXPECT_EQ(camera.max_range, 80.0);
+    EXPECT_GE(camera.position.minCoeff(), 0.0);
+    EXPECT_LE(camera.position.maxCoeff(), city.side);
+  }
+  for (const TargetBelief& belief : city.beliefs) {
+    ASSERT_TRUE(belief.covariance.has_value());
+    EXPECT_EQ(*belief.covariance, Mat2::Identity() * 4.0);  // 2 m standard deviation
+  }
+}
+
+TEST(ScaleBenchmarkTest, EachRowIsOnePlanOnItsCityScene) {
+  const plugins::BuiltinRegistries& builtins = plugins::Builtins();
+  ScaleBenchmarkOptions options;
+  options.cameras = {40, 400};
+  options.threshold = 1.0;
+  const ScaleBenchmarkResult result =
+      RunScaleBenchmark(options, builtins.metrics, builtins.assigners);
+  ASSERT_EQ(result.rows.size(), 4u);  // two sizes, greedy and 2-local each
+  EXPECT_FALSE(result.processor.empty());
+  long long peak = 0;
+  for (std::size_t i = 0; i < result.rows.size(); ++i) {
+    const ScaleRow& row = result.rows[i];
+    SCOPED_TRACE(row.assigner + " at " + std::to_string(row.cameras));
+    EXPECT_EQ(row.cameras, options.cameras[i / 2]);
+    EXPECT_EQ(row.assigner, options.assigners[i % 2]);
+    // The oracle: the builder itself on the same scene and metric.
+    const CityScene city = MakeCityScene(row.cameras, options.seed);
+    ValidTrackBuilder::Options builder;
+    builder.threshold = options.threshold;
+    const CandidateSet candidates = ValidTrackBuilder(builder).Build(
+        city.scene, city.beliefs, *builtins.metrics.Create(options.metric));
+    EXPECT_EQ(row.targets, row.cameras / 4);
+    EXPECT_EQ(row.candidates, candidates.size());
+    EXPECT_GT(row.tracks, 0);
+    EXPECT_LE(row.tracks, row.targets);
+    EXPECT_GE(row.build_seconds, 0.0);
+    EXPECT_TRUE(IsPositiveTime(row.metric_seconds));
+    EXPECT_TRUE(IsPositiveTime(row.assign_seconds));
+    EXPECT_DOUBLE_EQ(row.decision_seconds(), row.build_seconds + row.assign_seconds);
+    EXPECT_TRUE(IsPositiveTime(row.cpu_seconds));
+    EXPECT_GE(row.peak_rss_bytes, peak);  // a peak so far never falls
+    peak = row.peak_rss_bytes;
+  }
+  // 2-local starts from greedy's answer and only adds tracks.
+  for (std::size_t i = 0; i < result.rows.size(); i += 2) {
+    EXPECT_GE(result.rows[i + 1].tracks, result.rows[i].tracks);
+  }
+}
+
+TEST(ScaleBenchmarkTest, RefusesSizesOutOfOrderAndUnknownNames) {
+  const plugins::BuiltinRegistries& builtins = plugins::Builtins();
+  ScaleBenchmarkOptions options;
+  options.cameras = {400, 40};
+  EXPECT_THROW(RunScaleBenchmark(options, builtins.metrics, builtins.assigners), InputError);
+  options.cameras = {40};
+  options.assigners = {"no-such-assigner"};
+  EXPECT_THROW(RunScaleBenchmark(options, builtins.metrics, builtins.assigners), InputError);
 }
 
 }  // namespace
