@@ -12,8 +12,7 @@ set(FOA_PLUGIN_FOLDERS metrics greedy two_local three_local exact lagrangian loa
 set(foa_core_targets foa_core foa_io)
 set(foa_filters_targets foa_filters)
 set(foa_plugins_targets foa_plugins)
-set(foa_simulation_targets foa_simulation foa_simulation_world foa_simulation_pictures
-    foa_simulation_demo foa_simulation_experiment)
+set(foa_simulation_targets ${FOA_SIMULATION_TARGETS})  # simulation/CMakeLists.txt
 foreach(folder IN LISTS FOA_PLUGIN_FOLDERS)
   list(APPEND foa_plugins_targets foa_plugin_${folder})
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/plugins/${folder}/
@@ -32,8 +31,12 @@ foreach(component core filters plugins simulation)
 endforeach()
 
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/libfoa/include/ ${PROJECT_SOURCE_DIR}/filters/include/
-                  ${PROJECT_SOURCE_DIR}/simulation/include/
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# Each simulation folder's public headers; src/internal/ stays behind.
+foreach(library IN LISTS FOA_SIMULATION_LIBRARIES)
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/simulation/${library}/include/
+          DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+endforeach()
 install(FILES ${PROJECT_SOURCE_DIR}/plugins/builtins.h
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/foa/plugins)
 if(TARGET foa_cli)

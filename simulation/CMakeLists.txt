@@ -3,15 +3,19 @@
 # the demo, the paper's experiments, and their pictures (cairo). The apps
 # only parse flags and print; everything here has tests.
 #
-# Four libraries, one per concern, so a test links what it needs:
-#   foa_simulation_world       truth, noise, regions, output folders, YAML access
-#   foa_simulation_pictures    PNG/SVG snapshots, charts, histograms
-#   foa_simulation_demo        the plane-scattered camera demo (paper 3.5.1)
-#   foa_simulation_experiment  the line and circle experiments (3.2.3, 3.3.1)
-# and foa::simulation, all four.
+# One folder, and one library, a job; each folder's include/ holds its public
+# headers (foa/simulation/...), its src/ the rest:
+#   world        foa::simulation_world        truth, noise, regions, output folders
+#   charts       foa::simulation_charts       PNG/SVG snapshots, charts, histograms
+#   scenarios    foa::simulation_scenarios    the demo's YAML scenario, YAML access
+#   demo         foa::simulation_demo         the plane-scattered camera demo (paper 3.5.1)
+#   experiments  foa::simulation_experiments  the line and circle experiments (3.2.3, 3.3.1)
+# and foa::simulation, all of them.
 find_package(yaml-cpp REQUIRED)
 pkg_check_modules(FOA_CAIRO REQUIRED IMPORTED_TARGET GLOBAL cairo)
 
+# foa_add_simulation_library(<name> <sources>...): foa_simulation_<name>, alias
+# foa::simulation_<name>, from the folder <name>.
 function(foa_add_simulation_library name)
   add_library(foa_simulation_${name} ${ARGN})
   add_library(foa::simulation_${name} ALIAS foa_simulation_${name})
@@ -23,47 +27,17 @@ function(foa_add_simulation_library name)
   foa_set_warnings(foa_simulation_${name})
 endfunction()
 
-foa_add_simulation_library(world
-  src/common_random_numbers.cc
-  src/output_folder.cc
-  src/progress.cc
-  src/region.cc
-  src/trajectory.cc
-  src/yaml_reader.cc)
-target_link_libraries(foa_simulation_world PUBLIC foa::core foa::io PRIVATE yaml-cpp)
-
-foa_add_simulation_library(pictures src/pictures.cc)
-target_link_libraries(foa_simulation_pictures PUBLIC foa_simulation_world
-                      PRIVATE PkgConfig::FOA_CAIRO)
-
-# The default demo scenario is compiled in from scenarios/demo.yaml, so the
-# binary and the shipped file cannot disagree.
-set(FOA_DEFAULT_SCENARIO ${PROJECT_SOURCE_DIR}/scenarios/demo.yaml)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${FOA_DEFAULT_SCENARIO})
-file(READ ${FOA_DEFAULT_SCENARIO} FOA_DEFAULT_SCENARIO_TEXT)
-configure_file(src/default_scenario.cc.in ${CMAKE_CURRENT_BINARY_DIR}/default_scenario.cc @ONLY)
-
-foa_add_simulation_library(demo
-  src/demo_scenario.cc
-  ${CMAKE_CURRENT_BINARY_DIR}/default_scenario.cc
-  src/demo.cc
-  src/demo_report.cc)
-target_link_libraries(foa_simulation_demo
-  PUBLIC foa_simulation_world foa_simulation_pictures foa::filters foa::plugins
-  PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
-
-foa_add_simulation_library(experiment
-  src/experiment.cc
-  src/experiment_circle.cc
-  src/experiment_line.cc
-  src/experiment_rules.cc
-  src/experiment_scenario.cc)
-target_link_libraries(foa_simulation_experiment
-  PUBLIC foa_simulation_world foa_simulation_pictures foa::filters foa::plugins
-  PRIVATE yaml-cpp nlohmann_json::nlohmann_json fmt::fmt)
+set(FOA_SIMULATION_LIBRARIES world charts scenarios demo experiments)
+foreach(library IN LISTS FOA_SIMULATION_LIBRARIES)
+  add_subdirectory(${library})
+endforeach()
 
 add_library(foa_simulation INTERFACE)
 add_library(foa::simulation ALIAS foa_simulation)
 set_target_properties(foa_simulation PROPERTIES EXPORT_NAME simulation)
-target_link_libraries(foa_simulation INTERFACE foa_simulation_world foa_simulation_pictures
-                      foa_simulation_demo foa_simulation_experiment)
+list(TRANSFORM FOA_SIMULATION_LIBRARIES PREPEND foa_simulation_ OUTPUT_VARIABLE libraries)
+target_link_libraries(foa_simulation INTERFACE ${libraries})
+# For the install (cmake/FoaInstall.cmake): the folders, the umbrella and
+# its parts.
+set(FOA_SIMULATION_LIBRARIES ${FOA_SIMULATION_LIBRARIES} PARENT_SCOPE)
+set(FOA_SIMULATION_TARGETS foa_simulation ${libraries} PARENT_SCOPE)

@@ -1,14 +1,15 @@
 # Tests of foa::simulation, one executable per unit.
-foa_add_test(NAME world_test SOURCES world_test.cc LIBS foa::simulation_world)
+set(FOA_SIMULATION_DIR ${PROJECT_SOURCE_DIR}/simulation)
+foa_add_test(NAME world_test SOURCES world_test.cc
+             LIBS foa::simulation_world foa::simulation_scenarios)
 target_link_libraries(world_test PRIVATE yaml-cpp)
-target_include_directories(world_test PRIVATE ${PROJECT_SOURCE_DIR}/simulation/src)
+target_include_directories(world_test PRIVATE ${FOA_SIMULATION_DIR}/scenarios/src)
 foa_add_test(NAME pictures_test SOURCES pictures_test.cc
-             LIBS foa::simulation_pictures PkgConfig::FOA_CAIRO)
-target_include_directories(pictures_test PRIVATE ${PROJECT_SOURCE_DIR}/simulation/src)
+             LIBS foa::simulation_charts PkgConfig::FOA_CAIRO)
 foa_add_test(NAME demo_scenario_test SOURCES demo_scenario_test.cc LIBS foa::simulation_demo)
 target_compile_definitions(demo_scenario_test PRIVATE
   FOA_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 foa_add_test(NAME demo_test SOURCES demo_test.cc
              LIBS foa::simulation_demo nlohmann_json::nlohmann_json)
 foa_add_test(NAME experiment_test SOURCES experiment_test.cc
-             LIBS foa::simulation_experiment nlohmann_json::nlohmann_json)
+             LIBS foa::simulation_experiments nlohmann_json::nlohmann_json)

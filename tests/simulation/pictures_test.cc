@@ -2,8 +2,6 @@
 // cairo and probed pixel by pixel at places computed by hand from the
 // documented layout (simulation/src/internal/picture_style.h) and
 // transforms.
-#include "foa/simulation/pictures.h"
-
 #include <cairo.h>
 #include <gtest/gtest.h>
 
@@ -18,9 +16,11 @@
 #include <utility>
 #include <vector>
 
+#include "foa/simulation/charts.h"
+
 // The private style header (colours, layout, ticks) by its path in the tree.
 #include "foa/check.h"
-#include "internal/picture_style.h"
+#include "foa/simulation/chart_style.h"
 
 namespace foa::simulation {
 namespace {

@@ -1,5 +1,3 @@
-#include "foa/simulation/pictures.h"
-
 #include <cairo-svg.h>
 #include <cairo.h>
 
@@ -18,7 +16,8 @@
 #include <vector>
 
 #include "foa/check.h"
-#include "internal/picture_style.h"
+#include "foa/simulation/chart_style.h"
+#include "foa/simulation/charts.h"
 
 namespace foa::simulation {
 

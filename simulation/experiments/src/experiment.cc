@@ -13,9 +13,9 @@
 #include "foa/candidate_track.h"
 #include "foa/check.h"
 #include "foa/input_error.h"
+#include "foa/simulation/charts.h"
 #include "foa/simulation/circle_experiment.h"
 #include "foa/simulation/line_experiment.h"
-#include "foa/simulation/pictures.h"
 
 namespace foa::simulation {
 namespace {
