@@ -4,13 +4,22 @@
 # only parse flags and print; everything here has tests.
 #
 # One folder, and one library, a job; each folder's include/ holds its public
-# headers (foa/simulation/...), its src/ the rest:
-#   world        foa::simulation_world        truth, noise, regions, output folders
-#   charts       foa::simulation_charts       PNG/SVG snapshots, charts, histograms
-#   scenarios    foa::simulation_scenarios    the demo's YAML scenario, YAML access
-#   demo         foa::simulation_demo         the plane-scattered camera demo (paper 3.5.1)
-#   experiments  foa::simulation_experiments  the line and circle experiments (3.2.3, 3.3.1)
-# and foa::simulation, all of them.
+# headers (foa/simulation/...), its src/ the rest, and src/internal/ the
+# private headers, which are not installed. Dependencies point one way, down
+# this list:
+#   charts         foa::simulation_charts         the chart kit: canvas, axes, ticks,
+#                                                 line charts, histograms (cairo)
+#   world          foa::simulation_world          truth, noise, regions, output folders,
+#                                                 progress
+#   scene_drawing  foa::simulation_scene_drawing  the scene snapshot (charts, world)
+#   scenarios      foa::simulation_scenarios      the YAML scenario files of the demo and
+#                                                 the experiments (world)
+#   demo           foa::simulation_demo           the plane-scattered camera demo, paper
+#                                                 3.5.1 (scenarios, scene_drawing)
+#   experiments    foa::simulation_experiments    the line and circle experiments, 3.2.3
+#                                                 and 3.3.1 (scenarios, charts)
+# and foa::simulation, all of them. The chart kit and the world know nothing
+# of each other; nothing but demo and experiments knows foa::plugins.
 find_package(yaml-cpp REQUIRED)
 pkg_check_modules(FOA_CAIRO REQUIRED IMPORTED_TARGET GLOBAL cairo)
 
@@ -27,7 +36,7 @@ function(foa_add_simulation_library name)
   foa_set_warnings(foa_simulation_${name})
 endfunction()
 
-set(FOA_SIMULATION_LIBRARIES world charts scenarios demo experiments)
+set(FOA_SIMULATION_LIBRARIES charts world scene_drawing scenarios demo experiments)
 foreach(library IN LISTS FOA_SIMULATION_LIBRARIES)
   add_subdirectory(${library})
 endforeach()

@@ -1,4 +1,5 @@
-# The pictures of a run: scene snapshots, line charts, histograms (cairo).
-foa_add_simulation_library(charts src/canvas.cc)
-target_link_libraries(foa_simulation_charts PUBLIC foa_simulation_world
-                      PRIVATE PkgConfig::FOA_CAIRO)
+# The chart kit: a cairo canvas with axes, ticks, markers and legends, and
+# the line chart and histograms drawn on it. It needs cairo and foa/check.h,
+# nothing of scenes or runs.
+foa_add_simulation_library(charts src/canvas.cc src/charts.cc)
+target_link_libraries(foa_simulation_charts PUBLIC PkgConfig::FOA_CAIRO PRIVATE foa::core)

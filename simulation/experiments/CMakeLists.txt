@@ -1,15 +1,12 @@
-# The paper's line and circle experiments (3.2.3, 3.3.1, `foa experiment`),
-# with their scenario readers, which still use the scenarios' private YAML
-# reader.
+# The paper's line and circle experiments (3.2.3, 3.3.1, `foa experiment`):
+# their strategies as pairing rules, their runs, and their outputs (the
+# JSON, the CSV, the report and the histograms).
 foa_add_simulation_library(experiments
   src/experiment.cc
   src/experiment_circle.cc
   src/experiment_line.cc
-  src/experiment_rules.cc
-  src/experiment_scenario.cc)
-target_include_directories(foa_simulation_experiments
-  PRIVATE ${PROJECT_SOURCE_DIR}/simulation/scenarios/src)
+  src/experiment_rules.cc)
 target_link_libraries(foa_simulation_experiments
   PUBLIC foa_simulation_scenarios foa_simulation_charts foa_simulation_world foa::filters
          foa::plugins
-  PRIVATE yaml-cpp nlohmann_json::nlohmann_json fmt::fmt)
+  PRIVATE nlohmann_json::nlohmann_json fmt::fmt)

@@ -1,5 +1,7 @@
-# The demo's scenario file (demo_scenario.h), read through one located YAML
-# reader (src/internal/yaml_reader.h), which the experiments' readers use too.
+# The scenario files: the demo's (demo_scenario.h) and the experiments'
+# (experiment_scenario.h), read through one located YAML reader
+# (src/internal/yaml_reader.h), with the scattered cameras and targets drawn
+# from the file's seed. Nothing here runs or draws a scenario.
 #
 # The default demo scenario is compiled in from scenarios/demo.yaml, so the
 # binary and the shipped file cannot disagree.
@@ -11,6 +13,7 @@ configure_file(src/default_scenario.cc.in ${CMAKE_CURRENT_BINARY_DIR}/default_sc
 foa_add_simulation_library(scenarios
   src/demo_scenario.cc
   ${CMAKE_CURRENT_BINARY_DIR}/default_scenario.cc
+  src/experiment_scenario.cc
   src/yaml_reader.cc)
 target_link_libraries(foa_simulation_scenarios
   PUBLIC foa_simulation_world foa::core foa::io foa::filters PRIVATE yaml-cpp)

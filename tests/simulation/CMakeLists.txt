@@ -1,11 +1,15 @@
-# Tests of foa::simulation, one executable per unit.
+# Tests of foa::simulation, one executable per unit; a test of a private
+# header (src/internal/) adds its folder's src/.
 set(FOA_SIMULATION_DIR ${PROJECT_SOURCE_DIR}/simulation)
 foa_add_test(NAME world_test SOURCES world_test.cc
              LIBS foa::simulation_world foa::simulation_scenarios)
 target_link_libraries(world_test PRIVATE yaml-cpp)
 target_include_directories(world_test PRIVATE ${FOA_SIMULATION_DIR}/scenarios/src)
-foa_add_test(NAME pictures_test SOURCES pictures_test.cc
-             LIBS foa::simulation_charts PkgConfig::FOA_CAIRO)
+# The chart kit alone: it links neither the world nor the scenes.
+foa_add_test(NAME charts_test SOURCES charts_test.cc
+             LIBS foa::simulation_charts foa::core PkgConfig::FOA_CAIRO)
+foa_add_test(NAME scene_snapshot_test SOURCES scene_snapshot_test.cc
+             LIBS foa::simulation_scene_drawing PkgConfig::FOA_CAIRO)
 foa_add_test(NAME demo_scenario_test SOURCES demo_scenario_test.cc LIBS foa::simulation_demo)
 target_compile_definitions(demo_scenario_test PRIVATE
   FOA_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/scenarios")

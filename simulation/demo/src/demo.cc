@@ -8,6 +8,7 @@
 #include <memory>
 #include <mutex>
 #include <set>
+#include <sstream>
 #include <thread>
 #include <utility>
 #include <vector>
@@ -23,7 +24,6 @@
 #include "foa/io/commands.h"
 #include "foa/simulation/common_random_numbers.h"
 #include "foa/simulation/trajectory.h"
-#include "internal/yaml_reader.h"
 
 namespace foa::simulation {
 namespace {
@@ -127,13 +127,15 @@ void CheckMemory(const DemoScenario& scenario, const DemoOptions& options, int s
   const double bytes = step_bytes + particle_bytes;
   if (bytes <= static_cast<double>(kMaxDemoBytes)) return;
   constexpr double kGiB = 1024.0 * 1024.0 * 1024.0;
-  const std::string message =
-      "needs about " + internal::FormatNumber(std::round(10 * bytes / kGiB) / 10) +
-      " GiB of memory, more than the " +
-      internal::FormatNumber(static_cast<double>(kMaxDemoBytes) / kGiB) + " GiB limit";
-  if (particle_bytes >= step_bytes) throw InputError(scenario.source, "/filter/particles", message);
-  if (options.steps) throw InputError("command line", "--steps", message);
-  throw InputError(scenario.source, "/steps", message);
+  std::ostringstream message;  // numbers as the scenario's messages show them
+  message << "needs about " << std::round(10 * bytes / kGiB) / 10
+          << " GiB of memory, more than the " << static_cast<double>(kMaxDemoBytes) / kGiB
+          << " GiB limit";
+  if (particle_bytes >= step_bytes) {
+    throw InputError(scenario.source, "/filter/particles", message.str());
+  }
+  if (options.steps) throw InputError("command line", "--steps", message.str());
+  throw InputError(scenario.source, "/steps", message.str());
 }
 
 // The particle filters of the scenario, seeded from the run's `seed`.

@@ -9,7 +9,9 @@
 #include <vector>
 
 #include "foa/check.h"
+#include "foa/simulation/charts.h"
 #include "foa/simulation/demo.h"
+#include "foa/simulation/scene_snapshot.h"
 
 namespace foa::simulation {
 namespace {
@@ -171,7 +173,7 @@ OutputFolder DemoOutputs(const DemoResult& result) {
   snapshot.title = Format("%s, step %d: %zu valid tracks for %d targets", last.strategy.c_str(),
                           last.step, last.tracks.size(), result.num_targets);
   snapshot.scene = &result.scene;
-  snapshot.region = result.region;  // the picture widens it to the cameras (pictures.h)
+  snapshot.region = result.region;  // the picture widens it to the cameras (scene_snapshot.h)
   snapshot.true_positions = last.true_positions;
   snapshot.beliefs = last.beliefs;
   snapshot.tracks = last.tracks;

@@ -1,5 +1,5 @@
-// The range-sensors-on-a-circle experiment (circle_experiment.h): its
-// scenario reader and its run.
+// The range-sensors-on-a-circle experiment's run (circle_experiment.h); its
+// scenario is read in scenarios/ (experiment_scenario.h).
 #include <chrono>
 #include <cmath>
 #include <optional>
@@ -9,169 +9,11 @@
 #include "foa/check.h"
 #include "foa/filters/filter_bank.h"
 #include "foa/filters/measurement.h"
-#include "foa/io/text_file.h"
 #include "foa/simulation/circle_experiment.h"
 #include "foa/simulation/common_random_numbers.h"
 #include "internal/experiment_rules.h"
-#include "internal/experiment_scenario.h"
-#include "internal/yaml_reader.h"
 
 namespace foa::simulation {
-namespace {
-
-using internal::kMaxLength;
-using internal::YamlReader;
-
-// The exact optimum of step 0 (branch and bound) grows fast with the size:
-// 32 sensors and 16 robots take a few seconds.
-constexpr long long kMaxSensors = 32;
-
-}  // namespace
-
-bool CircleScenario::IsValid(std::string* why) const {
-  const auto fail = [why](std::string message) {
-    if (why != nullptr) *why = std::move(message);
-    return false;
-  };
-  if (steps < 1 || steps > kMaxExperimentSteps) return fail("steps out of range");
-  if (num_sensors < 4 || num_sensors > kMaxSensors || num_sensors % 4 != 0) {
-    return fail("num_sensors must be a multiple of 4 in [4, " + std::to_string(kMaxSensors) + "]");
-  }
-  if (num_robots < 1 || num_robots > num_sensors / 2) {
-    return fail("num_robots must be in [1, num_sensors / 2]");
-  }
-  if (!(radius > 0) || !(region_radius > 0) || !(region_radius < radius)) {
-    return fail("need 0 < region_radius < radius");
-  }
-  for (double value : {range_sigma, odometry_sigma, initial_sigma, speed, acceleration_noise}) {
-    if (!(value >= 0) || !std::isfinite(value)) return fail("noises and speed must be >= 0");
-  }
-  if (!(dt > 0) || !(max_speed > 0)) return fail("dt, max_speed must be > 0");
-  if (!starts.empty() && static_cast<int>(starts.size()) != num_robots) {
-    return fail("starts must hold num_robots points");
-  }
-  for (const Vec2& start : starts) {
-    if (!(start.norm() <= region_radius)) return fail("a start outside the region");
-  }
-  return true;
-}
-
-bool CircleScenario::operator==(const CircleScenario& other) const {
-  return steps == other.steps && seed == other.seed && dt == other.dt &&
-         num_sensors == other.num_sensors && radius == other.radius &&
-         range_sigma == other.range_sigma && num_robots == other.num_robots &&
-         region_radius == other.region_radius && speed == other.speed &&
-         acceleration_noise == other.acceleration_noise && max_speed == other.max_speed &&
-         starts == other.starts && odometry_sigma == other.odometry_sigma &&
-         initial_sigma == other.initial_sigma;
-}
-
-CircleScenario ParseCircleScenario(const std::string& text, const std::string& source) {
-  const YamlReader root = YamlReader::Parse(text, source);
-  root.RejectUnknownKeys(
-      {"steps", "seed", "dt", "sensors", "robots", "odometry_sigma", "initial_sigma"});
-  CircleScenario scenario;
-  scenario.source = source;
-  if (std::optional<YamlReader> steps = root.Find("steps")) {
-    scenario.steps = internal::ReadSteps(*steps);
-  }
-  if (std::optional<YamlReader> seed = root.Find("seed")) scenario.seed = seed->Seed();
-  if (std::optional<YamlReader> dt = root.Find("dt")) scenario.dt = dt->Number(1e-9, kMaxLength);
-
-  std::optional<YamlReader> sensor_count;
-  std::optional<YamlReader> sensor_radius;
-  if (std::optional<YamlReader> sensors = root.Find("sensors")) {
-    sensors->RejectUnknownKeys({"count", "radius", "sigma"});
-    if ((sensor_count = sensors->Find("count"))) {
-      scenario.num_sensors = static_cast<int>(sensor_count->Integer(4, kMaxSensors));
-      if (scenario.num_sensors % 4 != 0) {
-        sensor_count->Fail(
-            "must be a multiple of 4 (circle-1.42 pairs sensors a quarter turn "
-            "apart), got " +
-            std::to_string(scenario.num_sensors));
-      }
-    }
-    if ((sensor_radius = sensors->Find("radius"))) {
-      scenario.radius = sensor_radius->Number(1e-9, kMaxLength);
-    }
-    if (std::optional<YamlReader> sigma = sensors->Find("sigma")) {
-      scenario.range_sigma = sigma->Number(0, kMaxLength);
-    }
-  }
-  const int max_robots = scenario.num_sensors / 2;
-
-  std::optional<YamlReader> robot_count;
-  std::optional<YamlReader> region_radius;
-  if (std::optional<YamlReader> robots = root.Find("robots")) {
-    robots->RejectUnknownKeys(
-        {"count", "region_radius", "speed", "acceleration_noise", "max_speed", "start"});
-    if ((robot_count = robots->Find("count"))) {
-      scenario.num_robots = static_cast<int>(robot_count->Integer(1, max_robots));
-    }
-    if ((region_radius = robots->Find("region_radius"))) {
-      scenario.region_radius = region_radius->Number(1e-9, kMaxLength);
-    }
-    if (std::optional<YamlReader> speed = robots->Find("speed")) {
-      scenario.speed = speed->Number(0, kMaxLength);
-    }
-    if (std::optional<YamlReader> noise = robots->Find("acceleration_noise")) {
-      scenario.acceleration_noise = noise->Number(0, kMaxLength);
-    }
-    if (std::optional<YamlReader> max_speed = robots->Find("max_speed")) {
-      scenario.max_speed = max_speed->Number(1e-9, kMaxLength);
-    }
-    if (!(scenario.region_radius < scenario.radius)) {
-      (region_radius ? *region_radius : *robots)
-          .Fail("region_radius must be below the sensors' radius " +
-                internal::FormatNumber(scenario.radius) + " m, got " +
-                internal::FormatNumber(scenario.region_radius));
-    }
-    if (std::optional<YamlReader> start = robots->Find("start")) {
-      const int listed =
-          robot_count ? scenario.num_robots : static_cast<int>(start->Elements().size());
-      if (!robot_count && (listed < 1 || listed > max_robots)) {
-        start->Fail("must list 1 to " + std::to_string(max_robots) +
-                    " points (two sensors a robot), got " + std::to_string(listed));
-      }
-      scenario.num_robots = listed;
-      scenario.starts = internal::ReadStarts(*start, listed,
-                                             Region::Circle(Vec2::Zero(), scenario.region_radius));
-    }
-  }
-  // The defaults against a changed sensor count or radius.
-  if (scenario.num_robots > max_robots && sensor_count) {
-    sensor_count->Fail("must be at least " + std::to_string(2 * scenario.num_robots) +
-                       ", two sensors a robot (robots.count " +
-                       std::to_string(scenario.num_robots) + ")");
-  }
-  if (!(scenario.region_radius < scenario.radius) && sensor_radius) {
-    sensor_radius->Fail("must exceed robots.region_radius " +
-                        internal::FormatNumber(scenario.region_radius) + " m");
-  }
-  if (std::optional<YamlReader> odometry = root.Find("odometry_sigma")) {
-    scenario.odometry_sigma = odometry->Number(0, kMaxLength);
-  }
-  if (std::optional<YamlReader> initial = root.Find("initial_sigma")) {
-    scenario.initial_sigma = initial->Number(0, kMaxLength);
-  }
-  return scenario;
-}
-
-CircleScenario LoadCircleScenario(const std::string& path, std::int64_t max_input_bytes) {
-  return ParseCircleScenario(io::ReadTextFile(path, max_input_bytes), path);
-}
-
-Scene CircleScene(const CircleScenario& scenario) {
-  Scene scene;
-  for (int s = 0; s < scenario.num_sensors; ++s) {
-    const double angle = kTwoPi * s / scenario.num_sensors;
-    Sensor sensor = Sensor::Range(scenario.radius * Vec2(std::cos(angle), std::sin(angle)));
-    if (scenario.range_sigma > 0) sensor.sigma = scenario.range_sigma;
-    scene.sensors.push_back(sensor);
-  }
-  return scene;
-}
-
 ExperimentResult RunCircleExperiment(const CircleScenario& scenario,
                                      const ProgressCallback& progress,
                                      const StrategyChoice& choice) {
@@ -183,21 +25,12 @@ ExperimentResult RunCircleExperiment(const CircleScenario& scenario,
   const int steps = scenario.steps;
   const int robots = scenario.num_robots;
 
-  ExperimentResult result;
-  result.experiment = "circle";
-  result.scenario = scenario.source;
-  result.steps = steps;
-  result.seed = scenario.seed;
-  result.num_targets = robots;
-  TrajectoryOptions motion;
-  motion.region = region;
-  motion.motion = TruthMotion::kConstantVelocity;
-  motion.dt = scenario.dt;
-  motion.acceleration_noise = scenario.acceleration_noise;
-  motion.max_speed = scenario.max_speed;
-  result.truth = GenerateTrajectories(
-      motion, internal::MakeStarts(scenario.starts, robots, region, scenario.speed, scenario.seed),
-      steps - 1, scenario.seed);
+  const TrajectoryOptions motion{.region = region,
+                                 .motion = TruthMotion::kConstantVelocity,
+                                 .dt = scenario.dt,
+                                 .acceleration_noise = scenario.acceleration_noise,
+                                 .max_speed = scenario.max_speed};
+  ExperimentResult result = internal::StartRun("circle", scenario, robots, motion, scenario.speed);
 
   const CommonRandomNumbers noise(scenario.seed);
   const auto noise_pair = [&noise](long long step, int stream, int robot) {

@@ -9,6 +9,7 @@
 #include "foa/candidate_set.h"
 #include "foa/check.h"
 #include "foa/input_error.h"
+#include "foa/simulation/common_random_numbers.h"
 #include "foa/valid_track_builder.h"
 
 namespace foa::simulation::internal {
@@ -251,6 +252,27 @@ std::vector<Strategy> MakeStrategies(const StrategyChoice& choice, std::span<con
     strategies.push_back({std::move(rule), StartOutcome(name, steps, num_targets)});
   }
   return strategies;
+}
+
+std::vector<TargetStart> MakeStarts(const std::vector<Vec2>& explicit_starts, int count,
+                                    const Region& region, double speed, std::uint64_t seed) {
+  const CommonRandomNumbers random(seed);
+  std::vector<TargetStart> starts(count);
+  for (int target = 0; target < count; ++target) {
+    TargetStart& start = starts[target];
+    if (!explicit_starts.empty()) {
+      start.position = explicit_starts[target];
+    } else {
+      // The attempt is the key's "step", so each target's draws are
+      // independent of the others'.
+      start.position = region.UniformPoint([&random, target](int attempt, int axis) {
+        return random.Uniform(attempt, kStartStream, target, axis);
+      });
+    }
+    const double heading = kTwoPi * random.Uniform(0, kStartStream, target, 2);
+    start.velocity = speed * Vec2(std::cos(heading), std::sin(heading));
+  }
+  return starts;
 }
 
 StrategyOutcome StartOutcome(std::string name, int steps, int num_targets) {

@@ -1,10 +1,21 @@
 // The strategies of the experiments as pairing rules — each step, the pair
 // of every target from the estimates the step starts with — and the
-// bookkeeping that turns a strategy's per-(step, target) records into its
-// outcome (experiment.h).
+// bookkeeping of a run (experiment.h): StartRun() draws its truth,
+// FinishRun() turns each strategy's per-(step, target) records into its
+// outcome.
+//
+//   ExperimentResult result = StartRun("line", scenario, targets, motion, 0.0);
+//   std::vector<Strategy> strategies = MakeStrategies(choice, own, setting, steps, targets);
+//   for (int step = 0; step < steps; ++step) { ... strategy.rule->Choose(step, beliefs) ... }
+//   FinishRun(&strategies, start_time, &result);
+//
+// Warnings:
+//  1. Private to the experiments; the strategies' names and their order are
+//     the --strategies contract of docs/cli.md.
 #pragma once
 
 #include <chrono>
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <span>
@@ -16,9 +27,18 @@
 #include "foa/registry.h"
 #include "foa/scene.h"
 #include "foa/simulation/experiment.h"
+#include "foa/simulation/region.h"
+#include "foa/simulation/trajectory.h"
 #include "foa/target_belief.h"
 
 namespace foa::simulation::internal {
+
+// The pseudo-sensor streams of an experiment's CommonRandomNumbers, apart
+// from the truth's (-1) and from every real sensor's (>= 0), so one seed
+// serves all: a sensor's measurement noise is keyed (step, sensor, target).
+inline constexpr int kStartStream = -2;            // random starts and headings
+inline constexpr int kOdometryStream = -3;         // circle: odometry noise
+inline constexpr int kInitialEstimateStream = -4;  // circle: the filters' starts
 
 // Where an experiment looks its metric and its assigners up by name: the
 // choice's registries, or the built-ins (plugins::Builtins()).
@@ -103,6 +123,33 @@ struct RuleSetting {
 // anything runs.
 std::vector<Strategy> MakeStrategies(const StrategyChoice& choice, std::span<const OwnStrategy> own,
                                      const RuleSetting& setting, int steps, int num_targets);
+
+// `count` positions uniform in `region` (Region::UniformPoint), drawn from
+// `seed` on kStartStream; or `explicit_starts` when given. Velocities:
+// `speed` m/s along a uniform heading (drawn in both cases, so the positions
+// do not depend on it).
+std::vector<TargetStart> MakeStarts(const std::vector<Vec2>& explicit_starts, int count,
+                                    const Region& region, double speed, std::uint64_t seed);
+
+// What a run of `experiment` on `scenario` (a LineScenario or a
+// CircleScenario) simulates before any strategy tracks it: its source,
+// steps, seed and `num_targets`, and the truth over steps 0 .. steps - 1 —
+// the targets move by `motion` (region included) from MakeStarts(the
+// scenario's starts, ..., speed), all drawn from the scenario's seed.
+template <typename Scenario>
+ExperimentResult StartRun(const std::string& experiment, const Scenario& scenario, int num_targets,
+                          const TrajectoryOptions& motion, double speed) {
+  ExperimentResult result;
+  result.experiment = experiment;
+  result.scenario = scenario.source;
+  result.steps = scenario.steps;
+  result.seed = scenario.seed;
+  result.num_targets = num_targets;
+  result.truth = GenerateTrajectories(
+      motion, MakeStarts(scenario.starts, num_targets, motion.region, speed, scenario.seed),
+      scenario.steps - 1, scenario.seed);
+  return result;
+}
 
 // An outcome with its records sized for steps x num_targets.
 StrategyOutcome StartOutcome(std::string name, int steps, int num_targets);

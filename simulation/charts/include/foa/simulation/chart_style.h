@@ -1,8 +1,13 @@
-// The look shared by every picture of pictures.h: the colours, the page
-// layout, and the 1-2-5 axis ticks. Private to foa::simulation; the tests
-// read it to know where and in which colour things are drawn.
+// The look of the chart kit, shared by every picture drawn on a Canvas
+// (canvas.h): the colours, the page layout, and the 1-2-5 axis ticks. A
+// picture of its own uses them to match the others; the tests read them to
+// know where and in which colour things are drawn.
 //
-// Layout (pixels for PNG, points for SVG), the same for all three pictures:
+//   const Ticks y = NiceAxis(0.0, 9.0, 8);   // {0, 2, 4, 6, 8, 10}, step 2
+//   canvas.SetColour(PaletteColour(series_index));
+//
+// Layout (pixels for PNG, points for SVG), the same for every picture (the
+// line chart, the histograms, the scene snapshot):
 //
 //   +--------------------------------------------------+
 //   |                  title (top band)                |
@@ -19,11 +24,16 @@
 //
 // so pictures at least 600 x 450 have exactly these margins and smaller ones
 // shrink them in proportion.
+//
+// Warnings:
+//  1. Colour channels are in [0, 1], as cairo takes them.
+//  2. Ticks stop at 1001 values: where doubles run out of digits (a span
+//     near 1e16 of a few units) the multiples no longer count up one by one.
 #pragma once
 
 #include <vector>
 
-namespace foa::simulation::internal {
+namespace foa::simulation {
 
 struct Rgb {
   double r = 0.0;  // each in [0, 1]
@@ -32,11 +42,9 @@ struct Rgb {
 };
 
 inline constexpr Rgb kBackgroundColour{1.0, 1.0, 1.0};
-inline constexpr Rgb kInkColour{0.13, 0.13, 0.13};     // text, crosses, outlines
-inline constexpr Rgb kAxisColour{0.55, 0.55, 0.55};    // the plot's frame
-inline constexpr Rgb kGridColour{0.89, 0.89, 0.89};    // grid lines at the ticks
-inline constexpr Rgb kSensorColour{0.16, 0.22, 0.36};  // cameras, range sensors, their wedges
-inline constexpr Rgb kOccluderColour{0.62, 0.62, 0.62};
+inline constexpr Rgb kInkColour{0.13, 0.13, 0.13};   // text, crosses, outlines
+inline constexpr Rgb kAxisColour{0.55, 0.55, 0.55};  // the plot's frame
+inline constexpr Rgb kGridColour{0.89, 0.89, 0.89};  // grid lines at the ticks
 
 // Colour of series, panel or target `index` (>= 0): ten distinct hues,
 // repeated after the tenth.
@@ -68,4 +76,4 @@ Ticks NiceTicks(double low, double high, int max_intervals);
 // {0, 2, 4, 6, 8, 10}.
 Ticks NiceAxis(double low, double high, int max_intervals);
 
-}  // namespace foa::simulation::internal
+}  // namespace foa::simulation

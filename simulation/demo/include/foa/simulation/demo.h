@@ -81,11 +81,11 @@
 #include "foa/geometry.h"
 #include "foa/registry.h"
 #include "foa/scene.h"
-#include "foa/simulation/charts.h"
 #include "foa/simulation/demo_scenario.h"
 #include "foa/simulation/output_folder.h"
 #include "foa/simulation/progress.h"
 #include "foa/simulation/region.h"
+#include "foa/simulation/scene_snapshot.h"
 #include "foa/target_belief.h"
 
 namespace foa::simulation {

@@ -13,7 +13,8 @@
 // This header holds what both share: the per-strategy record, the
 // statistics, the outputs (the --json object, a readable table beside the
 // paper's figures, the CSV and the histogram images) and RunExperiment(),
-// the one call the command line makes.
+// the one call the command line makes. The scenarios, what is simulated,
+// and their files are experiment_scenario.h's (foa::simulation_scenarios).
 //
 //   foa::simulation::ExperimentRequest request;
 //   request.experiment = "line";
@@ -59,15 +60,12 @@
 #include "foa/geometry.h"
 #include "foa/io/text_file.h"
 #include "foa/registry.h"
+#include "foa/simulation/experiment_scenario.h"
 #include "foa/simulation/output_folder.h"
 #include "foa/simulation/progress.h"
 #include "foa/simulation/trajectory.h"
 
 namespace foa::simulation {
-
-// The most steps a scenario or --steps may ask for (the record keeps every
-// step: about 50 bytes a step, target and strategy).
-inline constexpr int kMaxExperimentSteps = 1'000'000;
 
 // A sensor pair by scene index, sensor_a < sensor_b; {-1, -1} is "no pair".
 struct SensorPair {

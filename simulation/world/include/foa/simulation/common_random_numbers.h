@@ -19,8 +19,9 @@
 //  2. Negative sensor indices are reserved for the world's own draws: -1
 //     the true trajectories (trajectory.h); in the demo's scenarios -2
 //     scattered cameras and -3 scattered targets (demo_scenario.h); in the
-//     experiments' scenarios -2 and below their starts and odometry
-//     (experiment.h). Measurement noise uses sensor indices >= 0.
+//     experiments' runs -2 and below their starts and odometry
+//     (experiments/src/internal/experiment_rules.h). Measurement noise uses
+//     sensor indices >= 0.
 #pragma once
 
 #include <cstdint>
