@@ -5,8 +5,8 @@
 #
 # One folder, and one library, a job; each folder's include/ holds its public
 # headers (foa/simulation/...), its src/ the rest, and src/internal/ the
-# private headers, which are not installed. Dependencies point one way, down
-# this list:
+# private headers, which are not installed. Each library uses only those
+# above it in this list:
 #   charts         foa::simulation_charts         the chart kit: canvas, axes, ticks,
 #                                                 line charts, histograms (cairo)
 #   world          foa::simulation_world          truth, noise, regions, output folders,
