@@ -50,3 +50,8 @@ foreach(source IN LISTS doc_examples)
     target_link_libraries(${name} PRIVATE foa::core)
   endif()
 endforeach()
+
+# The chart kit alone, as a program that only draws charts links it.
+add_executable(charts_only charts_only.cc)
+target_link_libraries(charts_only PRIVATE foa::simulation_charts)
+add_test(NAME charts_only COMMAND charts_only)
