@@ -12,8 +12,7 @@ set(foa_filters_targets foa_filters)
 # Each plugin folder's headers are installed by its foa_add_plugin() call.
 get_property(foa_plugin_targets GLOBAL PROPERTY FOA_PLUGIN_TARGETS)
 set(foa_plugins_targets foa_plugins ${foa_plugin_targets})
-set(foa_simulation_targets foa_simulation foa_simulation_world foa_simulation_pictures
-    foa_simulation_demo foa_simulation_experiment)
+set(foa_simulation_targets ${FOA_SIMULATION_TARGETS})  # simulation/CMakeLists.txt
 
 set(FOA_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/foa)
 foreach(component core filters plugins simulation)
@@ -26,8 +25,12 @@ foreach(component core filters plugins simulation)
 endforeach()
 
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/libfoa/include/ ${PROJECT_SOURCE_DIR}/filters/include/
-                  ${PROJECT_SOURCE_DIR}/simulation/include/
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# Each simulation folder's public headers; src/internal/ stays behind.
+foreach(library IN LISTS FOA_SIMULATION_LIBRARIES)
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/simulation/${library}/include/
+          DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+endforeach()
 if(TARGET foa_cli)
   install(TARGETS foa_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
