@@ -72,13 +72,16 @@ struct GroupTargets {
 // A triple off the circle's pairs, of a target placed already, or that
 // would crowd its group (two targets share a group only on opposite pairs)
 // is left out; its target is then placed as a new one.
-std::vector<GroupTargets> GroupsOf(const SensorCircle& circle,
-                                   std::span<const SensorTriple> previous, int num_targets,
-                                   std::vector<bool>* placed) {
+// Both arrays are in huge pages (huge_page_allocator.h): at a million targets
+// their page faults would cost more than the assignment.
+std::vector<GroupTargets, HugePageAllocator<GroupTargets>> GroupsOf(
+    const SensorCircle& circle, std::span<const SensorTriple> previous, int num_targets,
+    std::vector<bool>* placed) {
   const int groups = circle.num_sensors() / 4;
-  std::vector<int> slot_of(circle.num_sensors());
+  std::vector<GroupTargets, HugePageAllocator<GroupTargets>> result(groups);
+  if (previous.empty()) return result;
+  std::vector<int, HugePageAllocator<int>> slot_of(circle.num_sensors());
   for (int s = 0; s < circle.num_sensors(); ++s) slot_of[circle.slots[s].sensor] = s;
-  std::vector<GroupTargets> result(groups);
   const auto valid_sensor = [&circle](int sensor) {
     return sensor >= 0 && sensor < circle.num_sensors();
   };
@@ -133,7 +136,8 @@ std::optional<std::vector<SensorTriple>> AssignOnCircle(std::span<const Vec2> se
   // and 2 of an empty group (the paper's arbitrary assignment).
   const int num_targets = static_cast<int>(targets.size());
   std::vector<bool> placed(num_targets, false);
-  std::vector<GroupTargets> groups = GroupsOf(*circle, previous, num_targets, &placed);
+  std::vector<GroupTargets, HugePageAllocator<GroupTargets>> groups =
+      GroupsOf(*circle, previous, num_targets, &placed);
   int next = 0;
   const auto next_new = [&] {
     while (next < num_targets && placed[next]) ++next;
@@ -149,6 +153,7 @@ std::optional<std::vector<SensorTriple>> AssignOnCircle(std::span<const Vec2> se
 
   const int quarter = circle->num_sensors() / 4;
   std::vector<SensorTriple> triples;
+  triples.reserve(std::min(num_targets, 2 * quarter));
   for (int g = 0; g < quarter; ++g) {
     const GroupTargets& group = groups[g];
     if (group.size() == 0) continue;

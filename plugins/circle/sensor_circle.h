@@ -34,6 +34,7 @@
 #include <vector>
 
 #include "foa/geometry.h"
+#include "geometric/huge_page_allocator.h"
 #include "geometric/precondition.h"
 
 namespace foa::plugins {
@@ -49,8 +50,8 @@ struct SensorCircle {
     int sensor = -1;
   };
   // Slot s is the position 2 pi s / N counter-clockwise from sensor 0;
-  // slots[0].sensor == 0.
-  std::vector<Slot> slots;
+  // slots[0].sensor == 0. In huge pages: a million targets' slots are 64 MB.
+  std::vector<Slot, HugePageAllocator<Slot>> slots;
 
   int num_sensors() const { return static_cast<int>(slots.size()); }
 };

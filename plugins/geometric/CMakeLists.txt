@@ -1,1 +1,1 @@
-foa_add_plugin(geometric precondition.cc sensor_triple.cc)
+foa_add_plugin(geometric huge_page_allocator.cc precondition.cc sensor_triple.cc)

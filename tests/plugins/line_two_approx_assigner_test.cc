@@ -83,6 +83,42 @@ TEST(AscendingOrderTest, KeysOfOneByteRangeSkipPassesAndStaySorted) {
   EXPECT_EQ(AscendingOrder(keys), StableOrder(keys));
 }
 
+TEST(AscendingOrderTest, EveryMixOfWideAndPackedPassesMatchesStableSort) {
+  // The passes over the low three digits (bits 0-32) move (key, index)
+  // pairs, the ones over the top three (bits 33-63) packed words; which run
+  // depends on which digits vary. Each family below takes another path.
+  std::mt19937_64 rng(11);
+  const double inf = std::numeric_limits<double>::infinity();
+  auto small_integers = [&] {  // bits 0-32 of the image all equal: packed only
+    return static_cast<double>(static_cast<int>(rng() % 2001) - 1000);
+  };
+  auto one_binade = [&] {  // the top 31 bits shared: wide passes only
+    return 1.0 + std::ldexp(static_cast<double>(rng() % (1u << 20)), -52);
+  };
+  auto edges = [&] {  // ties, negatives, both zeros, infinities, subnormals
+    constexpr double kEdges[] = {0.0, -0.0, 1.0, -1.0, 1e-310, -1e-310, 1e308, -1e308};
+    const std::uint64_t pick = rng() % 10;
+    if (pick < 8) return kEdges[pick];
+    return pick == 8 ? inf : -inf;
+  };
+  auto anything = [&] {  // every digit varies
+    return std::ldexp(testing::Uniform01(rng) - 0.5, static_cast<int>(rng() % 2000) - 1000);
+  };
+  for (int family = 0; family < 4; ++family) {
+    // 300,000 keys: work arrays above 2 MiB, in huge pages where offered.
+    for (int n : {1, 2, 1000, 300000}) {
+      std::vector<double> keys(n);
+      for (double& key : keys) {
+        key = family == 0   ? small_integers()
+              : family == 1 ? one_binade()
+              : family == 2 ? edges()
+                            : anything();
+      }
+      EXPECT_EQ(AscendingOrder(keys), StableOrder(keys)) << "family " << family << ", n " << n;
+    }
+  }
+}
+
 // ---------------------------------------------------------------- The line fit
 
 TEST(CameraLineTest, FitsATiltedLineAndMeasuresPositionsAndDepths) {
