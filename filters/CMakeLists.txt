@@ -8,6 +8,7 @@ add_library(foa_filters
   src/filter_bank.cc
   src/filter_factory.cc
   src/gaussian_filter.cc
+  src/internal/particle_kernels.cc
   src/internal/random.cc
   src/internal/stacked_measurements.cc
   src/internal/thread_pool.cc
@@ -25,10 +26,13 @@ set_target_properties(foa_filters PROPERTIES EXPORT_NAME filters OUTPUT_NAME foa
 target_include_directories(foa_filters PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(foa_filters PUBLIC foa::core PRIVATE Ceres::ceres)
+# src: Highway includes the SIMD kernels again per instruction set, by
+# their path from there.
+target_include_directories(foa_filters PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(foa_filters PUBLIC foa::core PRIVATE Ceres::ceres hwy::hwy)
 foa_set_warnings(foa_filters)
-# models and filters: the particle filter's per-particle loops are written
-# branch-free; without trapping math and errno (neither changes a result) GCC
-# turns their selects into vector blends and sqrt into one instruction.
-set_source_files_properties(src/particle_filter.cc PROPERTIES COMPILE_OPTIONS
-  "$<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-fno-trapping-math;-fno-math-errno>")
+# models and filters: the particle filter's SIMD kernels give the same bits
+# on every instruction set only if no multiply and add are fused
+# (internal/particle_kernels.h).
+set_source_files_properties(src/internal/particle_kernels.cc PROPERTIES COMPILE_OPTIONS
+  "$<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-ffp-contract=off>")

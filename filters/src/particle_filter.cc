@@ -9,9 +9,9 @@
 
 #include "foa/check.h"
 #include "foa/logger.h"
-#include "internal/fast_angle.h"
 #include "internal/linear_algebra.h"
 #include "internal/measurement_selection.h"
+#include "internal/particle_kernels.h"
 #include "internal/random.h"
 #include "internal/thread_pool.h"
 
@@ -19,92 +19,6 @@ namespace foa::filters {
 namespace {
 
 constexpr double kImpossible = -std::numeric_limits<double>::infinity();
-
-// The log-likelihood kernels: out[i] = in[i] + log p(z | particle i) for the
-// `count` particles at (x[i], y[i]), up to a constant common to all
-// particles, or -inf beyond the gate (in may be out). Plain loops over flat
-// arrays with selects instead of branches, so the compiler vectorises them.
-
-void AddBearingLogLikelihood(const Measurement& z, double gate_sigmas, const double* x,
-                             const double* y, int count, const double* in, double* out) {
-  // The residual is the angle between the measured direction and the
-  // direction to the particle: wrapped by construction.
-  const double ux = std::cos(z.value);
-  const double uy = std::sin(z.value);
-  const double sx = z.sensor_position.x();
-  const double sy = z.sensor_position.y();
-  const double scale = -0.5 / (z.sigma * z.sigma);
-  const double gate = gate_sigmas * z.sigma;
-  for (int i = 0; i < count; ++i) {
-    const double angle = internal::AngleBetween(ux, uy, x[i] - sx, y[i] - sy);
-    const double log_likelihood = scale * angle * angle;
-    out[i] = in[i] + (angle > gate ? kImpossible : log_likelihood);
-  }
-}
-
-void AddRangeLogLikelihood(const Measurement& z, double gate_sigmas, const double* x,
-                           const double* y, int count, const double* in, double* out) {
-  const double sx = z.sensor_position.x();
-  const double sy = z.sensor_position.y();
-  const double scale = -0.5 / (z.sigma * z.sigma);
-  const double gate = gate_sigmas * z.sigma;
-  for (int i = 0; i < count; ++i) {
-    const double dx = x[i] - sx;
-    const double dy = y[i] - sy;
-    const double residual = z.value - std::sqrt(dx * dx + dy * dy);
-    const double log_likelihood = scale * residual * residual;
-    out[i] = in[i] + (std::abs(residual) > gate ? kImpossible : log_likelihood);
-  }
-}
-
-void AddFixLogLikelihood(const Measurement& z, double gate_sigmas, const double* x, const double* y,
-                         int count, const double* in, double* out) {
-  // -r^T R^-1 r / 2 with the closed-form inverse of the 2x2 R; the gate is on
-  // the Mahalanobis distance.
-  const Mat2& R = z.fix_covariance;
-  const double det = R(0, 0) * R(1, 1) - R(0, 1) * R(1, 0);
-  const double a = R(1, 1) / det;
-  const double b = -R(0, 1) / det;
-  const double c = R(0, 0) / det;
-  const double gate_squared = gate_sigmas * gate_sigmas;
-  const double fx = z.fix.x();
-  const double fy = z.fix.y();
-  for (int i = 0; i < count; ++i) {
-    const double rx = fx - x[i];
-    const double ry = fy - y[i];
-    const double mahalanobis_squared = a * rx * rx + 2.0 * b * rx * ry + c * ry * ry;
-    const double log_likelihood = -0.5 * mahalanobis_squared;
-    out[i] = in[i] + (mahalanobis_squared > gate_squared ? kImpossible : log_likelihood);
-  }
-}
-
-void AddLogLikelihood(const Measurement& z, double gate_sigmas, const double* x, const double* y,
-                      int count, const double* in, double* out) {
-  switch (z.kind) {
-    case MeasurementKind::kBearing:
-      AddBearingLogLikelihood(z, gate_sigmas, x, y, count, in, out);
-      return;
-    case MeasurementKind::kRange:
-      AddRangeLogLikelihood(z, gate_sigmas, x, y, count, in, out);
-      return;
-    case MeasurementKind::kPositionFix:
-      AddFixLogLikelihood(z, gate_sigmas, x, y, count, in, out);
-      return;
-  }
-}
-
-// w[i] = exp(l[i] - offset) for `count` log-weights, with their sum and sum
-// of squares. Eigen's exp is vectorised; exp(-inf) is pinned to an exact 0,
-// so an impossible particle is never resampled.
-void ExponentiateBlock(const double* l, double offset, int count, double* w, double* sum,
-                       double* sum_of_squares) {
-  const Eigen::Map<const Eigen::ArrayXd> log_weights(l, count);
-  Eigen::Map<Eigen::ArrayXd> weights(w, count);
-  weights = (log_weights - offset).exp();
-  for (int i = 0; i < count; ++i) w[i] = l[i] > kImpossible ? w[i] : 0.0;
-  *sum = weights.sum();
-  *sum_of_squares = weights.square().sum();
-}
 
 // The blocks' sums added in block order, so the same for any thread count;
 // returns the effective sample size (sum w)^2 / sum w^2.
@@ -119,31 +33,6 @@ double CombineBlockSums(const std::vector<double>& block_sum,
   *sum = s;
   return s * s / s2;
 }
-
-// out[i] = offset + sum_k coefficients[k] sources[k][i]: one pass for a row
-// of x <- F x + S n, over its nonzero terms only (F and S of the
-// constant-velocity model are mostly zeros).
-template <int K>
-void LinearCombination(double offset, const double* coefficients, const double* const* sources,
-                       int count, double* out) {
-  for (int i = 0; i < count; ++i) {
-    double value = offset;
-    for (int k = 0; k < K; ++k) value += coefficients[k] * sources[k][i];
-    out[i] = value;
-  }
-}
-
-using LinearCombinationKernel = void (*)(double, const double*, const double* const*, int, double*);
-
-// LinearCombination<K> for K = 0, ..., kMaxTerms.
-constexpr int kMaxTerms = 2 * ConstantVelocity::kStateSize;
-template <int... K>
-constexpr std::array<LinearCombinationKernel, sizeof...(K)> LinearCombinationTable(
-    std::integer_sequence<int, K...>) {
-  return {&LinearCombination<K>...};
-}
-constexpr auto kLinearCombinations =
-    LinearCombinationTable(std::make_integer_sequence<int, kMaxTerms + 1>{});
 
 }  // namespace
 
@@ -216,13 +105,12 @@ void ParticleFilter<Motion>::Transform(const StateMatrix& F, const State& offset
     // The block's normals, component by component, from its own stream.
     std::array<std::array<double, kBlockSize>, kStateSize> noise;
     internal::NormalSampler normal;
-    internal::MersenneTwister64& rng = block_rngs_[block];
     for (auto& component : noise) {
-      for (int i = 0; i < count; ++i) component[i] = normal(rng);
+      internal::FillNormals(block_rngs_[block], normal, component.data(), count);
     }
     // x_r <- offset_r + sum_c F_rc x_c + sum_c S_rc n_c, one vectorised pass
-    // per row over its nonzero terms.
-    static_assert(2 * kStateSize <= kMaxTerms);
+    // per row over its nonzero terms (F and S of the constant-velocity model
+    // are mostly zeros).
     for (int r = 0; r < kStateSize; ++r) {
       std::array<double, 2 * kStateSize> coefficients;
       std::array<const double*, 2 * kStateSize> sources;
@@ -237,8 +125,8 @@ void ParticleFilter<Motion>::Transform(const StateMatrix& F, const State& offset
           sources[terms++] = noise[c].data();
         }
       }
-      kLinearCombinations[terms](offset[r], coefficients.data(), sources.data(), count,
-                                 resampled_[r].data() + begin);
+      internal::LinearCombination(offset[r], std::span(coefficients.data(), terms), sources.data(),
+                                  count, resampled_[r].data() + begin);
     }
   });
   std::swap(state_, resampled_);
@@ -266,26 +154,20 @@ double ParticleFilter<Motion>::Weigh(std::span<const Measurement> measurements,
   // squares underflow (e^-300 squared is 1e-261). Otherwise a second pass
   // exponentiates relative to the maximum.
   constexpr double kDirectExponentFloor = -300.0;
+  const std::vector<internal::LikelihoodTerm> terms =
+      internal::LikelihoodTerms(measurements, options_.gate_sigmas);
   std::vector<double> block_max(num_blocks());
   std::vector<double> block_sum(num_blocks());
   std::vector<double> block_sum_of_squares(num_blocks());
   ForEachBlock([&](int block) {
     const int begin = block * kBlockSize;
     const int count = std::min(options_.num_particles, begin + kBlockSize) - begin;
-    double* posterior = posterior_.data() + begin;
-    const double* in = log_weights_.data() + begin;
-    for (const Measurement& z : measurements) {
-      AddLogLikelihood(z, options_.gate_sigmas, state_[0].data() + begin, state_[1].data() + begin,
-                       count, in, posterior);
-      in = posterior;
-    }
-    // A NaN log-weight becomes -inf: that particle is impossible.
-    for (int i = 0; i < count; ++i) {
-      posterior[i] = posterior[i] > kImpossible ? posterior[i] : kImpossible;
-    }
-    block_max[block] = Eigen::Map<const Eigen::ArrayXd>(posterior, count).maxCoeff();
-    ExponentiateBlock(posterior, 0.0, count, weights_.data() + begin, &block_sum[block],
-                      &block_sum_of_squares[block]);
+    const internal::BlockSums sums = internal::WeighBlock(
+        terms, state_[0].data() + begin, state_[1].data() + begin, log_weights_.data() + begin,
+        count, posterior_.data() + begin, weights_.data() + begin);
+    block_max[block] = sums.max;
+    block_sum[block] = sums.sum;
+    block_sum_of_squares[block] = sums.sum_of_squares;
   });
   const double max = *std::max_element(block_max.begin(), block_max.end());
   if (!(max > kImpossible)) return max;
@@ -307,8 +189,10 @@ double ParticleFilter<Motion>::Exponentiate(const std::vector<double>& log_weigh
   ForEachBlock([&](int block) {
     const int begin = block * kBlockSize;
     const int count = std::min(options_.num_particles, begin + kBlockSize) - begin;
-    ExponentiateBlock(log_weights.data() + begin, max_log_weight, count, weights->data() + begin,
-                      &block_sum[block], &block_sum_of_squares[block]);
+    const internal::BlockSums sums = internal::ExponentiateBlock(
+        log_weights.data() + begin, max_log_weight, count, weights->data() + begin);
+    block_sum[block] = sums.sum;
+    block_sum_of_squares[block] = sums.sum_of_squares;
   });
   return CombineBlockSums(block_sum, block_sum_of_squares, sum);
 }

@@ -4,8 +4,8 @@
 #  * tests/cmake_consumer, every component, with the documentation's code
 #    exactly as printed: the README's tracker program ("Link foa into your
 #    tracker") and every C++ block of docs/plugins.md;
-#  * tests/cmake_consumer/core_only, the core component alone, with Ceres
-#    and yaml-cpp disabled and pkg-config finding nothing (so no CBC and no
+#  * tests/cmake_consumer/core_only, the core component alone, with Ceres,
+#    Highway and yaml-cpp disabled and pkg-config finding nothing (so no CBC and no
 #    cairo): the core must need none of them.
 set -euo pipefail
 build=$(cd "$1" && pwd)
@@ -42,7 +42,8 @@ cmake --build "$scratch/build" > /dev/null
 "$scratch/build/tracker" > /dev/null
 ctest --test-dir "$scratch/build" --output-on-failure
 cmake -S "$source_dir/core_only" -B "$scratch/core_only" -DCMAKE_PREFIX_PATH="$scratch/prefix" \
-  -DCMAKE_DISABLE_FIND_PACKAGE_Ceres=ON -DCMAKE_DISABLE_FIND_PACKAGE_yaml-cpp=ON \
+  -DCMAKE_DISABLE_FIND_PACKAGE_Ceres=ON -DCMAKE_DISABLE_FIND_PACKAGE_hwy=ON \
+  -DCMAKE_DISABLE_FIND_PACKAGE_yaml-cpp=ON \
   -DCMAKE_DISABLE_FIND_PACKAGE_PkgConfig=ON > /dev/null
 cmake --build "$scratch/core_only" > /dev/null
 "$scratch/core_only/core_consumer" > /dev/null

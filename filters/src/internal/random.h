@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <limits>
 #include <optional>
+#include <span>
 
 namespace foa::filters::internal {
 
@@ -26,11 +27,24 @@ class MersenneTwister64 {
   explicit MersenneTwister64(result_type seed = 5489u);
   result_type operator()() {
     if (next_ == kStateSize) Refresh();
-    // Tempering.
-    result_type z = state_[next_++];
-    z ^= (z >> 29) & 0x5555555555555555ULL;
-    z ^= (z << 17) & 0x71d67fffeda60000ULL;
-    z ^= (z << 37) & 0xfff7eee000000000ULL;
+    return Temper(state_[next_++]);
+  }
+
+  // For vectorised consumers (particle_kernels.cc): the state words of the
+  // next draws, at least one (the state is refreshed when none is left),
+  // each giving the draw Temper(word); Discard(n) then consumes n of them.
+  std::span<const result_type> Pending() {
+    if (next_ == kStateSize) Refresh();
+    return std::span<const result_type>(state_).subspan(next_);
+  }
+  void Discard(int n) { next_ += n; }
+  static constexpr result_type kTemperMask1 = 0x5555555555555555ULL;
+  static constexpr result_type kTemperMask2 = 0x71d67fffeda60000ULL;
+  static constexpr result_type kTemperMask3 = 0xfff7eee000000000ULL;
+  static result_type Temper(result_type z) {
+    z ^= (z >> 29) & kTemperMask1;
+    z ^= (z << 17) & kTemperMask2;
+    z ^= (z << 37) & kTemperMask3;
     return z ^ (z >> 43);
   }
 
@@ -77,6 +91,14 @@ class NormalSampler {
     if (u < t_.ratio[layer] && u > -t_.ratio[layer]) return u * t_.x[layer];
     return Retry(rng, layer, u);
   }
+
+  // For vectorised samplers (particle_kernels.cc), which run the fast path
+  // on whole generator draws and call operator() for the rest: whether half
+  // a draw is pending, and the fast path's tables (layer i's edge x[i] and
+  // the ratio x[i+1] / x[i], i < 256).
+  bool has_spare() const { return has_spare_; }
+  static const double* layer_edges() { return tables().x.data(); }
+  static const double* layer_ratios() { return tables().ratio.data(); }
 
  private:
   static constexpr int kLayers = 256;

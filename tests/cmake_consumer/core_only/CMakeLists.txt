@@ -1,5 +1,5 @@
-# A program of foa's core alone: run.sh configures it with Ceres and
-# yaml-cpp disabled and pkg-config finding nothing, so it proves the core
+# A program of foa's core alone: run.sh configures it with Ceres, Highway
+# and yaml-cpp disabled and pkg-config finding nothing, so it proves the core
 # component needs none of the other components' dependencies.
 cmake_minimum_required(VERSION 3.25)
 project(foa_core_consumer LANGUAGES CXX)

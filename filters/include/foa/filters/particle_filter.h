@@ -24,21 +24,25 @@
 // n-dimensional state and m measurements, plus O(N) for resampling; one
 // bearing costs a few dozen flops per particle (no atan2 call: a branch-free
 // polynomial arctangent). The constant-velocity workload of `foa bench pf`
-// (bench/runs/particle_filter_benchmark.h) runs at about 2.4e7 particle-updates/s on
-// one core of an AMD EPYC virtual machine (GCC 12, Release).
+// (bench/runs/particle_filter_benchmark.h) runs at 4-6e7 particle-updates/s
+// on one core of an AMD EPYC virtual machine (GCC 12, Release, AVX-512;
+// docs/PERFORMANCE.md).
 //
-// Layout and threads: the state is a structure of arrays (one contiguous
-// array per state component) cut into fixed blocks of kBlockSize particles;
-// every per-particle loop is a plain pass over a block, and the weighting
-// loops compile to vector code (no virtual call, no branch per particle).
-// The blocks are spread over `num_threads` threads, yet the results are
-// bit-for-bit the same for any thread count: each block draws its process
-// noise from its own random stream (the std::mt19937_64 sequence, seeded
-// from (seed, block)), so a particle's noise depends on its block and not on
-// the thread that ran it, and the sums across blocks are taken in block
-// order. (Drawing all the noise on one thread would also be deterministic,
-// but the draws are a third of the cost of a step and would not
-// parallelise.) The resampling, an O(N) merge, runs on the calling thread.
+// Layout, SIMD and threads: the state is a structure of arrays (one
+// contiguous array per state component) cut into fixed blocks of kBlockSize
+// particles. The per-particle loops — the normal draws, x <- F x + noise,
+// the log-likelihoods with the exponentiation of the weights — are SIMD
+// kernels compiled for every x86-64 level and chosen at run time for the
+// processor (Highway), all of which give the same bits: no virtual call and
+// no branch per particle, and no -march flag needed. The blocks are spread
+// over `num_threads` threads, yet the results are bit-for-bit the same for
+// any thread count and any processor: each block draws its process noise
+// from its own random stream (the std::mt19937_64 sequence, seeded from
+// (seed, block)), so a particle's noise depends on its block and not on the
+// thread that ran it, and the sums across blocks are taken in block order.
+// (Drawing all the noise on one thread would also be deterministic, but the
+// draws are a large part of a step and would not parallelise.) The
+// resampling, an O(N) merge, runs on the calling thread.
 //
 //   foa::filters::ParticleFilterOptions options;
 //   options.num_particles = 5000;
