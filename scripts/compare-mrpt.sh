@@ -5,7 +5,9 @@
 # sensors, resampling (systematic) every step. Builds bench/mrpt (a project
 # of its own), then runs `foa bench pf` and the MRPT program back to back
 # for each size, so both share the machine's load; prints a table of
-# particle-updates per second and their ratio, and the load average.
+# particle-updates per second (by the wall clock, and per second of
+# processor time, which a busy machine lowers less) and their ratios, and
+# the load average.
 #
 #   scripts/compare-mrpt.sh [BUILD_DIR]      # default: build
 #
@@ -39,23 +41,31 @@ cmake -S "$source_dir/bench/mrpt" -B "$work/build" -DCMAKE_BUILD_TYPE=Release > 
 cmake --build "$work/build" > "$work/log" || { cat "$work/log" >&2; exit 1; }
 mrpt="$work/build/mrpt_particle_filter"
 
-# The best particle_updates_per_second of $runs runs of a command.
-best_rate() {
-  local best=0 rate
+# "wall cpu": the best particle-updates per second of $runs runs of a
+# command, by the wall clock and per second of processor time.
+best_rates() {
+  local best_wall=0 best_cpu=0 line wall cpu
   for _ in $(seq "$runs"); do
-    rate=$(nice -n "$nice_level" "$@" | sed -E 's/.*"particle_updates_per_second":([0-9.eE+-]+).*/\1/')
-    best=$(awk -v a="$best" -v b="$rate" 'BEGIN { print (b > a) ? b : a }')
+    line=$(nice -n "$nice_level" "$@")
+    wall=$(sed -E 's/.*"particle_updates_per_second":([0-9.eE+-]+).*/\1/' <<<"$line")
+    cpu=$(sed -E 's/.*"particles":([0-9]+),"steps":([0-9]+).*"cpu_seconds":([0-9.eE+-]+).*/\1 \2 \3/' \
+      <<<"${line// /}" | awk '{ print $1 * $2 / $3 }')
+    best_wall=$(awk -v a="$best_wall" -v b="$wall" 'BEGIN { print (b > a) ? b : a }')
+    best_cpu=$(awk -v a="$best_cpu" -v b="$cpu" 'BEGIN { print (b > a) ? b : a }')
   done
-  echo "$best"
+  echo "$best_wall $best_cpu"
 }
 
 echo "processor: $(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -1), $(nproc) cores"
 echo "load average before: $(cut -d' ' -f1-3 /proc/loadavg)"
-printf "%-10s %-6s %-22s %-22s %s\n" particles steps "foa updates/s" "MRPT updates/s" "foa / MRPT"
+echo "particle-updates/s, best of $runs runs, by the wall clock and per processor second"
+printf "%-10s %-6s %-11s %-11s %-11s %-11s %-10s %s\n" particles steps "foa wall" "foa cpu" \
+  "MRPT wall" "MRPT cpu" "ratio wall" "ratio cpu"
 for particles in $particle_counts; do
-  foa_rate=$(best_rate "$foa" bench pf --particles "$particles" --steps "$steps" --threads 1)
-  mrpt_rate=$(best_rate "$mrpt" "$particles" "$steps" 1)
-  awk -v n="$particles" -v s="$steps" -v f="$foa_rate" -v m="$mrpt_rate" \
-    'BEGIN { printf "%-10d %-6d %-22.3e %-22.3e %.1f\n", n, s, f, m, f / m }'
+  read -r foa_wall foa_cpu < <(best_rates "$foa" bench pf --particles "$particles" --steps "$steps" --threads 1)
+  read -r mrpt_wall mrpt_cpu < <(best_rates "$mrpt" "$particles" "$steps" 1)
+  awk -v n="$particles" -v s="$steps" -v fw="$foa_wall" -v fc="$foa_cpu" -v mw="$mrpt_wall" \
+    -v mc="$mrpt_cpu" 'BEGIN { printf "%-10d %-6d %-11.3e %-11.3e %-11.3e %-11.3e %-10.1f %.1f\n",
+      n, s, fw, fc, mw, mc, fw / mw, fc / mc }'
 done
 echo "load average after: $(cut -d' ' -f1-3 /proc/loadavg)"

@@ -210,6 +210,7 @@ std::function<std::string(std::optional<std::int64_t>)> AddBenchCommands(
              {"threads", result.threads},
              {"seconds", result.seconds},
              {"particle_updates_per_second", result.particle_updates_per_second},
+             {"cpu_seconds", result.cpu_seconds},
              {"rms_position_error", result.rms_position_error}};
     } else if (metric->parsed()) {
       const foa::bench::MetricBenchmarkResult result =

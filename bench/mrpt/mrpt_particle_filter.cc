@@ -7,7 +7,8 @@
 // step MRPT's standard proposal (every particle moved by the model and
 // weighed by both bearings) and a systematic resampling. The truth and the
 // bearings come from the same generator and seed as foa's, and are drawn
-// before the clock starts; only CParticleFilter::executeOn is timed.
+// before the clock starts; only CParticleFilter::executeOn is timed, by the
+// wall clock and by the processor time.
 //
 //   mrpt_particle_filter PARTICLES STEPS SEED
 //
@@ -25,6 +26,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <random>
 #include <vector>
 
@@ -34,9 +36,9 @@ using State = Eigen::Vector4d;  // x, y, vx, vy
 using StateMatrix = Eigen::Matrix4d;
 using Bearings = std::array<double, 2>;
 
-constexpr double kDt = 0.1;                   // s
+constexpr double kDt = 0.1;                  // s
 constexpr double kAccelerationNoise = 0.01;  // m^2/s^3
-constexpr double kSigma = M_PI / 180.0;       // 1 degree
+constexpr double kSigma = M_PI / 180.0;      // 1 degree
 const std::array<Eigen::Vector2d, 2> kSensors = {Eigen::Vector2d(0.0, 0.0),
                                                  Eigen::Vector2d(100.0, 0.0)};
 
@@ -166,19 +168,22 @@ int main(int argc, char** argv) {
   filter.setVerbosityLevel(mrpt::system::LVL_ERROR);
 
   std::chrono::steady_clock::duration elapsed{};
+  std::clock_t cpu_elapsed = 0;
   double squared_error = 0.0;
   for (int step = 0; step < steps; ++step) {
     cloud.set_bearings(bearings[step]);
     const auto begin = std::chrono::steady_clock::now();
+    const std::clock_t cpu_begin = std::clock();
     filter.executeOn(cloud, nullptr, nullptr);
+    cpu_elapsed += std::clock() - cpu_begin;
     elapsed += std::chrono::steady_clock::now() - begin;
     squared_error += (cloud.Mean().head<2>() - positions[step]).squaredNorm();
   }
   const double seconds = std::chrono::duration<double>(elapsed).count();
   std::printf(
       "{\"particles\":%d,\"steps\":%d,\"threads\":1,\"seconds\":%.9g,"
-      "\"particle_updates_per_second\":%.9g,\"rms_position_error\":%.9g}\n",
+      "\"particle_updates_per_second\":%.9g,\"cpu_seconds\":%.9g,\"rms_position_error\":%.9g}\n",
       particles, steps, seconds, static_cast<double>(particles) * steps / seconds,
-      std::sqrt(squared_error / steps));
+      static_cast<double>(cpu_elapsed) / CLOCKS_PER_SEC, std::sqrt(squared_error / steps));
   return 0;
 }

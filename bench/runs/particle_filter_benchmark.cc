@@ -4,6 +4,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <random>
 #include <vector>
 
@@ -67,16 +68,20 @@ ParticleFilterBenchmarkResult RunParticleFilterBenchmark(int particles, int step
   result.steps = steps;
   result.threads = threads;
   std::chrono::steady_clock::duration elapsed{};
+  std::clock_t cpu_elapsed = 0;
   double squared_error = 0.0;
   for (int step = 0; step < steps; ++step) {
     const auto begin = std::chrono::steady_clock::now();
+    const std::clock_t cpu_begin = std::clock();
     filter.Predict(kDt);
     const UpdateReport report = filter.Update(bearings[step]);
+    cpu_elapsed += std::clock() - cpu_begin;
     elapsed += std::chrono::steady_clock::now() - begin;
     result.resamplings += report.resampled ? 1 : 0;
     squared_error += (filter.mean().head<2>() - positions[step]).squaredNorm();
   }
   result.seconds = std::chrono::duration<double>(elapsed).count();
+  result.cpu_seconds = static_cast<double>(cpu_elapsed) / CLOCKS_PER_SEC;
   result.particle_updates_per_second = static_cast<double>(particles) * steps / result.seconds;
   result.rms_position_error = std::sqrt(squared_error / steps);
   result.collapses = filter.num_collapses();

@@ -8,7 +8,7 @@
 // with acceleration noise 0.01 m^2/s^3, dt = 0.1 s, so it stays in front of
 // both sensors; the particles start from N(truth, diag(4, 4, 0.25, 0.25)).
 // Truth and measurements are drawn before the clock starts; only Predict()
-// and Update() are timed.
+// and Update() are timed, by the wall clock and by the processor time.
 //
 //   foa::bench::ParticleFilterBenchmarkResult result =
 //       foa::bench::RunParticleFilterBenchmark(100000, 100, 1, /*seed=*/1);
@@ -28,6 +28,9 @@ struct ParticleFilterBenchmarkResult {
   int threads = 0;
   double seconds = 0.0;                      // wall time of the timed steps
   double particle_updates_per_second = 0.0;  // particles * steps / seconds
+  // Processor time of the process (every thread) over the timed steps: on a
+  // busy machine, below `seconds` by the time the filter waited for a core.
+  double cpu_seconds = 0.0;
   // Root-mean-square distance between the filter's mean and the true
   // position over the steps, m: evidence that the timed filter tracks.
   double rms_position_error = 0.0;

@@ -18,6 +18,7 @@ TEST_F(FoaTest, BenchPfPrintsItsFiguresAndTracks) {
   // The rate is particles * steps / seconds.
   EXPECT_NEAR(json["particle_updates_per_second"].get<double>(), 2000 * 20 / seconds,
               1e-9 * 2000 * 20 / seconds);
+  EXPECT_GT(json["cpu_seconds"].get<double>(), 0.0);
   // The filter follows the target: its sensors are 100 m apart and see it at
   // about 60 m with 1 degree of noise, about 1 m across; 10 m would be lost.
   EXPECT_LT(json["rms_position_error"].get<double>(), 10.0);

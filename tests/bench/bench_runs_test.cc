@@ -35,6 +35,7 @@ TEST(ParticleFilterBenchmarkTest, RunsTheWorkloadAndTracks) {
   EXPECT_EQ(result.collapses, 0);
   EXPECT_TRUE(IsPositiveTime(result.seconds));
   EXPECT_DOUBLE_EQ(result.particle_updates_per_second, 2000.0 * 30 / result.seconds);
+  EXPECT_TRUE(IsPositiveTime(result.cpu_seconds));  // 60,000 updates take well over 1 us
   EXPECT_LT(result.rms_position_error, 3.0);
 }
 
