@@ -24,9 +24,9 @@
 // n-dimensional state and m measurements, plus O(N) for resampling; one
 // bearing costs a few dozen flops per particle (no atan2 call: a branch-free
 // polynomial arctangent). The constant-velocity workload of `foa bench pf`
-// (bench/runs/particle_filter_benchmark.h) runs at 4-6e7 particle-updates/s
-// on one core of an AMD EPYC virtual machine (GCC 12, Release, AVX-512;
-// docs/PERFORMANCE.md).
+// (bench/runs/particle_filter_benchmark.h) runs at about 3.5e7
+// particle-updates per processor second on one core of an AMD EPYC virtual
+// machine (GCC 12, Release, the AVX-512 kernels; docs/PERFORMANCE.md).
 //
 // Layout, SIMD and threads: the state is a structure of arrays (one
 // contiguous array per state component) cut into fixed blocks of kBlockSize
