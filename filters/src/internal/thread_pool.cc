@@ -1,5 +1,7 @@
 #include "thread_pool.h"
 
+#include <utility>
+
 #include "foa/check.h"
 
 namespace foa::filters::internal {
@@ -38,6 +40,7 @@ void ThreadPool::ParallelFor(int count, const std::function<void(int)>& task) {
   std::unique_lock<std::mutex> lock(mutex_);
   done_.wait(lock, [this] { return busy_workers_ == 0; });
   task_ = nullptr;
+  if (failure_) std::rethrow_exception(std::exchange(failure_, nullptr));
 }
 
 void ThreadPool::WorkerLoop() {
@@ -56,7 +59,14 @@ void ThreadPool::WorkerLoop() {
 }
 
 void ThreadPool::RunTasks() {
-  for (int i = next_.fetch_add(1); i < count_; i = next_.fetch_add(1)) (*task_)(i);
+  try {
+    for (int i = next_.fetch_add(1); i < count_; i = next_.fetch_add(1)) (*task_)(i);
+  } catch (...) {
+    // No thread takes another index; the caller rethrows the first failure.
+    next_.store(count_);
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!failure_) failure_ = std::current_exception();
+  }
 }
 
 }  // namespace foa::filters::internal

@@ -2,12 +2,15 @@
 // task) calls task(i) for every i in [0, count) on the workers and the
 // calling thread, and returns when all are done. Indices are handed out one
 // at a time from a shared counter, so which thread runs an index varies;
-// callers make each task's result depend on its index only.
+// callers make each task's result depend on its index only. A task that
+// throws (std::bad_alloc, say) stops the loop: ParallelFor rethrows the
+// first exception once every thread has left the task.
 #pragma once
 
 #include <atomic>
 #include <condition_variable>
 #include <cstdint>
+#include <exception>
 #include <functional>
 #include <mutex>
 #include <thread>
@@ -23,7 +26,8 @@ class ThreadPool {
   ThreadPool(const ThreadPool&) = delete;
   ThreadPool& operator=(const ThreadPool&) = delete;
 
-  // Not reentrant: one ParallelFor at a time; tasks must not throw.
+  // Not reentrant: one ParallelFor at a time. If tasks throw, the first
+  // exception is rethrown here and some indices may not have run.
   void ParallelFor(int count, const std::function<void(int)>& task);
 
  private:
@@ -40,6 +44,7 @@ class ThreadPool {
   const std::function<void(int)>* task_ = nullptr;
   int count_ = 0;
   std::atomic<int> next_{0};
+  std::exception_ptr failure_;  // the first exception of a task; guarded by mutex_
 };
 
 }  // namespace foa::filters::internal
