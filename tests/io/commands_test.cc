@@ -1,8 +1,6 @@
 #include "foa/io/commands.h"
 
 #include <gtest/gtest.h>
-
-#include "scratch_directory.h"
 #include <stdlib.h>
 
 #include <cmath>
@@ -15,6 +13,8 @@
 #include "foa/error_metric.h"
 #include "foa/input_error.h"
 #include "foa/io/text_file.h"
+#include "heap_meter.h"
+#include "scratch_directory.h"
 
 namespace foa::io {
 namespace {
@@ -176,6 +176,52 @@ TEST_F(SolveTest, WarmStartMustBeCandidates) {
   options_.initial_path =
       Write("initial.json", R"({"tracks": [{"sensors": [2, 3], "target": 1}]})");
   ExpectError(options_.initial_path, "/tracks/0", "not a candidate");
+}
+
+// A file may declare far more sensors and targets than its tracks use: 65
+// bytes declaring 10^7 of each took 559 MB, since every array of the
+// candidates and the assigners was sized by the declared counts. The
+// candidates now hold only the sensors and targets of tracks; the answer
+// and the warm start still speak the file's indices.
+TEST_F(SolveTest, DeclaredSensorsAndTargetsThatNoTrackUsesCostNoMemory) {
+  options_.instance_path = Write("sparse.json", R"({"num_sensors": 10000000, "num_targets": 4,
+      "tracks": [[0, 9999999, 0, 1.0], [9999998, 5, 3, 0.5], [5, 9999999, 1, 0.25]]})");
+  const test_support::HeapMeter meter;
+  // First fit: (0, 9999999) -> 0, (5, 9999998) -> 3; the third meets both.
+  const SolveOutcome outcome = Run();
+  EXPECT_LT(meter.PeakBytes(), 100'000u);  // the arrays of 10^7 sensors: 80 MB each
+  const nlohmann::json json = nlohmann::json::parse(outcome.json);
+  EXPECT_EQ(json["tracks"][0]["sensors"], nlohmann::json({0, 9999999}));
+  EXPECT_EQ(json["tracks"][0]["target"], 0);
+  EXPECT_EQ(json["tracks"][1]["sensors"], nlohmann::json({5, 9999998}));
+  EXPECT_EQ(json["tracks"][1]["target"], 3);
+  EXPECT_EQ(json["untracked_targets"], nlohmann::json({1, 2}));
+  EXPECT_EQ(outcome.result.untracked_targets, std::vector<int>({1, 2}));
+
+  // The warm start in the file's indices, either order of a pair.
+  options_.initial_path = Write("initial.json", R"({"tracks": [
+      {"sensors": [9999999, 5], "target": 1}]})");
+  EXPECT_EQ(Run().result.track_ids, std::vector<int>({2}));
+  options_.initial_path = Write("unused.json", R"({"tracks": [
+      {"sensors": [0, 5], "target": 0}]})");
+  ExpectError(options_.initial_path, "/tracks/0",
+              "sensors 0 and 5 with target 0 is not a candidate track of this instance");
+  options_.initial_path = Write("clash.json", R"({"tracks": [
+      {"sensors": [0, 9999999], "target": 0}, {"sensors": [9999999, 5], "target": 1}]})");
+  ExpectError(options_.initial_path, "/tracks/1", "uses sensor 9999999, as /tracks/0 does");
+}
+
+// Declared targets are listed in the answer when untracked: 10^7 of them are
+// 89 MB of text, and that text with the list behind it (4 bytes a target)
+// is all that remains (559 MB before).
+TEST_F(SolveTest, TenMillionUntrackedTargetsTakeAboutTheirText) {
+  options_.instance_path =
+      Write("targets.json", R"({"num_sensors": 10000000, "num_targets": 10000000, "tracks": []})");
+  const test_support::HeapMeter meter;
+  const SolveOutcome outcome = Run();
+  ASSERT_EQ(outcome.result.untracked_targets.size(), 10'000'000u);
+  EXPECT_EQ(outcome.result.untracked_targets.back(), 9'999'999);
+  EXPECT_LT(meter.PeakBytes(), outcome.json.size() + 6 * 10'000'000u);
 }
 
 TEST_F(SolveTest, SceneInstanceBuildsTheValidTracks) {

@@ -24,11 +24,15 @@ std::string Scalar(const T& value) {
   return Json(value).dump();
 }
 
-void AppendMember(std::string* out, std::string_view indent, std::string_view key,
-                  const std::string& value, bool last = false) {
+void AppendKey(std::string* out, std::string_view indent, std::string_view key) {
   *out += indent;
   *out += Scalar(key);
   *out += ": ";
+}
+
+void AppendMember(std::string* out, std::string_view indent, std::string_view key,
+                  const std::string& value, bool last = false) {
+  AppendKey(out, indent, key);
   *out += value;
   *out += last ? "\n" : ",\n";
 }
@@ -44,26 +48,29 @@ std::size_t StatsRank(std::string_view name) {
   return std::find(kStatsOrder.begin(), kStatsOrder.end(), name) - kStatsOrder.begin();
 }
 
-// "[a, b, c]" in one allocation of its exact size: a list of 10^7 untracked
-// targets is 89 MB of text, which a string growing by doubling would hold
-// in up to twice that.
-std::string IntegerList(std::span<const int> values) {
+// "[a, b, c]": IntegerListSize() bytes, which AppendIntegerList() writes
+// straight into the answer's text, reserved once: a list of 10^7 untracked
+// targets is 89 MB of text, which a string of its own, copied or growing by
+// doubling, would hold twice.
+int DigitsOf(int value, char (&digits)[16]) {
+  return static_cast<int>(std::to_chars(digits, digits + sizeof digits, value).ptr - digits);
+}
+
+std::size_t IntegerListSize(std::span<const int> values) {
   char digits[16];
-  const auto format = [&digits](int value) {
-    return static_cast<std::size_t>(std::to_chars(digits, digits + sizeof digits, value).ptr -
-                                    digits);
-  };
   std::size_t size = values.empty() ? 2 : 2 * values.size();  // brackets and ", "s
-  for (int value : values) size += format(value);
-  std::string list;
-  list.reserve(size);
-  list += "[";
+  for (int value : values) size += DigitsOf(value, digits);
+  return size;
+}
+
+void AppendIntegerList(std::string* out, std::span<const int> values) {
+  char digits[16];
+  *out += "[";
   for (std::size_t i = 0; i < values.size(); ++i) {
-    if (i > 0) list += ", ";
-    list.append(digits, format(values[i]));
+    if (i > 0) *out += ", ";
+    out->append(digits, DigitsOf(values[i], digits));
   }
-  list += "]";
-  return list;
+  *out += "]";
 }
 
 std::string Stats(const AssignmentResult& result, const CandidateSet& candidates) {
@@ -129,23 +136,25 @@ ListedTrack ReadListedTrack(const JsonReader& reader, const Json& element,
 std::string FormatAssignment(const AssignmentResult& result, const CandidateSet& candidates,
                              std::string_view assigner, Objective objective,
                              std::optional<std::string_view> metric,
-                             std::optional<double> threshold) {
+                             std::optional<double> threshold, const FileIndices* indices) {
+  const auto sensor = [indices](int s) { return indices != nullptr ? indices->sensors[s] : s; };
+  const auto target = [indices](int k) { return indices != nullptr ? indices->targets[k] : k; };
   std::string tracks = "[";
   for (std::size_t i = 0; i < result.track_ids.size(); ++i) {
     const CandidateTrack& track = candidates[result.track_ids[i]];
     tracks += i == 0 ? "\n" : ",\n";
-    tracks += "    {\"sensors\": [" + std::to_string(track.sensor_a) + ", " +
-              std::to_string(track.sensor_b) + "], \"target\": " + std::to_string(track.target) +
+    tracks += "    {\"sensors\": [" + std::to_string(sensor(track.sensor_a)) + ", " +
+              std::to_string(sensor(track.sensor_b)) +
+              "], \"target\": " + std::to_string(target(track.target)) +
               ", \"error\": " + Scalar(track.error) + "}";
   }
   tracks += result.track_ids.empty() ? "]" : "\n  ]";
 
-  const std::string untracked = IntegerList(result.untracked_targets);
   const std::string stats = Stats(result, candidates);
 
   // The lists are most of the text: reserved once, it is never copied.
   std::string text;
-  text.reserve(tracks.size() + untracked.size() + stats.size() + 1024);
+  text.reserve(tracks.size() + IntegerListSize(result.untracked_targets) + stats.size() + 1024);
   text += "{\n";
   AppendMember(&text, "  ", "assigner", Scalar(assigner));
   AppendMember(&text, "  ", "objective", Scalar(ObjectiveName(objective)));
@@ -155,7 +164,9 @@ std::string FormatAssignment(const AssignmentResult& result, const CandidateSet&
   AppendMember(&text, "  ", "num_tracks", Scalar(result.num_tracks));
   AppendMember(&text, "  ", "total_error", Scalar(result.total_error));
   AppendMember(&text, "  ", "max_error", Scalar(result.max_error));
-  AppendMember(&text, "  ", "untracked_targets", untracked);
+  AppendKey(&text, "  ", "untracked_targets");
+  AppendIntegerList(&text, result.untracked_targets);
+  text += ",\n";
   AppendMember(&text, "  ", "seconds", Scalar(result.seconds));
   AppendMember(&text, "  ", "stats", stats, /*last=*/true);
   text += "}\n";
@@ -163,7 +174,17 @@ std::string FormatAssignment(const AssignmentResult& result, const CandidateSet&
 }
 
 std::vector<int> ParseAssignment(std::string_view text, const std::string& source,
-                                 const CandidateSet& candidates) {
+                                 const CandidateSet& candidates, const FileIndices* indices) {
+  // The candidates' index of the file's `index` among `file` (ascending),
+  // or -1; the identity without indices.
+  const auto candidate_index = [](const std::vector<int>* file, double index) {
+    if (index > INT_MAX) return -1;
+    if (file == nullptr) return static_cast<int>(index);
+    const auto found = std::lower_bound(file->begin(), file->end(), static_cast<int>(index));
+    return found != file->end() && *found == index ? static_cast<int>(found - file->begin()) : -1;
+  };
+  const std::vector<int>* file_sensors = indices != nullptr ? &indices->sensors : nullptr;
+  const std::vector<int>* file_targets = indices != nullptr ? &indices->targets : nullptr;
   const JsonReader reader(source);
   std::vector<int> ids;
   // Which listed track (its index in the file) holds each sensor and target.
@@ -173,12 +194,12 @@ std::vector<int> ParseAssignment(std::string_view text, const std::string& sourc
       "tracks", [&](const Json& element, std::size_t index) {
         const std::string pointer = ChildPointer("/tracks", index);
         const ListedTrack track = ReadListedTrack(reader, element, pointer);
-        const bool representable =
-            track.sensor_a <= INT_MAX && track.sensor_b <= INT_MAX && track.target <= INT_MAX;
-        const int id = representable ? candidates.Find(static_cast<int>(track.sensor_a),
-                                                       static_cast<int>(track.sensor_b),
-                                                       static_cast<int>(track.target))
-                                     : -1;
+        const int sensor_a = candidate_index(file_sensors, track.sensor_a);
+        const int sensor_b = candidate_index(file_sensors, track.sensor_b);
+        const int target = candidate_index(file_targets, track.target);
+        const int id = sensor_a >= 0 && sensor_b >= 0 && target >= 0
+                           ? candidates.Find(sensor_a, sensor_b, target)
+                           : -1;
         if (id < 0) {
           reader.Fail(pointer, "sensors " + internal::FormatInteger(track.sensor_a) + " and " +
                                    internal::FormatInteger(track.sensor_b) + " with target " +
@@ -186,16 +207,19 @@ std::vector<int> ParseAssignment(std::string_view text, const std::string& sourc
                                    " is not a candidate track of this instance");
         }
         const CandidateTrack& candidate = candidates[id];
-        auto claim = [&](std::vector<int>& owner, int key, const char* what) {
+        // `key` of `file` (the file's indices), for the message.
+        auto claim = [&](std::vector<int>& owner, const std::vector<int>* file, int key,
+                         const char* what) {
           if (owner[key] >= 0) {
-            reader.Fail(pointer, std::string("uses ") + what + " " + std::to_string(key) +
+            reader.Fail(pointer, std::string("uses ") + what + " " +
+                                     std::to_string(file != nullptr ? (*file)[key] : key) +
                                      ", as /tracks/" + std::to_string(owner[key]) + " does");
           }
           owner[key] = static_cast<int>(index);
         };
-        claim(sensor_owner, candidate.sensor_a, "sensor");
-        claim(sensor_owner, candidate.sensor_b, "sensor");
-        claim(target_owner, candidate.target, "target");
+        claim(sensor_owner, file_sensors, candidate.sensor_a, "sensor");
+        claim(sensor_owner, file_sensors, candidate.sensor_b, "sensor");
+        claim(target_owner, file_targets, candidate.target, "target");
         ids.push_back(id);
       }};
   const Json root = internal::ParseDocument(text, source, std::span(&streamed, 1));
@@ -207,8 +231,8 @@ std::vector<int> ParseAssignment(std::string_view text, const std::string& sourc
 }
 
 std::vector<int> ReadAssignment(const std::string& path, const CandidateSet& candidates,
-                                std::int64_t max_input_bytes) {
-  return ParseAssignment(ReadTextFile(path, max_input_bytes), path, candidates);
+                                std::int64_t max_input_bytes, const FileIndices* indices) {
+  return ParseAssignment(ReadTextFile(path, max_input_bytes), path, candidates, indices);
 }
 
 }  // namespace foa::io

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <span>
 #include <sstream>
 #include <variant>
@@ -93,11 +94,55 @@ std::string ParameterLocation(const SolveOptions& options) {
   return location;
 }
 
-// The candidates of an explicit instance: its tracks up to the threshold.
-CandidateSet PruneTracks(ExplicitInstance& instance, double threshold) {
+// The candidates of an explicit instance: its tracks up to the threshold,
+// renumbered to the sensors and targets they use, in the file's order (the
+// file's indices in `indices`). A file of 65 bytes may declare 10^7 sensors
+// and targets; every assigner sizes arrays by the candidates' counts.
+CandidateSet PruneTracks(ExplicitInstance& instance, double threshold, FileIndices* indices) {
   std::erase_if(instance.tracks,
                 [threshold](const CandidateTrack& track) { return track.error > threshold; });
-  return CandidateSet(instance.num_sensors, instance.num_targets, std::move(instance.tracks));
+  indices->sensors.clear();
+  indices->targets.clear();
+  for (const CandidateTrack& track : instance.tracks) {
+    indices->sensors.insert(indices->sensors.end(), {track.sensor_a, track.sensor_b});
+    indices->targets.push_back(track.target);
+  }
+  for (std::vector<int>* used : {&indices->sensors, &indices->targets}) {
+    std::sort(used->begin(), used->end());
+    used->erase(std::unique(used->begin(), used->end()), used->end());
+    used->shrink_to_fit();
+  }
+  const auto renumbered = [](const std::vector<int>& used, int index) {
+    return static_cast<int>(std::lower_bound(used.begin(), used.end(), index) - used.begin());
+  };
+  for (CandidateTrack& track : instance.tracks) {
+    track.sensor_a = renumbered(indices->sensors, track.sensor_a);
+    track.sensor_b = renumbered(indices->sensors, track.sensor_b);
+    track.target = renumbered(indices->targets, track.target);
+  }
+  return CandidateSet(static_cast<int>(indices->sensors.size()),
+                      static_cast<int>(indices->targets.size()), std::move(instance.tracks));
+}
+
+// The file's targets in [0, num_targets) that no track of `result` covers,
+// ascending: result.untracked_targets for the instance as the file has it.
+std::vector<int> UntrackedFileTargets(const AssignmentResult& result,
+                                      const CandidateSet& candidates, const FileIndices& indices,
+                                      int num_targets) {
+  std::vector<int> tracked;
+  for (int id : result.track_ids) tracked.push_back(indices.targets[candidates[id].target]);
+  std::sort(tracked.begin(), tracked.end());
+  std::vector<int> untracked;
+  untracked.reserve(static_cast<std::size_t>(num_targets) - tracked.size());
+  auto next_tracked = tracked.begin();
+  for (int target = 0; target < num_targets; ++target) {
+    if (next_tracked != tracked.end() && *next_tracked == target) {
+      ++next_tracked;
+    } else {
+      untracked.push_back(target);
+    }
+  }
+  return untracked;
 }
 
 // The candidates of a scene: its valid tracks (paper 3.5).
@@ -165,12 +210,14 @@ SolveOutcome Solve(const SolveOptions& options, const MetricRegistry& metrics,
   std::optional<double> threshold;
   const Scene* scene = nullptr;
   std::span<const TargetBelief> beliefs;
-  if (auto* explicit_form = std::get_if<ExplicitInstance>(&instance.form)) {
+  auto* explicit_form = std::get_if<ExplicitInstance>(&instance.form);
+  std::optional<FileIndices> indices;  // an explicit instance's
+  if (explicit_form != nullptr) {
     if (options.metric) {
       FailOption("--metric", "applies to scene-form instances only, and " + instance.source +
                                  " is in explicit form");
     }
-    candidates = PruneTracks(*explicit_form, options.threshold);
+    candidates = PruneTracks(*explicit_form, options.threshold, &indices.emplace());
     if (std::isfinite(options.threshold)) threshold = options.threshold;
   } else {
     const SceneInstance& scene_form = std::get<SceneInstance>(instance.form);
@@ -197,7 +244,8 @@ SolveOutcome Solve(const SolveOptions& options, const MetricRegistry& metrics,
                             .num_threads = options.num_threads,
                             .switch_cost = options.switch_cost};
   if (!options.initial_path.empty()) {
-    problem.initial = ReadAssignment(options.initial_path, candidates, options.max_input_bytes);
+    problem.initial = ReadAssignment(options.initial_path, candidates, options.max_input_bytes,
+                                     indices ? &*indices : nullptr);
   }
 
   SolveOutcome outcome;
@@ -207,10 +255,14 @@ SolveOutcome Solve(const SolveOptions& options, const MetricRegistry& metrics,
     // spacing, ...): bad input for this command, so exit 2, not an answer.
     throw InputError(instance.source, "", outcome.result.message);
   }
+  if (indices) {
+    outcome.result.untracked_targets =
+        UntrackedFileTargets(outcome.result, candidates, *indices, explicit_form->num_targets);
+  }
   outcome.num_candidates = candidates.size();
   logger()->info("{}: {}", options.assigner, outcome.result.BriefReport());
   outcome.json = FormatAssignment(outcome.result, candidates, options.assigner, objective,
-                                  metric_name, threshold);
+                                  metric_name, threshold, indices ? &*indices : nullptr);
   return outcome;
 }
 

@@ -27,6 +27,10 @@
 //     "/tracks/<i>".
 //  3. A figure that is not finite (a total error overflowing a double) is
 //     written as null: JSON has no infinity.
+//  4. Candidates may be renumbered (FileIndices): Solve() keeps only the
+//     sensors and targets an explicit instance's tracks use, so what a file
+//     declares and never uses costs no memory. Given the FileIndices, both
+//     directions speak the file's indices.
 #pragma once
 
 #include <cstdint>
@@ -41,22 +45,35 @@
 
 namespace foa::io {
 
+// The file's sensor and target indices of renumbered candidates (warning 4):
+// candidate sensor s is the file's sensors[s], candidate target k the
+// file's targets[k]; both ascending.
+struct FileIndices {
+  std::vector<int> sensors;
+  std::vector<int> targets;
+};
+
 // The assignment JSON of `result`, solved by `assigner` over `candidates`
 // for `objective`, with the metric that rated them and delta_0 when given;
-// one track per line, ends with a newline.
+// one track per line, ends with a newline. With `indices` the tracks' sensors
+// and targets are written as the file's; result.untracked_targets is
+// written as it is.
 std::string FormatAssignment(const AssignmentResult& result, const CandidateSet& candidates,
                              std::string_view assigner, Objective objective,
                              std::optional<std::string_view> metric = std::nullopt,
-                             std::optional<double> threshold = std::nullopt);
+                             std::optional<double> threshold = std::nullopt,
+                             const FileIndices* indices = nullptr);
 
 // The candidate ids of the tracks an assignment file lists, in file order:
 // a packing of `candidates`. `source` names the text in error messages.
 std::vector<int> ParseAssignment(std::string_view text, const std::string& source,
-                                 const CandidateSet& candidates);
+                                 const CandidateSet& candidates,
+                                 const FileIndices* indices = nullptr);
 
 // ParseAssignment() of the file at `path`, of at most `max_input_bytes`
 // (ReadTextFile).
 std::vector<int> ReadAssignment(const std::string& path, const CandidateSet& candidates,
-                                std::int64_t max_input_bytes = kDefaultMaxInputBytes);
+                                std::int64_t max_input_bytes = kDefaultMaxInputBytes,
+                                const FileIndices* indices = nullptr);
 
 }  // namespace foa::io
