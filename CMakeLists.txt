@@ -8,6 +8,8 @@ set(FOA_IS_TOP_LEVEL ${PROJECT_IS_TOP_LEVEL})
 option(FOA_BUILD_TESTS "Build the foa test suite" ${FOA_IS_TOP_LEVEL})
 option(FOA_BUILD_BENCHMARKS "Build the foa benchmarks" ${FOA_IS_TOP_LEVEL})
 option(FOA_BUILD_APPS "Build the foa command line" ${FOA_IS_TOP_LEVEL})
+# libFuzzer harnesses (fuzz/); clang only, scripts/fuzz.sh sets it.
+option(FOA_BUILD_FUZZERS "Build the libFuzzer harnesses" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -49,6 +51,9 @@ if(FOA_BUILD_TESTS)
   enable_testing()
   include(FoaAddTest)
   add_subdirectory(tests)
+endif()
+if(FOA_BUILD_TESTS OR FOA_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()
 
 include(FoaInstall)

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs foa's build dependencies from Debian 12 packages. Idempotent: a
 # package that is already installed is skipped, and apt is not touched at all
-# when everything is present.
+# when everything is present. With --fuzz, also clang and libFuzzer, for
+# scripts/fuzz.sh.
 set -euo pipefail
 
 packages=(
@@ -12,6 +13,9 @@ packages=(
   coinor-libcbc-dev liblemon-dev
   libyaml-cpp-dev libcairo2-dev
 )
+if [ "${1-}" = "--fuzz" ]; then
+  packages+=(clang-14 libfuzzer-14-dev)
+fi
 
 missing=()
 for package in "${packages[@]}"; do

@@ -1,0 +1,1 @@
+cameras: {sigma_deg: 1e-300}
