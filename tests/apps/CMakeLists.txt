@@ -17,4 +17,14 @@ if(TARGET foa_cli)
     target_compile_definitions(${test} PRIVATE FOA_BINARY="$<TARGET_FILE:foa_cli>")
     add_dependencies(${test} foa_cli)
   endforeach()
+
+  # Mutated numbers of the shipped scenarios and instances through the real
+  # binary (foa_mutation.cc); scripts/mutate.sh runs many more.
+  add_executable(foa_mutation foa_mutation.cc)
+  set_target_properties(foa_mutation PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+  foa_set_warnings(foa_mutation)
+  add_dependencies(foa_mutation foa_cli)
+  add_test(NAME foa_mutation
+           COMMAND foa_mutation --foa $<TARGET_FILE:foa_cli> --root ${PROJECT_SOURCE_DIR}
+                   --runs 300 --seed 1 --jobs 2 --time-limit 30)
 endif()
