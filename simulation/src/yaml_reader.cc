@@ -1,5 +1,8 @@
 #include "internal/yaml_reader.h"
 
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/parser.h>
+
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -24,6 +27,27 @@ std::string Printable(std::string text) {
   }
   return text;
 }
+
+// Stops a yaml-cpp parse at the first alias (warning 6), reading the text
+// as events, without building its tree.
+class AliasFinder : public YAML::EventHandler {
+ public:
+  struct Found {
+    int line;
+  };
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { throw Found{mark.line + 1}; }
+  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
 
 }  // namespace
 
@@ -50,7 +74,15 @@ YamlReader::YamlReader(YAML::Node node, std::string source, std::string path, in
 YamlReader YamlReader::Parse(const std::string& text, const std::string& source) {
   YAML::Node root;
   try {
+    std::istringstream events(text);
+    YAML::Parser parser(events);
+    AliasFinder aliases;
+    while (parser.HandleNextDocument(aliases)) {
+    }
     root = YAML::Load(text);
+  } catch (const AliasFinder::Found& alias) {
+    throw InputError(source + ":" + std::to_string(alias.line), "",
+                     "aliases (*name) are not allowed in a scenario: write the value out");
   } catch (const YAML::Exception& error) {
     throw InputError(source + ":" + std::to_string(error.mark.line + 1), "",
                      "not valid YAML: " + error.msg);
@@ -153,8 +185,8 @@ long long YamlReader::Integer(long long min, long long max) const {
   const std::string& text = node_.Scalar();
   const std::size_t digits = !text.empty() && text[0] == '-' ? 1 : 0;
   bool decimal = text.size() > digits && text.size() - digits <= 18;
-  for (std::size_t i = digits; i < text.size(); ++i) decimal = decimal && std::isdigit(
-      static_cast<unsigned char>(text[i]));
+  for (std::size_t i = digits; i < text.size(); ++i)
+    decimal = decimal && std::isdigit(static_cast<unsigned char>(text[i]));
   if (!decimal) Fail("must be an integer (decimal digits), got '" + Printable(text) + "'");
   const long long value = std::stoll(text);
   if (value < min || value > max) {
@@ -168,8 +200,8 @@ std::uint64_t YamlReader::Seed() const {
   const std::string text = node_.IsScalar() ? node_.Scalar() : std::string();
   std::uint64_t seed = 0;
   const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), seed);
-  if (text.empty() || !std::isdigit(static_cast<unsigned char>(text[0])) ||
-      error != std::errc() || end != text.data() + text.size()) {
+  if (text.empty() || !std::isdigit(static_cast<unsigned char>(text[0])) || error != std::errc() ||
+      end != text.data() + text.size()) {
     Fail("must be an integer in [0, 18446744073709551615], got '" + Printable(text) + "'");
   }
   return seed;

@@ -278,6 +278,13 @@ std::string WithBase(const char* tail) { return std::string(kBase) + tail; }
 const ErrorCase kErrorCases[] = {
     // Syntax: a second ':' on line 6.
     {"syntax", WithBase("name: a: b\n"), "test.yaml:6: not valid YAML: ", "illegal map value"},
+    // An alias stands for the whole value it names: 100,000 aliases of one
+    // polygon of 20,000 vertices, 2 MB of text, were read as 2 x 10^9
+    // vertices (the demo did not end). Every alias is refused at its line.
+    {"alias",
+     WithBase("occluders:\n  - {polygon: &p [[0, 0], [1, 0], [0, 1]]}\n  - {polygon: *p}\n"),
+     "test.yaml:8: ", "aliases (*name) are not allowed in a scenario: write the value out",
+     true},
     {"empty", "", "test.yaml: ", "empty scenario", true},
     {"only_a_comment", "# nothing\n", "test.yaml: ", "empty scenario", true},
     {"root_not_a_map", "- 1\n", "test.yaml:1: ", "must be a map of fields", true},

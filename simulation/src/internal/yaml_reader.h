@@ -22,6 +22,9 @@
 //     at most kMaxLength in magnitude, so that what a run derives from them
 //     (a region's size, a squared distance, a sum of squared errors over
 //     every target and step) stays far from overflowing a double.
+//  6. Aliases (`*name`) are errors, at their line: one alias stands for a
+//     whole list, so a file of 2 MB that repeats an alias of a polygon of
+//     20,000 vertices 100,000 times would be read as 2 x 10^9 vertices.
 #pragma once
 
 #include <yaml-cpp/yaml.h>
