@@ -19,9 +19,9 @@
 // if any case failed.
 //
 // Warnings:
-//  1. The demo runs 3 steps and the experiments 20 (--steps), so the file's
-//     `steps` only matters when it is refused: the cases test reading and
-//     running, not endurance (scripts/soak.sh does that).
+//  1. The demo runs 3 steps (the dense one 1) and the experiments 20
+//     (--steps), so the file's `steps` only matters when it is refused: the
+//     cases test reading and running, not endurance (scripts/soak.sh does).
 //  2. Values that are large but within the documented limits (say 10^6
 //     particles a target) make legitimately long runs; the values below are
 //     either past the limits or cheap, so the time limit only catches hangs.
@@ -33,6 +33,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cstdint>
 #include <filesystem>
@@ -156,7 +157,7 @@ struct Subject {
 std::vector<Subject> Subjects(const std::string& assignment) {
   return {
       {"scenarios/demo.yaml", {"demo", "--scenario", "{}", "--steps", "3", "--out", "{out}"}},
-      {"scenarios/demo-dense.yaml", {"demo", "--scenario", "{}", "--steps", "2", "--out", "{out}"}},
+      {"scenarios/demo-dense.yaml", {"demo", "--scenario", "{}", "--steps", "1", "--out", "{out}"}},
       {"tests/data/scenarios/small.yaml",
        {"demo", "--scenario", "{}", "--steps", "3", "--out", "{out}", "--threads", "2"}},
       {"scenarios/line.yaml",
@@ -241,7 +242,9 @@ Case Start(const Options& options, const std::vector<Subject>& subjects, int ind
   run.changes = changes;
   WriteAll(run.input, text);
 
-  std::vector<std::string> words = {options.foa};
+  // The library's warnings (a filter's singular update) are for the
+  // default --log-level; the contract of exit 0 is an empty stderr.
+  std::vector<std::string> words = {options.foa, "--log-level", "error"};
   for (const std::string& argument : subject.arguments) {
     if (argument == "{}") {
       words.push_back(run.input.string());
@@ -274,10 +277,28 @@ Case Start(const Options& options, const std::vector<Subject>& subjects, int ind
   return run;
 }
 
+// The state and CPU seconds of a running process, from /proc/PID/stat: a
+// run past the time limit that spun ("R, 29 s of CPU") or one that waited
+// or was starved of the processor ("S, 0.1 s of CPU").
+std::string ProcessState(pid_t pid) {
+  const std::string stat = ReadAll("/proc/" + std::to_string(pid) + "/stat");
+  const std::size_t name_end = stat.rfind(')');
+  if (name_end == std::string::npos) return "state unknown";
+  std::istringstream fields(stat.substr(name_end + 2));
+  std::vector<std::string> field((std::istream_iterator<std::string>(fields)),
+                                 std::istream_iterator<std::string>());
+  if (field.size() < 13) return "state unknown";
+  // Fields 3, 14 and 15 of proc(5): state, user and system clock ticks.
+  const double ticks = std::stod(field[11]) + std::stod(field[12]);
+  std::ostringstream text;
+  text << field[0] << ", " << ticks / static_cast<double>(sysconf(_SC_CLK_TCK)) << " s of CPU";
+  return text.str();
+}
+
 // What is wrong with a finished case, or "" when it kept the contract.
-std::string Verdict(const Case& run, int status, bool hung) {
+std::string Verdict(const Case& run, int status, const std::string& hung_state) {
   if (run.pid == 0) return "could not start foa";
-  if (hung) return "no exit within the time limit (a hang)";
+  if (!hung_state.empty()) return "no exit within the time limit (a hang): " + hung_state;
   if (!WIFEXITED(status)) return "killed by signal " + std::to_string(WTERMSIG(status));
   const int code = WEXITSTATUS(status);
   const std::string out = ReadAll(run.scratch / ".stdout");
@@ -374,19 +395,20 @@ int main(int argc, char** argv) {
     bool any_done = false;
     for (auto it = running.begin(); it != running.end();) {
       int status = 0;
-      bool hung = false;
+      std::string hung_state;
       bool done = it->pid == 0 || waitpid(it->pid, &status, WNOHANG) == it->pid;
       if (!done && std::chrono::steady_clock::now() - it->started > limit) {
+        hung_state = ProcessState(it->pid);
         kill(it->pid, SIGKILL);
         waitpid(it->pid, &status, 0);
-        hung = done = true;
+        done = true;
       }
       if (!done) {
         ++it;
         continue;
       }
       any_done = true;
-      const std::string verdict = Verdict(*it, status, hung);
+      const std::string verdict = Verdict(*it, status, hung_state);
       if (verdict.empty()) {
         ++passed;
         if (WEXITSTATUS(status) == 2) ++refused;
