@@ -25,7 +25,8 @@ fi
 CC=clang-14 CXX=clang++-14 \
 CXXFLAGS="-fsanitize=address,undefined,fuzzer-no-link -fno-sanitize-recover=undefined -fno-omit-frame-pointer" \
 LDFLAGS="-fsanitize=address,undefined" \
-  cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFOA_BUILD_FUZZERS=ON \
+  cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DFOA_BUILD_FUZZERS=ON \
   -DFOA_BUILD_TESTS=OFF -DFOA_BUILD_BENCHMARKS=OFF -DFOA_BUILD_APPS=OFF "${launcher[@]}" > /dev/null
 cmake --build build-fuzz -j"$(nproc)" --target "${harnesses[@]/%/_fuzzer}"
 
