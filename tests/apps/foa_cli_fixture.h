@@ -56,14 +56,18 @@ class FoaTest : public ::testing::Test {
     return PathOf(name);
   }
 
-  Outcome Run(const std::vector<std::string>& arguments) const {
+  // With a `launcher`, runs `launcher... FOA_BINARY arguments...` instead
+  // (a shell that lowers a limit first, say).
+  Outcome Run(const std::vector<std::string>& arguments,
+              const std::vector<std::string>& launcher = {}) const {
     const fs::path out = scratch_.path() / ".stdout";
     const fs::path err = scratch_.path() / ".stderr";
     posix_spawn_file_actions_t actions;
     posix_spawn_file_actions_init(&actions);
     posix_spawn_file_actions_addopen(&actions, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     posix_spawn_file_actions_addopen(&actions, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    std::vector<std::string> words = {FOA_BINARY};
+    std::vector<std::string> words = launcher;
+    words.push_back(FOA_BINARY);
     words.insert(words.end(), arguments.begin(), arguments.end());
     std::vector<char*> argv;
     for (std::string& word : words) argv.push_back(word.data());
@@ -71,9 +75,10 @@ class FoaTest : public ::testing::Test {
 
     Outcome outcome;
     pid_t pid = 0;
-    const int spawned = posix_spawn(&pid, FOA_BINARY, &actions, nullptr, argv.data(), environ);
+    const int spawned =
+        posix_spawn(&pid, words[0].c_str(), &actions, nullptr, argv.data(), environ);
     posix_spawn_file_actions_destroy(&actions);
-    EXPECT_EQ(spawned, 0) << "cannot run " << FOA_BINARY;
+    EXPECT_EQ(spawned, 0) << "cannot run " << words[0];
     if (spawned != 0) return outcome;
     int status = 0;
     EXPECT_EQ(waitpid(pid, &status, 0), pid);

@@ -175,6 +175,31 @@ TEST_F(FoaDemoTest, BadFlagsAndNamesAreOneLineErrors) {
 // An --out that is an existing file fails at once, before the run: with an
 // unknown metric too, which RunDemo would report first, the error is the
 // folder's. The file is left as it was.
+// Memory that runs out is one line and status 1 (docs/reliability.md), on
+// the main thread and on the workers alike: 10^7 particles for each of two
+// targets need more than the 1 GB of address space the shell leaves foa.
+// (AddressSanitizer reserves terabytes of address space, so not under it.)
+TEST_F(FoaDemoTest, MemoryThatRunsOutIsOneLineAndStatusOne) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "an address-space limit stops AddressSanitizer itself";
+#endif
+  const std::string scenario = Write("heavy.yaml",
+                                     "cameras: [{position: [0, 0]}, {position: [10, 0]}]\n"
+                                     "targets: [{position: [5, 5]}, {position: [6, 5]}]\n"
+                                     "filter: {particles: 10000000}\n");
+  const std::vector<std::string> within_1gb = {"/bin/sh", "-c", "ulimit -v 1000000 && exec \"$@\"",
+                                               "sh"};
+  for (const char* threads : {"1", "2"}) {
+    const std::string out = PathOf(std::string("never") + threads);
+    const Outcome outcome =
+        Run({"demo", "--scenario", scenario, "--steps", "2", "--threads", threads, "--out", out},
+            within_1gb);
+    EXPECT_EQ(outcome.exit_code, 1) << threads << " " << outcome.err;
+    EXPECT_EQ(outcome.err, "foa: internal error: std::bad_alloc\n") << threads;
+    EXPECT_FALSE(fs::exists(out)) << threads;
+  }
+}
+
 TEST_F(FoaDemoTest, AnOutThatIsAFileFailsBeforeTheRun) {
   const std::string file = Write("a-file", "keep\n");
   ExpectBadInput({"demo", "--out", file}, file, "",
