@@ -6,6 +6,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <memory>
 #include <optional>
 #include <string>
 #include <type_traits>
@@ -20,8 +23,17 @@ namespace foa::simulation {
 namespace {
 
 constexpr double kIndexFontSize = 8.0;
-constexpr int kMaxDrawnParticles = 500;  // per target
-constexpr int kMaxLabelledSensors = 200;
+constexpr std::size_t kMaxLabelledSensors = 200;
+constexpr double kCaptionFontSize = 9.5;
+constexpr int kOverviewCells = 40;  // heat map cells along the whole scene's larger side
+constexpr Rgb kWindowColour{0.84, 0.15, 0.16};  // the window's outline in the overview
+
+// "274 m", "43.9 m": metres for the legend, at least three digits.
+std::string FormatMetres(double metres) {
+  char text[32];
+  std::snprintf(text, sizeof(text), metres >= 100 ? "%.0f m" : "%.3g m", metres);
+  return text;
+}
 
 // Whatever a scene holds, cairo gets finite coordinates within the guard
 // box G: the plot widened by its larger side all round. Points outside G are
@@ -156,35 +168,8 @@ void DiscPath(cairo_t* cr, const WidePoint& centre, Wide radius, const Rect& box
   PolygonPath(cr, ClipPolygon(std::move(pie), box));
 }
 
-// The drawn area B of scene_snapshot.h, centred and scaled into the plot.
-Frame SnapshotFrame(const SceneSnapshot& snapshot, const Rect& plot) {
-  const Region& region = snapshot.region;
-  Vec2 low = region.shape == Region::Shape::kBox
-                 ? region.min
-                 : Vec2(region.center - Vec2::Constant(region.radius));
-  Vec2 high = region.shape == Region::Shape::kBox
-                  ? region.max
-                  : Vec2(region.center + Vec2::Constant(region.radius));
-  if (!IsFinite(low) || !IsFinite(high) || !IsFinite(Vec2(high - low))) low = high = Vec2::Zero();
-  // Sensors within the region's larger side of it widen B; farther ones
-  // (and all of them for an empty region) would shrink the region to a dot.
-  const double reach = (high - low).maxCoeff();
-  const Vec2 region_low = low, region_high = high;
-  for (const Sensor& sensor : snapshot.scene->sensors) {
-    if (!IsFinite(sensor.position)) continue;
-    const Vec2 away = (region_low - sensor.position).cwiseMax(sensor.position - region_high);
-    if (reach > 0.0 && away.maxCoeff() > reach) continue;
-    low = low.cwiseMin(sensor.position);
-    high = high.cwiseMax(sensor.position);
-  }
-  const double side = (high - low).maxCoeff();
-  const double margin = side > 0.0 ? 0.05 * side : 1.0;
-  low -= Vec2::Constant(margin);
-  high += Vec2::Constant(margin);
-  if (!IsFinite(low) || !IsFinite(high) || !IsFinite(Vec2(high - low))) {
-    low = Vec2::Constant(-1.0);  // sensors spread over more than a double holds
-    high = Vec2::Constant(1.0);
-  }
+// The box low..high (m) of a SceneView, centred and scaled into `plot`.
+Frame FitFrame(const Vec2& low, const Vec2& high, const Rect& plot) {
   const Vec2 extent = high - low;
   const double scale = std::min(plot.width / extent.x(), plot.height / extent.y());
   const double width = scale * extent.x(), height = scale * extent.y();
@@ -196,14 +181,24 @@ Frame SnapshotFrame(const SceneSnapshot& snapshot, const Rect& plot) {
       high.y()};
 }
 
-void DrawFieldsOfView(Canvas& canvas, const Frame& frame, const Scene& scene) {
+// A sensor whose field of view is drawn, and the colour it is drawn in.
+struct Wedge {
+  int sensor = 0;
+  Rgb colour = kSensorColour;
+};
+
+// Each wedge lightly shaded and outlined; outlined only when `outline_only`
+// (a window's tasked cameras, whose wedges overlap several times over).
+void DrawFieldsOfView(Canvas& canvas, const Frame& frame, const Scene& scene,
+                      const std::vector<Wedge>& wedges, bool outline_only) {
   cairo_t* cr = canvas.cr();
   const double scale = frame.pixels.width / (frame.x1 - frame.x0);
   // Reaches past every corner of the drawn area from any sensor inside it.
   const double far = std::hypot(frame.pixels.width, frame.pixels.height) * 2;
   const Rect guard = GuardBox(frame);
   cairo_set_line_width(cr, 0.8);
-  for (const Sensor& sensor : scene.sensors) {
+  for (const Wedge& wedge : wedges) {
+    const Sensor& sensor = scene.sensors[wedge.sensor];
     const WidePoint pixel = ToPixel(frame, sensor.position);
     if (!Inside(guard, pixel)) continue;
     const double u = static_cast<double>(pixel.x()), v = static_cast<double>(pixel.y());
@@ -216,13 +211,15 @@ void DrawFieldsOfView(Canvas& canvas, const Frame& frame, const Scene& scene) {
       if (!omnidirectional) cairo_move_to(cr, u, v);
       cairo_arc(cr, u, v, radius, -sensor.heading - half, -sensor.heading + half);
       cairo_close_path(cr);
-      canvas.SetColour(kSensorColour, 0.05);
-      cairo_fill_preserve(cr);
+      if (!outline_only) {
+        canvas.SetColour(wedge.colour, 0.05);
+        cairo_fill_preserve(cr);
+      }
     } else if (sensor.kind == SensorKind::kRange && bounded) {
       cairo_new_sub_path(cr);
       cairo_arc(cr, u, v, radius, 0.0, kTwoPi);
     }
-    canvas.SetColour(kSensorColour, 0.3);
+    canvas.SetColour(wedge.colour, outline_only ? 0.5 : 0.3);
     cairo_stroke(cr);  // the wedge's edge or the range circle; nothing otherwise
   }
 }
@@ -259,12 +256,13 @@ void DrawOccluders(Canvas& canvas, const Frame& frame, const Scene& scene) {
 }
 
 void DrawTargets(Canvas& canvas, const Frame& frame, const SceneSnapshot& snapshot,
-                 const std::vector<Vec2>& line_ends) {
+                 const std::vector<Vec2>& line_ends, const SceneView& view) {
   cairo_t* cr = canvas.cr();
   const Scene& scene = *snapshot.scene;
   const Rect guard = GuardBox(frame);
   cairo_set_line_width(cr, 2.0);
-  for (const SnapshotTrack& track : snapshot.tracks) {
+  for (int k : view.tracks) {
+    const SnapshotTrack& track = snapshot.tracks[k];
     canvas.SetColour(PaletteColour(track.target));
     const WidePoint end = ToPixel(frame, line_ends[track.target]);
     for (int sensor : {track.sensor_a, track.sensor_b}) {
@@ -275,32 +273,39 @@ void DrawTargets(Canvas& canvas, const Frame& frame, const SceneSnapshot& snapsh
     }
     cairo_stroke(cr);
   }
-  for (size_t target = 0; target < snapshot.beliefs.size(); ++target) {
+  const auto drawn = [&](const auto& per_target) {
+    std::vector<int> targets;
+    for (int target : view.targets) {
+      if (target < static_cast<int>(per_target.size())) targets.push_back(target);
+    }
+    return targets;
+  };
+  for (int target : drawn(snapshot.beliefs)) {
     const Eigen::Matrix2Xd& particles = snapshot.beliefs[target].particles;
-    // Every stride-th particle: at most kMaxDrawnParticles, the same ones
+    // Every stride-th particle: at most view.max_particles, the same ones
     // every time.
-    const Eigen::Index stride = (particles.cols() + kMaxDrawnParticles - 1) / kMaxDrawnParticles;
+    const Eigen::Index stride = (particles.cols() + view.max_particles - 1) / view.max_particles;
     for (Eigen::Index p = 0; p < particles.cols(); p += stride) {
       const WidePoint pixel = ToPixel(frame, particles.col(p));
       if (!Inside(guard, pixel)) continue;
       cairo_rectangle(cr, static_cast<double>(pixel.x()) - 0.9,
                       static_cast<double>(pixel.y()) - 0.9, 1.8, 1.8);
     }
-    canvas.SetColour(PaletteColour(static_cast<int>(target)), 0.6);
+    canvas.SetColour(PaletteColour(target), 0.6);
     cairo_fill(cr);
   }
-  for (const TargetBelief& belief : snapshot.beliefs) {
-    const WidePoint mean = ToPixel(frame, belief.mean);
+  for (int target : drawn(snapshot.beliefs)) {
+    const WidePoint mean = ToPixel(frame, snapshot.beliefs[target].mean);
     if (!Inside(guard, mean)) continue;
     DrawMarker(canvas, Marker::kCross, static_cast<double>(mean.x()), static_cast<double>(mean.y()),
                4.5, kInkColour);
   }
-  for (size_t target = 0; target < snapshot.true_positions.size(); ++target) {
+  for (int target : drawn(snapshot.true_positions)) {
     const WidePoint pixel = ToPixel(frame, snapshot.true_positions[target]);
     if (!Inside(guard, pixel)) continue;
     const double u = static_cast<double>(pixel.x()), v = static_cast<double>(pixel.y());
     DrawMarker(canvas, Marker::kDot, u, v, 4.5, kInkColour);
-    DrawMarker(canvas, Marker::kDot, u, v, 3.3, PaletteColour(static_cast<int>(target)));
+    DrawMarker(canvas, Marker::kDot, u, v, 3.3, PaletteColour(target));
   }
 }
 
@@ -309,10 +314,11 @@ Marker SensorMarker(const Sensor& sensor) {
   return sensor.field_of_view >= kTwoPi ? Marker::kDot : Marker::kTriangle;
 }
 
-void DrawSensors(Canvas& canvas, const Frame& frame, const Scene& scene) {
-  const bool labelled = scene.num_sensors() <= kMaxLabelledSensors;
+void DrawSensors(Canvas& canvas, const Frame& frame, const Scene& scene,
+                 const std::vector<int>& sensors) {
+  const bool labelled = sensors.size() <= kMaxLabelledSensors;
   const Rect guard = GuardBox(frame);
-  for (int i = 0; i < scene.num_sensors(); ++i) {
+  for (int i : sensors) {
     const Sensor& sensor = scene.sensors[i];
     const WidePoint pixel = ToPixel(frame, sensor.position);
     if (!Inside(guard, pixel)) continue;
@@ -348,6 +354,99 @@ std::vector<LegendEntry> SnapshotLegend(const SceneSnapshot& snapshot) {
   return entries;
 }
 
+// What a window adds to the legend: the tasked cameras' wedges, and what of
+// the scene the window holds.
+void AddWindowLegend(const SceneSnapshot& snapshot, const SceneView& view,
+                     std::vector<LegendEntry>* entries) {
+  if (!view.tracks.empty()) {
+    entries->push_back({"tasked camera's view", PaletteColour(0), Marker::kLine});
+  }
+  const auto line = [&](std::string text) { entries->push_back({std::move(text)}); };
+  line("window " + FormatMetres(view.high.x() - view.low.x()) + " square:");
+  line(std::to_string(view.sensors.size()) + " of " +
+       std::to_string(snapshot.scene->num_sensors()) + " sensors,");
+  line(std::to_string(view.targets.size()) + " of " +
+       std::to_string(std::max(snapshot.beliefs.size(), snapshot.true_positions.size())) +
+       " targets,");
+  line("<= " + std::to_string(view.max_particles) + " particles each");
+}
+
+// The whole scene in the legend column under the legend, from y down: the
+// sensors per cell as a heat map (kOverviewCells along B's larger side,
+// shade in proportion to the count, white for none) and the window as a
+// rectangle, under a caption. Left out when the column is under 40 wide.
+void DrawOverview(Canvas& canvas, const Rect& plot, const PictureSize& size, double y,
+                  const Scene& scene, const SceneView& view) {
+  const double left = LegendLeft(plot) + 4;
+  const double width = std::min<double>(size.width - 8 - left, plot.bottom() - y - 30);
+  if (width < 40) return;
+  const Vec2 extent = view.scene_high - view.scene_low;
+  const double cell = extent.maxCoeff() / kOverviewCells;
+  const int columns = std::clamp(static_cast<int>(std::ceil(extent.x() / cell)), 1, kOverviewCells);
+  const int rows = std::clamp(static_cast<int>(std::ceil(extent.y() / cell)), 1, kOverviewCells);
+  std::vector<int> counts(static_cast<std::size_t>(columns) * rows, 0);
+  for (const Sensor& sensor : scene.sensors) {
+    if (!IsFinite(sensor.position) ||
+        !((sensor.position.array() >= view.scene_low.array()).all() &&
+          (sensor.position.array() <= view.scene_high.array()).all())) {
+      continue;
+    }
+    const Vec2 offset = (sensor.position - view.scene_low) / cell;
+    const int column = std::min(columns - 1, static_cast<int>(offset.x()));
+    const int row = std::min(rows - 1, static_cast<int>(offset.y()));
+    ++counts[static_cast<std::size_t>(rows - 1 - row) * columns + column];  // row 0 on top
+  }
+  const int most = *std::max_element(counts.begin(), counts.end());
+
+  canvas.Text("whole scene: sensors", left, y + 6, kCaptionFontSize);
+  canvas.Text("per " + FormatMetres(cell) + " cell, 0 to " + std::to_string(most), left, y + 19,
+              kCaptionFontSize);
+  const Frame frame = FitFrame(view.scene_low, view.scene_high, {left, y + 30, width, width});
+  cairo_t* cr = canvas.cr();
+  std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)> heat(
+      cairo_image_surface_create(CAIRO_FORMAT_ARGB32, columns, rows), cairo_surface_destroy);
+  unsigned char* pixels = cairo_image_surface_get_data(heat.get());
+  const int stride = cairo_image_surface_get_stride(heat.get());
+  for (int row = 0; row < rows; ++row) {
+    auto* line =
+        reinterpret_cast<std::uint32_t*>(pixels + static_cast<std::ptrdiff_t>(row) * stride);
+    for (int column = 0; column < columns; ++column) {
+      // Premultiplied ARGB: the sensor colour at opacity count / most.
+      const double alpha = most > 0 ? counts[static_cast<std::size_t>(row) * columns + column] /
+                                          static_cast<double>(most)
+                                    : 0.0;
+      const auto channel = [&](double value) {
+        return static_cast<std::uint32_t>(std::lround(255 * value * alpha));
+      };
+      line[column] = channel(1.0) << 24 | channel(kSensorColour.r) << 16 |
+                     channel(kSensorColour.g) << 8 | channel(kSensorColour.b);
+    }
+  }
+  cairo_surface_mark_dirty(heat.get());
+  cairo_save(cr);
+  cairo_rectangle(cr, frame.pixels.left, frame.pixels.top, frame.pixels.width, frame.pixels.height);
+  cairo_clip(cr);
+  const double scale = frame.pixels.width / extent.x();  // pixels per metre
+  cairo_translate(cr, frame.pixels.left, frame.pixels.top);
+  cairo_scale(cr, cell * scale, cell * scale);
+  cairo_set_source_surface(cr, heat.get(), 0, 0);
+  cairo_pattern_set_filter(cairo_get_source(cr), CAIRO_FILTER_NEAREST);
+  cairo_paint(cr);
+  cairo_restore(cr);
+  cairo_set_line_width(cr, 1.0);
+  canvas.SetColour(kAxisColour);
+  cairo_rectangle(cr, frame.pixels.left, frame.pixels.top, frame.pixels.width, frame.pixels.height);
+  cairo_stroke(cr);
+  cairo_set_line_width(cr, 1.5);
+  canvas.SetColour(kWindowColour);
+  const double u0 = std::clamp(frame.X(view.low.x()), frame.pixels.left, frame.pixels.right());
+  const double u1 = std::clamp(frame.X(view.high.x()), frame.pixels.left, frame.pixels.right());
+  const double v0 = std::clamp(frame.Y(view.high.y()), frame.pixels.top, frame.pixels.bottom());
+  const double v1 = std::clamp(frame.Y(view.low.y()), frame.pixels.top, frame.pixels.bottom());
+  cairo_rectangle(cr, u0, v0, u1 - u0, v1 - v0);
+  cairo_stroke(cr);
+}
+
 }  // namespace
 
 std::string RenderSceneSnapshot(const SceneSnapshot& snapshot, ImageFormat format,
@@ -370,7 +469,9 @@ std::string RenderSceneSnapshot(const SceneSnapshot& snapshot, ImageFormat forma
 
   Canvas canvas(format, size);
   const Rect plot = canvas.PlotRect();
-  const Frame frame = SnapshotFrame(snapshot, plot);
+  const SceneView view =
+      ChooseSceneView(scene, snapshot.region, line_ends, snapshot.tracks, snapshot.view);
+  const Frame frame = FitFrame(view.low, view.high, plot);
   DrawAxes(canvas, frame, NiceTicks(frame.x0, frame.x1, MaxIntervals(frame.pixels.width)),
            NiceTicks(frame.y0, frame.y1, MaxIntervals(frame.pixels.height)));
   DrawAxisLabels(canvas, frame.pixels, "x (m)", "y (m)");
@@ -378,13 +479,27 @@ std::string RenderSceneSnapshot(const SceneSnapshot& snapshot, ImageFormat forma
   cairo_save(cr);
   cairo_rectangle(cr, frame.pixels.left, frame.pixels.top, frame.pixels.width, frame.pixels.height);
   cairo_clip(cr);
-  DrawFieldsOfView(canvas, frame, scene);
+  std::vector<Wedge> wedges;
+  if (view.windowed) {
+    for (int k : view.tracks) {  // a tasked camera in its target's colour
+      const SnapshotTrack& track = snapshot.tracks[k];
+      for (int sensor : {track.sensor_a, track.sensor_b}) {
+        wedges.push_back({sensor, PaletteColour(track.target)});
+      }
+    }
+  } else {
+    for (int sensor : view.wedge_sensors) wedges.push_back({sensor, kSensorColour});
+  }
+  DrawFieldsOfView(canvas, frame, scene, wedges, view.windowed);
   DrawOccluders(canvas, frame, scene);
-  DrawTargets(canvas, frame, snapshot, line_ends);
-  DrawSensors(canvas, frame, scene);
+  DrawTargets(canvas, frame, snapshot, line_ends, view);
+  DrawSensors(canvas, frame, scene, view.sensors);
   cairo_restore(cr);
   canvas.Title(snapshot.title);
-  DrawLegend(canvas, LegendLeft(plot), plot.top + 8, SnapshotLegend(snapshot));
+  std::vector<LegendEntry> legend = SnapshotLegend(snapshot);
+  if (view.windowed) AddWindowLegend(snapshot, view, &legend);
+  const double below = DrawLegend(canvas, LegendLeft(plot), plot.top + 8, legend);
+  if (view.windowed) DrawOverview(canvas, plot, size, below, scene, view);
   return canvas.Finish();
 }
 

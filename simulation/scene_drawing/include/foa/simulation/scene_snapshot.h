@@ -22,7 +22,9 @@
 //     foa::InvariantError).
 //  2. Any finite geometry draws, at once, however far or large; non-finite
 //     particles, positions and sensors are left out.
-//  3. Thread-safe: each call has its own surface.
+//  3. Above view.max_whole_scene_sensors sensors the picture is a window
+//     (below): what lies outside it shows only as the overview's shading.
+//  4. Thread-safe: each call has its own surface.
 #pragma once
 
 #include <string>
@@ -33,6 +35,7 @@
 #include "foa/simulation/chart_style.h"
 #include "foa/simulation/image_format.h"
 #include "foa/simulation/region.h"
+#include "foa/simulation/scene_view.h"
 #include "foa/target_belief.h"
 
 namespace foa::simulation {
@@ -40,14 +43,6 @@ namespace foa::simulation {
 // The scene's own colours; targets take the palette's (chart_style.h).
 inline constexpr Rgb kSensorColour{0.16, 0.22, 0.36};  // cameras, range sensors, their wedges
 inline constexpr Rgb kOccluderColour{0.62, 0.62, 0.62};
-
-// One assigned pair: sensors a and b (indices into the scene) watch target
-// `target` (an index into true_positions / beliefs).
-struct SnapshotTrack {
-  int sensor_a = 0;
-  int sensor_b = 0;
-  int target = 0;
-};
 
 // A picture of one step of a run. Drawn, bottom to top: a grid with metre
 // ticks; each camera's field of view as a lightly shaded wedge (cut at its
@@ -73,6 +68,21 @@ struct SnapshotTrack {
 // falls outside B is cut off: lines, polygons and discs are clipped before
 // cairo sees them, so any finite geometry draws, however far or large (a
 // disc of radius 1e300 fills the plot, at once).
+//
+// A scene of more than view.max_whole_scene_sensors sensors (500 by
+// default; a city's thousands of wedges would shade the whole plot) is
+// drawn through the window of ChooseSceneView (scene_view.h) instead: the
+// window, a square about the busiest targets, is the drawn area, scaled and
+// centred as B above. In it: the occluders; the sensors whose positions lie
+// in it (labelled when at most 200); the targets whose positions lie in it,
+// with at most view.window_particles particles each (50), their means and
+// true positions; their tracks; and the wedges of those tracks' cameras,
+// outlined in the target's colour and not shaded. The legend says how many
+// sensors and targets the window holds; under it an overview of the whole
+// scene B shades the sensors per cell (40 cells along B's larger side, the
+// sensor colour at opacity count / the largest count) and outlines the
+// window in red. Drawing holds the window's items only, so the picture's
+// size does not grow with the scene.
 struct SceneSnapshot {
   std::string title;
   // Cameras (with fields of view, ranges) and occluders; never null.
@@ -83,6 +93,8 @@ struct SceneSnapshot {
   std::vector<Vec2> true_positions;
   std::vector<TargetBelief> beliefs;  // mean and particles (weights unused)
   std::vector<SnapshotTrack> tracks;  // the assignment at this step
+  // When the scene is drawn whole and what a window shows (scene_view.h).
+  SceneViewOptions view;
 };
 
 std::string RenderSceneSnapshot(const SceneSnapshot& snapshot, ImageFormat format,
