@@ -17,3 +17,4 @@ foa_add_test(NAME demo_test SOURCES demo_test.cc
              LIBS foa::simulation_demo nlohmann_json::nlohmann_json)
 foa_add_test(NAME experiment_test SOURCES experiment_test.cc
              LIBS foa::simulation_experiments nlohmann_json::nlohmann_json)
+foa_add_test(NAME scene_view_test SOURCES scene_view_test.cc LIBS foa::simulation_scene_drawing)

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "city_scene.h"
 #include "decoded_png.h"
 #include "foa/check.h"
 #include "foa/simulation/chart_style.h"
@@ -230,6 +231,82 @@ TEST(SceneSnapshotTest, BrokenPreconditionsAreChecked) {
   SceneSnapshot no_scene = fixture.snapshot;
   no_scene.scene = nullptr;
   EXPECT_THROW(RenderSceneSnapshot(no_scene, ImageFormat::kPng), InvariantError);
+}
+
+// The city of city_scene.h, 3,200 cameras: drawn through its window about
+// the cluster (scene_view_test.cc works the window out), [699.0, 1125.0] x
+// [1197.0, 1623.0], side w = 426.009 m. It is square, so it fills the plot's
+// height: s = 604 / w px/m, 604 px wide, centred: left edge 64 + (666 -
+// 604) / 2 = 95, and
+//   u = 95 + s (x - 698.995),   v = 44 + s (1623.005 - y).
+// Grid: NiceTicks over 426 m in 604 px (7 intervals) is every 100 m.
+namespace city {
+const double kHalfSide = 1100.0 * std::sqrt(120.0 / 3200.0);
+const double kScale = 604.0 / (2 * kHalfSide);
+double U(double x) { return 95.0 + kScale * (x - (912 - kHalfSide)); }
+double V(double y) { return 44.0 + kScale * ((1410 + kHalfSide) - y); }
+// The overview: the legend has 11 rows of 18 px from y = 52 (camera,
+// occluder, true position, estimate, particles, sensor pair, tasked
+// camera's view and four lines of text), so it ends at 250; the captions
+// take 30 px, and the overview is the square of side min(900 - 8 - 748,
+// 648 - 280) = 144 at (748, 280) showing B = [-100, 2100]^2.
+constexpr double kOverviewScale = 144.0 / 2200.0;
+double OverviewU(double x) { return 748.0 + kOverviewScale * (x + 100); }
+double OverviewV(double y) { return 280.0 + kOverviewScale * (2100 - y); }
+}  // namespace city
+
+TEST(SceneSnapshotTest, ACitySvgStaysSmall) {
+  const CityScene fixture;
+  const std::string svg = RenderSceneSnapshot(fixture.snapshot, ImageFormat::kSvg);
+  // Drawn whole, its 3,200 wedges, 3,200 cameras and 21 x 500 particles
+  // take 2.96 MB. The window draws 204 cameras, 10 wedge outlines, 5 x 50
+  // particles, 10 track lines and one building, about 500 elements of a few
+  // hundred bytes each (154 kB today), and the overview is one 40 x 40
+  // image: under 250 kB.
+  EXPECT_LT(svg.size(), 250'000u);
+  EXPECT_NE(svg.find("<image"), std::string::npos);  // the overview's heat map
+}
+
+TEST(SceneSnapshotTest, ACityPictureIsMostlyBackground) {
+  const CityScene fixture;
+  const DecodedPng image(RenderSceneSnapshot(fixture.snapshot, ImageFormat::kPng));
+  ASSERT_TRUE(image.ok());
+  // Not background: 204 camera triangles of ~60 px^2 (3.4% of the 604 x
+  // 604 window), 9 grid lines of 604 px (1.5%), the 50 m building (1.4%),
+  // 10 wedge outlines of ~750 px by 0.8 px (about 2% with antialiasing), 10
+  // track lines of ~40 px by 2 px, five particle rings and five ringed
+  // dots: about 10% in all, so more than 80% is background (90% today).
+  // Drawn whole, only 52% is: every pixel from x = 0 to 1055 (the cameras'
+  // reach) lies under some camera's shaded wedge.
+  long long background = 0;
+  for (int y = 44; y < 648; ++y) {
+    for (int x = 95; x < 699; ++x) background += HasColour(image, x, y, kBackgroundColour);
+  }
+  EXPECT_GT(static_cast<double>(background) / (604.0 * 604.0), 0.8);
+  // (1060, 1330): right of every camera and wedge, off the grid.
+  EXPECT_TRUE(HasColour(image, city::U(1060), city::V(1330), kBackgroundColour));
+  // The building's centre (1025, 1475), and a camera (800, 1300).
+  EXPECT_TRUE(HasColour(image, city::U(1025), city::V(1475), kOccluderColour));
+  EXPECT_TRUE(HasColour(image, city::U(800), city::V(1300), kSensorColour));
+  // The busiest target's true position (912, 1410), 14 px from the
+  // cluster's others, drawn over its particles and its track lines.
+  EXPECT_TRUE(HasColour(image, city::U(912), city::V(1410), PaletteColour(16)));
+}
+
+TEST(SceneSnapshotTest, TheCityOverviewShadesCamerasPerCellAndOutlinesTheWindow) {
+  const CityScene fixture;
+  const DecodedPng image(RenderSceneSnapshot(fixture.snapshot, ImageFormat::kPng));
+  ASSERT_TRUE(image.ok());
+  // 55 m cells from -100: cell (10, 10) is [450, 505)^2, which holds the
+  // cameras x, y in {450, 475, 500}: 9, the most any cell holds, so it is
+  // the sensor colour at full opacity. Its centre (477.5, 477.5) is
+  // (785.8, 386.2), inside its 3.6 px square.
+  EXPECT_TRUE(HasColour(image, city::OverviewU(477.5), city::OverviewV(477.5), kSensorColour));
+  // (1500, 1000): no camera right of x = 975.
+  EXPECT_TRUE(HasColour(image, city::OverviewU(1500), city::OverviewV(1000), kBackgroundColour));
+  // The window's left edge x = 699.0 at u = 800.3, 1.5 px wide, at the
+  // cluster's height.
+  EXPECT_TRUE(HasColour(image, 800.5, city::OverviewV(1410), kWindowColour));
 }
 
 }  // namespace

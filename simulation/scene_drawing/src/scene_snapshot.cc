@@ -26,7 +26,6 @@ constexpr double kIndexFontSize = 8.0;
 constexpr std::size_t kMaxLabelledSensors = 200;
 constexpr double kCaptionFontSize = 9.5;
 constexpr int kOverviewCells = 40;  // heat map cells along the whole scene's larger side
-constexpr Rgb kWindowColour{0.84, 0.15, 0.16};  // the window's outline in the overview
 
 // "274 m", "43.9 m": metres for the legend, at least three digits.
 std::string FormatMetres(double metres) {

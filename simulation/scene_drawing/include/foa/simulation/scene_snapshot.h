@@ -43,6 +43,7 @@ namespace foa::simulation {
 // The scene's own colours; targets take the palette's (chart_style.h).
 inline constexpr Rgb kSensorColour{0.16, 0.22, 0.36};  // cameras, range sensors, their wedges
 inline constexpr Rgb kOccluderColour{0.62, 0.62, 0.62};
+inline constexpr Rgb kWindowColour{0.84, 0.15, 0.16};  // the window's outline in the overview
 
 // A picture of one step of a run. Drawn, bottom to top: a grid with metre
 // ticks; each camera's field of view as a lightly shaded wedge (cut at its
