@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -404,6 +405,10 @@ void DrawOverview(Canvas& canvas, const Rect& plot, const PictureSize& size, dou
   cairo_t* cr = canvas.cr();
   std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)> heat(
       cairo_image_surface_create(CAIRO_FORMAT_ARGB32, columns, rows), cairo_surface_destroy);
+  if (const cairo_status_t status = cairo_surface_status(heat.get());
+      status != CAIRO_STATUS_SUCCESS) {
+    throw std::runtime_error(std::string("scene overview: ") + cairo_status_to_string(status));
+  }
   unsigned char* pixels = cairo_image_surface_get_data(heat.get());
   const int stride = cairo_image_surface_get_stride(heat.get());
   for (int row = 0; row < rows; ++row) {
