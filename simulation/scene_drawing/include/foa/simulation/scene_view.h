@@ -33,12 +33,11 @@
 
 namespace foa::simulation {
 
-// One assigned pair: sensors a and b (indices into the scene) watch target
-// `target` (an index into the target positions).
+// One assigned pair: sensors a and b watch target `target`.
 struct SnapshotTrack {
-  int sensor_a = 0;
+  int sensor_a = 0;  // indices into the scene's sensors
   int sensor_b = 0;
-  int target = 0;
+  int target = 0;  // an index into the target positions
 };
 
 struct SceneViewOptions {
