@@ -11,6 +11,7 @@ packages=(
   nlohmann-json3-dev libcli11-dev
   coinor-libcbc-dev liblemon-dev
   libyaml-cpp-dev libcairo2-dev
+  python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib
 )
 
 missing=()

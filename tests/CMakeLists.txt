@@ -7,6 +7,9 @@ add_subdirectory(simulation)
 add_subdirectory(io)
 add_subdirectory(apps)
 add_subdirectory(bench)
+if(FOA_PYTHON_MODULE)
+  add_subdirectory(python)
+endif()
 
 # The installed package works for a consumer project (STYLE.md §8).
 add_test(NAME cmake_consumer

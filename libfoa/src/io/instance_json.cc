@@ -1,10 +1,12 @@
 #include "foa/io/instance_json.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <numeric>
 #include <tuple>
 
+#include "foa/input_error.h"
 #include "foa/io/text_file.h"
 #include "json_reader.h"
 
@@ -19,25 +21,16 @@ using internal::JsonReader;
 // Candidate ids are int32 (CandidateSet).
 constexpr std::size_t kMaxTracks = INT32_MAX - 1;
 
-// A track as read, before the counts are known (the members may come in
-// any order): integral, non-negative indices, exact up to 2^53.
-struct RawTrack {
-  double sensor_a;
-  double sensor_b;
-  double target;
-  double error;
-};
-
-// /tracks/<index>: [a, b, k, error].
+// /tracks/<index>: [a, b, k, error], its numbers as given (CheckTracks
+// checks them once the counts are known: the members may come in any order).
 RawTrack ReadRawTrack(const JsonReader& reader, const Json& element, std::size_t index) {
-  // The common case, checked without building any pointer text: three
+  // The common case, read without building any pointer text: three
   // non-negative integer literals (nlohmann reads them as unsigned) and a
-  // number in [0, kMaxTrackError]. Anything else goes through the checks below, which name
-  // the problem.
+  // number. Anything else goes through the checks below, which name the
+  // problem.
   auto is_index = [](const Json& value) { return value.is_number_unsigned(); };
   if (element.is_array() && element.size() == 4 && is_index(element[0]) && is_index(element[1]) &&
-      is_index(element[2]) && element[3].is_number() && element[3].get<double>() >= 0 &&
-      element[3].get<double>() <= kMaxTrackError) {
+      is_index(element[2]) && element[3].is_number()) {
     return {element[0].get<double>(), element[1].get<double>(), element[2].get<double>(),
             element[3].get<double>()};
   }
@@ -49,52 +42,24 @@ RawTrack ReadRawTrack(const JsonReader& reader, const Json& element, std::size_t
                                   : Describe(element)));
   }
   auto field = [&pointer](std::size_t i) { return ChildPointer(pointer, i); };
-  RawTrack track{reader.NonNegativeInteger(element[0], field(0)),
-                 reader.NonNegativeInteger(element[1], field(1)),
-                 reader.NonNegativeInteger(element[2], field(2)),
-                 reader.Number(element[3], field(3))};
-  if (track.error < 0) reader.Fail(field(3), "error must be >= 0, got " + element[3].dump());
-  if (track.error > kMaxTrackError) {
-    reader.Fail(field(3), "error must be <= 1e300 (larger is infinite: leave the track out), got " +
-                              element[3].dump());
-  }
-  return track;
+  return {reader.NonNegativeInteger(element[0], field(0)),
+          reader.NonNegativeInteger(element[1], field(1)),
+          reader.NonNegativeInteger(element[2], field(2)), reader.Number(element[3], field(3))};
 }
 
 std::string Range(int count) { return "[0, " + std::to_string(count) + ")"; }
 
-// The raw tracks, range-checked, as candidates with sensor_a < sensor_b.
-std::vector<CandidateTrack> ToCandidates(const JsonReader& reader, const std::vector<RawTrack>& raw,
-                                         int num_sensors, int num_targets) {
-  std::vector<CandidateTrack> tracks;
-  tracks.reserve(raw.size());
-  for (std::size_t i = 0; i < raw.size(); ++i) {
-    const RawTrack& track = raw[i];
-    auto check = [&](double index, int count, std::size_t field, const char* what) {
-      if (index >= count) {
-        reader.Fail(ChildPointer(ChildPointer("/tracks", i), field),
-                    std::string(what) + " index " + internal::FormatInteger(index) +
-                        " out of range " + Range(count));
-      }
-    };
-    check(track.sensor_a, num_sensors, 0, "sensor");
-    check(track.sensor_b, num_sensors, 1, "sensor");
-    check(track.target, num_targets, 2, "target");
-    const auto a = static_cast<std::int32_t>(track.sensor_a);
-    const auto b = static_cast<std::int32_t>(track.sensor_b);
-    if (a == b) {
-      reader.Fail(ChildPointer("/tracks", i), "both sensors are " + std::to_string(a) +
-                                                  "; a track needs two different sensors");
-    }
-    tracks.push_back(
-        {std::min(a, b), std::max(a, b), static_cast<std::int32_t>(track.target), track.error});
-  }
-  return tracks;
+// An error as a message shows it: JSON's text of the number, "nan" or "inf".
+std::string FormatError(double error) {
+  if (std::isnan(error)) return "nan";
+  if (std::isinf(error)) return error > 0 ? "inf" : "-inf";
+  return std::floor(error) == error ? internal::FormatInteger(error) : Json(error).dump();
 }
 
 // Fails on the first repeated (a, b, k) — (b, a, k) counts as the same —
 // naming the later copy and the earlier one.
-void CheckDistinct(const JsonReader& reader, const std::vector<CandidateTrack>& tracks) {
+void CheckDistinct(const std::vector<CandidateTrack>& tracks, const std::string& source,
+                   const TrackLocator& locate) {
   std::vector<std::int32_t> order(tracks.size());
   std::iota(order.begin(), order.end(), 0);
   auto key = [&tracks](std::int32_t id) {
@@ -117,10 +82,10 @@ void CheckDistinct(const JsonReader& reader, const std::vector<CandidateTrack>& 
   }
   if (later >= 0) {
     const CandidateTrack& track = tracks[later];
-    reader.Fail(ChildPointer("/tracks", static_cast<std::size_t>(later)),
-                "duplicates /tracks/" + std::to_string(earlier) + " (sensors " +
-                    std::to_string(track.sensor_a) + " and " + std::to_string(track.sensor_b) +
-                    ", target " + std::to_string(track.target) + ")");
+    throw InputError(source, locate(static_cast<std::size_t>(later), -1),
+                     "duplicates " + locate(static_cast<std::size_t>(earlier), -1) + " (sensors " +
+                         std::to_string(track.sensor_a) + " and " + std::to_string(track.sensor_b) +
+                         ", target " + std::to_string(track.target) + ")");
   }
 }
 
@@ -142,8 +107,12 @@ ExplicitInstance ReadExplicit(const JsonReader& reader, const Json& root,
   // Its elements were streamed into `raw`; what is left is the placeholder.
   reader.ExpectArray(root["tracks"], "/tracks", "tracks [a, b, k, error]", kMaxTracks);
   ReadDescription(reader, root);
-  instance.tracks = ToCandidates(reader, raw, instance.num_sensors, instance.num_targets);
-  CheckDistinct(reader, instance.tracks);
+  instance.tracks =
+      CheckTracks(raw, instance.num_sensors, instance.num_targets, reader.source(),
+                  [](std::size_t track, int field) {
+                    const std::string pointer = ChildPointer("/tracks", track);
+                    return field < 0 ? pointer : ChildPointer(pointer, std::size_t(field));
+                  });
   return instance;
 }
 
@@ -307,6 +276,42 @@ SceneInstance ReadScene(const JsonReader& reader, const Json& root, SceneLists&&
 }
 
 }  // namespace
+
+std::vector<CandidateTrack> CheckTracks(std::span<const RawTrack> tracks, int num_sensors,
+                                        int num_targets, const std::string& source,
+                                        const TrackLocator& locate) {
+  std::vector<CandidateTrack> candidates;
+  candidates.reserve(tracks.size());
+  for (std::size_t i = 0; i < tracks.size(); ++i) {
+    const RawTrack& track = tracks[i];
+    auto fail = [&](int field, const std::string& message) {
+      throw InputError(source, locate(i, field), message);
+    };
+    auto check = [&](double index, int count, int field, const char* what) {
+      if (!(index >= 0 && index < count)) {
+        fail(field, std::string(what) + " index " + internal::FormatInteger(index) +
+                        " out of range " + Range(count));
+      }
+    };
+    check(track.sensor_a, num_sensors, 0, "sensor");
+    check(track.sensor_b, num_sensors, 1, "sensor");
+    check(track.target, num_targets, 2, "target");
+    if (!(track.error >= 0)) fail(3, "error must be >= 0, got " + FormatError(track.error));
+    if (track.error > kMaxTrackError) {
+      fail(3, "error must be <= 1e300 (larger is infinite: leave the track out), got " +
+                  FormatError(track.error));
+    }
+    const auto a = static_cast<std::int32_t>(track.sensor_a);
+    const auto b = static_cast<std::int32_t>(track.sensor_b);
+    if (a == b) {
+      fail(-1, "both sensors are " + std::to_string(a) + "; a track needs two different sensors");
+    }
+    candidates.push_back(
+        {std::min(a, b), std::max(a, b), static_cast<std::int32_t>(track.target), track.error});
+  }
+  CheckDistinct(candidates, source, locate);
+  return candidates;
+}
 
 Instance ParseInstance(std::string_view text, const std::string& source) {
   const JsonReader reader(source);

@@ -30,9 +30,12 @@
 //     ValidTrackBuilder::Options.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <variant>
@@ -72,6 +75,32 @@ struct Instance {
   std::string source;  // the file name as given, for later messages
   std::variant<ExplicitInstance, SceneInstance> form;
 };
+
+// An explicit track as given, before its checks: indices as doubles (exact
+// up to 2^53; any value, negative or out of range, is checked), the error
+// as given (NaN included).
+struct RawTrack {
+  double sensor_a = 0;
+  double sensor_b = 0;
+  double target = 0;
+  double error = 0;
+};
+
+// Where field `field` of track `track` is, for messages: field 0 to 3 is
+// sensor_a, sensor_b, target and error; -1 is the whole track. A file's
+// tracks are at "/tracks/<track>[/<field>]".
+using TrackLocator = std::function<std::string(std::size_t track, int field)>;
+
+// The checks ParseInstance() makes on an explicit instance's tracks, for
+// tracks that come from elsewhere (the Python module's arrays), with the
+// same messages: every index in [0, count), two different sensors, an error
+// in [0, kMaxTrackError] (NaN is refused), no (a, b, k) twice. Returns the
+// tracks as candidates with sensor_a < sensor_b, in order; throws
+// InputError(source, locate(track, field), message) at the first offence
+// (the lowest track; for a duplicate, the later copy).
+std::vector<CandidateTrack> CheckTracks(std::span<const RawTrack> tracks, int num_sensors,
+                                        int num_targets, const std::string& source,
+                                        const TrackLocator& locate);
 
 // Parses instance JSON text; `source` names it in error messages.
 Instance ParseInstance(std::string_view text, const std::string& source);
