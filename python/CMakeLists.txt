@@ -43,7 +43,7 @@ pybind11_add_module(foa_python MODULE NO_EXTRAS
 set_target_properties(foa_python PROPERTIES
   OUTPUT_NAME _foa
   LIBRARY_OUTPUT_DIRECTORY ${foa_python_dir}/foa)
-target_link_libraries(foa_python PRIVATE foa::io foa::filters foa::plugins foa::plugin_loader)
+target_link_libraries(foa_python PRIVATE foa::io foa::filters foa::plugins)
 foa_set_warnings(foa_python)
 
 # The package's Python files, copied beside the module whenever they change.

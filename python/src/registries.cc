@@ -3,10 +3,10 @@
 #include <pybind11/stl.h>
 
 #include "bindings.h"
-#include "builtins.h"
 #include "foa/assigner.h"
 #include "foa/error_metric.h"
-#include "loader/plugin_loader.h"
+#include "foa/plugins/builtins.h"
+#include "foa/plugins/loader/plugin_loader.h"
 
 namespace foa::python {
 

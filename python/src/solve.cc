@@ -18,7 +18,6 @@
 #include "foa/error_metric.h"
 #include "foa/input_error.h"
 #include "foa/io/assignment_json.h"
-#include "foa/io/commands.h"
 #include "foa/valid_track_builder.h"
 
 namespace foa::python {
@@ -125,8 +124,8 @@ Assignment Solve(const py::object& instance, const std::string& assigner_name,
   if (!(time_limit > 0)) {
     Fail("time_limit", "must be a number of seconds > 0, got " + Format(time_limit));
   }
-  if (num_threads < 1 || num_threads > io::kMaxThreads) {
-    Fail("num_threads", "must be an integer in [1, " + std::to_string(io::kMaxThreads) + "], got " +
+  if (num_threads < 1 || num_threads > kMaxThreads) {
+    Fail("num_threads", "must be an integer in [1, " + std::to_string(kMaxThreads) + "], got " +
                             std::to_string(num_threads));
   }
   if (!(switch_cost >= 0 && switch_cost <= kMaxTrackError)) {
