@@ -25,9 +25,74 @@ void BuildIndex(int num_keys, int num_tracks, KeysOf keys_of, std::vector<std::i
   }
 }
 
+// The ids of each target, ascending: target_ids[target_begin[k] ..
+// target_begin[k + 1]).
+void BuildTargetIndex(int num_targets, std::span<const CandidateTrack> tracks,
+                      std::vector<std::int64_t>* target_begin,
+                      std::vector<std::int32_t>* target_ids) {
+  BuildIndex(
+      num_targets, static_cast<int>(tracks.size()),
+      [tracks](int id) { return std::array<int, 1>{tracks[id].target}; }, target_begin, target_ids);
+}
+
+// FindRepeatedCandidate over a target index. Within one target, the ids of
+// each sensor a are chained into a list (head[a], then next[id]); each list
+// is walked once, remembering for every sensor b the lowest id seen with it.
+// A b seen twice in one list is a repeat, and the larger of its two ids is a
+// candidate for `later`; the lowest of those over all lists has exactly one
+// earlier copy, the lowest id of its (a, b, target). O(candidates + sensors):
+// the per-sensor arrays are never cleared, only stamped with the list's owner.
+std::optional<RepeatedCandidate> FindRepeat(int num_sensors, std::span<const CandidateTrack> tracks,
+                                            std::span<const std::int64_t> target_begin,
+                                            std::span<const std::int32_t> target_ids) {
+  const auto sensors = static_cast<std::size_t>(num_sensors);
+  std::vector<std::int32_t> head(sensors, -1);
+  std::vector<std::int32_t> next(tracks.size(), -1);
+  std::vector<std::int32_t> b_list(sensors, -1);  // the list that last saw b
+  std::vector<std::int32_t> b_lowest(sensors, 0);
+  std::optional<RepeatedCandidate> found;
+  for (std::size_t k = 0; k + 1 < target_begin.size(); ++k) {
+    const auto ids = target_ids.subspan(target_begin[k], target_begin[k + 1] - target_begin[k]);
+    for (std::int32_t id : ids) {
+      next[id] = head[tracks[id].sensor_a];
+      head[tracks[id].sensor_a] = id;
+    }
+    for (std::int32_t id : ids) {
+      const std::int32_t list = head[tracks[id].sensor_a];
+      if (list < 0) continue;  // walked already
+      head[tracks[id].sensor_a] = -1;
+      for (std::int32_t j = list; j >= 0; j = next[j]) {
+        const int b = tracks[j].sensor_b;
+        if (b_list[b] != list) {
+          b_list[b] = list;
+          b_lowest[b] = j;
+          continue;
+        }
+        const std::int32_t later = std::max(j, b_lowest[b]);
+        if (!found || later < found->later)
+          found = RepeatedCandidate{std::min(j, b_lowest[b]), later};
+        b_lowest[b] = std::min(j, b_lowest[b]);
+      }
+    }
+  }
+  return found;
+}
+
 }  // namespace
 
+std::optional<RepeatedCandidate> FindRepeatedCandidate(int num_sensors, int num_targets,
+                                                       std::span<const CandidateTrack> tracks) {
+  std::vector<std::int64_t> target_begin;
+  std::vector<std::int32_t> target_ids;
+  BuildTargetIndex(num_targets, tracks, &target_begin, &target_ids);
+  return FindRepeat(num_sensors, tracks, target_begin, target_ids);
+}
+
 CandidateSet::CandidateSet(int num_sensors, int num_targets, std::vector<CandidateTrack> tracks)
+    : CandidateSet(num_sensors, num_targets, std::move(tracks), nullptr) {}
+
+CandidateSet::CandidateSet(int num_sensors, int num_targets, std::vector<CandidateTrack> tracks,
+                           std::optional<RepeatedCandidate>* repeat)
     : num_sensors_(num_sensors), num_targets_(num_targets), tracks_(std::move(tracks)) {
   FOA_CHECK(num_sensors >= 0 && num_targets >= 0) << "negative counts";
   FOA_CHECK(tracks_.size() < static_cast<std::size_t>(INT32_MAX)) << "too many candidates";
@@ -43,20 +108,18 @@ CandidateSet::CandidateSet(int num_sensors, int num_targets, std::vector<Candida
   const int n = size();
   BuildIndex(
       num_sensors, n,
-      [this](int id) { return std::array<int, 2>{tracks_[id].sensor_a, tracks_[id].sensor_b}; },
+      [this](int id) {
+        return std::array<int, 2>{tracks_[id].sensor_a, tracks_[id].sensor_b};
+      },
       &sensor_begin_, &sensor_ids_);
-  BuildIndex(
-      num_targets, n, [this](int id) { return std::array<int, 1>{tracks_[id].target}; },
-      &target_begin_, &target_ids_);
-
-  std::vector<std::pair<int, int>> pairs;
-  for (int target = 0; target < num_targets; ++target) {
-    pairs.clear();
-    for (int id : of_target(target)) pairs.emplace_back(tracks_[id].sensor_a, tracks_[id].sensor_b);
-    std::sort(pairs.begin(), pairs.end());
-    FOA_CHECK(std::adjacent_find(pairs.begin(), pairs.end()) == pairs.end())
-        << "a sensor pair is listed twice for target " << target;
+  BuildTargetIndex(num_targets, tracks_, &target_begin_, &target_ids_);
+  std::optional<RepeatedCandidate> found =
+      FindRepeat(num_sensors, tracks_, target_begin_, target_ids_);
+  if (repeat != nullptr) {
+    *repeat = found;
+    return;
   }
+  FOA_CHECK(!found) << "a sensor pair is listed twice for target " << tracks_[found->later].target;
 }
 
 std::span<const std::int32_t> CandidateSet::of_sensor(int sensor) const {

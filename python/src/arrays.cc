@@ -72,27 +72,47 @@ py::array Column(py::handle column, int field) {
   return py::array_t<double, py::array::forcecast>::ensure(array);
 }
 
-// Writes column `array` into field `field` of every raw track; strided
-// arrays are read in place.
-template <typename T>
-void Fill(const py::array& array, double io::RawTrack::*field, std::vector<io::RawTrack>* raw) {
-  const auto view = array.unchecked<T, 1>();
-  for (py::ssize_t i = 0; i < view.shape(0); ++i) (*raw)[i].*field = static_cast<double>(view(i));
-}
+// One column read in place (any strides) as doubles: int32, int64 or
+// float64, as Column() leaves it. The dtype's branch is the same for every
+// element, so it costs next to nothing.
+class ColumnReader {
+ public:
+  explicit ColumnReader(const py::array& array)
+      : data_(static_cast<const char*>(array.data())),
+        stride_(array.strides(0)),
+        type_(array.dtype().equal(py::dtype::of<std::int32_t>())   ? Type::kInt32
+              : array.dtype().equal(py::dtype::of<std::int64_t>()) ? Type::kInt64
+                                                                   : Type::kDouble) {}
 
-void FillColumn(const py::array& array, double io::RawTrack::*field,
-                std::vector<io::RawTrack>* raw) {
-  if (array.dtype().equal(py::dtype::of<std::int32_t>())) {
-    Fill<std::int32_t>(array, field, raw);
-  } else if (array.dtype().equal(py::dtype::of<std::int64_t>())) {
-    Fill<std::int64_t>(array, field, raw);
-  } else {
-    Fill<double>(array, field, raw);
+  double operator[](std::size_t i) const {
+    const char* element = data_ + static_cast<py::ssize_t>(i) * stride_;
+    switch (type_) {
+      case Type::kInt32:
+        return Load<std::int32_t>(element);
+      case Type::kInt64:
+        return static_cast<double>(Load<std::int64_t>(element));
+      case Type::kDouble:
+        break;
+    }
+    return Load<double>(element);
   }
-}
 
-int Count(const std::optional<long long>& given, const char* name,
-          const std::vector<io::RawTrack>& raw, double io::RawTrack::*a, double io::RawTrack::*b) {
+ private:
+  enum class Type { kInt32, kInt64, kDouble };
+  template <typename T>
+  static T Load(const char* element) {
+    T value;
+    std::memcpy(&value, element, sizeof(T));
+    return value;
+  }
+
+  const char* data_;
+  py::ssize_t stride_;
+  Type type_;
+};
+
+int Count(const std::optional<long long>& given, const char* name, std::size_t size,
+          const ColumnReader& a, const ColumnReader& b) {
   if (given) {
     if (*given < 0 || *given > io::kMaxCount) {
       Fail(name, "must be an integer in [0, " + std::to_string(io::kMaxCount) + "], got " +
@@ -103,7 +123,7 @@ int Count(const std::optional<long long>& given, const char* name,
   // Not given: one more than the largest index (the checks then catch the
   // negative ones).
   double largest = -1;
-  for (const io::RawTrack& track : raw) largest = std::max({largest, track.*a, track.*b});
+  for (std::size_t i = 0; i < size; ++i) largest = std::max({largest, a[i], b[i]});
   return static_cast<int>(std::clamp(largest + 1, 0.0, double{io::kMaxCount}));
 }
 
@@ -120,23 +140,23 @@ Candidates MakeCandidates(py::handle sensor_a, py::handle sensor_b, py::handle t
                                 "; the four arrays are one candidate per position");
     }
   }
-  std::vector<io::RawTrack> raw(size);
-  constexpr double io::RawTrack::*kFields[] = {&io::RawTrack::sensor_a, &io::RawTrack::sensor_b,
-                                               &io::RawTrack::target, &io::RawTrack::error};
-  for (int field = 0; field < 4; ++field) FillColumn(columns[field], kFields[field], &raw);
-  const int sensors =
-      Count(num_sensors, "num_sensors", raw, &io::RawTrack::sensor_a, &io::RawTrack::sensor_b);
-  const int targets =
-      Count(num_targets, "num_targets", raw, &io::RawTrack::target, &io::RawTrack::target);
+  const ColumnReader a(columns[0]), b(columns[1]), k(columns[2]), e(columns[3]);
+  const auto count = static_cast<std::size_t>(size);
+  const int sensors = Count(num_sensors, "num_sensors", count, a, b);
+  const int targets = Count(num_targets, "num_targets", count, k, k);
 
   py::gil_scoped_release release;
-  std::vector<CandidateTrack> tracks =
-      io::CheckTracks(raw, sensors, targets, kSource, [](std::size_t track, int field) {
+  auto candidates = std::make_shared<const CandidateSet>(io::CheckedCandidateSet(
+      count,
+      [&](std::size_t i) {
+        return io::RawTrack{a[i], b[i], k[i], e[i]};
+      },
+      sensors, targets, kSource,
+      [](std::size_t track, int field) {
         return field < 0 ? "candidate " + std::to_string(track)
                          : std::string(kColumns[field]) + "[" + std::to_string(track) + "]";
-      });
-  raw = {};
-  return {std::make_shared<const CandidateSet>(sensors, targets, std::move(tracks))};
+      }));
+  return {std::move(candidates)};
 }
 
 }  // namespace

@@ -4,6 +4,9 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
+#include <random>
+#include <span>
 #include <vector>
 
 #include "foa/check.h"
@@ -67,8 +70,64 @@ TEST(CandidateSetTest, RejectsMalformedTracksAsBrokenInvariants) {
   EXPECT_THROW(CandidateSet(3, 1, {{0, 3, 0, 0.5}}), InvariantError);   // b out of range
   EXPECT_THROW(CandidateSet(3, 1, {{0, 1, 1, 0.5}}), InvariantError);   // target out of range
   EXPECT_THROW(CandidateSet(3, 1, {{0, 1, 0, -1.0}}), InvariantError);  // negative error
-  EXPECT_THROW(CandidateSet(3, 1, {{0, 1, 0, std::numeric_limits<double>::infinity()}}), InvariantError);
+  EXPECT_THROW(CandidateSet(3, 1, {{0, 1, 0, std::numeric_limits<double>::infinity()}}),
+               InvariantError);
   EXPECT_THROW(CandidateSet(3, 1, {{0, 1, 0, 0.5}, {0, 1, 0, 0.7}}), InvariantError);  // twice
+}
+
+// Ids 1 and 3 are one (a, b, target), as are 0, 4 and 5; ids 0 and 2 share
+// the pair but not the target. The repeat with the lowest later id is 3
+// (of 1), before 4 (of 0).
+TEST(CandidateSetTest, FindsTheRepeatWithTheLowestLaterId) {
+  const std::vector<CandidateTrack> tracks = {{0, 1, 0, 0.5}, {1, 2, 0, 0.5}, {0, 1, 1, 0.5},
+                                              {1, 2, 0, 0.7}, {0, 1, 0, 0.5}, {0, 1, 0, 0.1}};
+  const std::optional<RepeatedCandidate> repeat = FindRepeatedCandidate(3, 2, tracks);
+  ASSERT_TRUE(repeat.has_value());
+  EXPECT_EQ(repeat->earlier, 1);
+  EXPECT_EQ(repeat->later, 3);
+  // Three copies (ids 1, 2 and 4): the second repeats the first.
+  const std::vector<CandidateTrack> triple = {
+      {2, 3, 1, 0.0}, {0, 3, 1, 0.0}, {0, 3, 1, 0.0}, {0, 1, 0, 0.0}, {0, 3, 1, 0.0}};
+  const std::optional<RepeatedCandidate> first = FindRepeatedCandidate(4, 2, triple);
+  ASSERT_TRUE(first.has_value());
+  EXPECT_EQ(first->earlier, 1);
+  EXPECT_EQ(first->later, 2);
+  EXPECT_FALSE(FindRepeatedCandidate(3, 2, std::span(tracks).first(3)).has_value());
+  EXPECT_FALSE(FindRepeatedCandidate(0, 0, {}).has_value());
+}
+
+// Against a brute force over all pairs of ids, on random tracks with many
+// repeats (few sensors and targets) in any order.
+TEST(CandidateSetTest, FindsRepeatsAsABruteForceDoes) {
+  std::mt19937_64 rng(7);
+  for (int round = 0; round < 300; ++round) {
+    const int num_sensors = 2 + static_cast<int>(rng() % 5);
+    const int num_targets = 1 + static_cast<int>(rng() % 3);
+    std::vector<CandidateTrack> tracks(rng() % 12);
+    for (CandidateTrack& track : tracks) {
+      const int a = static_cast<int>(rng() % (num_sensors - 1));
+      const int b = a + 1 + static_cast<int>(rng() % (num_sensors - 1 - a));
+      track = {a, b, static_cast<int>(rng() % num_targets), 0.0};
+    }
+    std::optional<RepeatedCandidate> expected;
+    for (int later = 0; later < static_cast<int>(tracks.size()) && !expected; ++later) {
+      for (int earlier = 0; earlier < later; ++earlier) {
+        const CandidateTrack& x = tracks[earlier];
+        const CandidateTrack& y = tracks[later];
+        if (x.sensor_a == y.sensor_a && x.sensor_b == y.sensor_b && x.target == y.target) {
+          expected = RepeatedCandidate{earlier, later};
+          break;
+        }
+      }
+    }
+    const std::optional<RepeatedCandidate> found =
+        FindRepeatedCandidate(num_sensors, num_targets, tracks);
+    ASSERT_EQ(found.has_value(), expected.has_value()) << "round " << round;
+    if (expected) {
+      EXPECT_EQ(found->earlier, expected->earlier) << "round " << round;
+      EXPECT_EQ(found->later, expected->later) << "round " << round;
+    }
+  }
 }
 
 TEST(CandidateSetTest, StoresANegativeZeroErrorAsPositiveZero) {

@@ -13,13 +13,16 @@
 //  1. The constructor checks (FOA_CHECK) that every track is well formed:
 //     0 <= a < b < num_sensors, 0 <= target < num_targets,
 //     0 <= error <= kMaxTrackError, no (a, b, target) twice. An error of -0.0
-//     is stored as +0.0, so error bits order like error values. Input readers validate first and report
-//     InputErrors; these checks catch programming errors.
+//     is stored as +0.0, so error bits order like error values. Input readers validate first and
+//     report InputErrors; these checks catch programming errors.
 //  2. Memory: 24 bytes per candidate plus 12 bytes of indices, plus 8 bytes
 //     per sensor and per target.
+//  3. Construction is linear: O(candidates + sensors + targets), repeats
+//     included (FindRepeatedCandidate).
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -27,10 +30,23 @@
 
 namespace foa {
 
+// A candidate that repeats an earlier one's (a, b, target): ids `earlier` <
+// `later`.
+struct RepeatedCandidate {
+  int earlier = -1;
+  int later = -1;
+};
+
 class CandidateSet {
  public:
   CandidateSet() = default;
   CandidateSet(int num_sensors, int num_targets, std::vector<CandidateTrack> tracks);
+  // As above, for a reader of input that reports a repeated (a, b, target)
+  // itself: *repeat receives FindRepeatedCandidate's answer instead of the
+  // check failing (the set is then built, repeat included). One pass over
+  // the candidates instead of FindRepeatedCandidate's before construction.
+  CandidateSet(int num_sensors, int num_targets, std::vector<CandidateTrack> tracks,
+               std::optional<RepeatedCandidate>* repeat);
 
   int num_sensors() const { return num_sensors_; }
   int num_targets() const { return num_targets_; }
@@ -60,5 +76,12 @@ class CandidateSet {
   std::vector<std::int64_t> target_begin_;
   std::vector<std::int32_t> target_ids_;
 };
+
+// Of the repeated (a, b, target) in `tracks`, the one with the lowest
+// `later` id (and the copy it repeats), or nullopt when all are distinct.
+// The tracks' indices must be in range, with a < b. Linear: the ids are
+// bucketed by target, then by sensor a within each target, never sorted.
+std::optional<RepeatedCandidate> FindRepeatedCandidate(int num_sensors, int num_targets,
+                                                       std::span<const CandidateTrack> tracks);
 
 }  // namespace foa

@@ -3,9 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <numeric>
-#include <tuple>
 
+#include "foa/candidate_set.h"
 #include "foa/input_error.h"
 #include "foa/io/text_file.h"
 #include "json_reader.h"
@@ -54,39 +53,6 @@ std::string FormatError(double error) {
   if (std::isnan(error)) return "nan";
   if (std::isinf(error)) return error > 0 ? "inf" : "-inf";
   return std::floor(error) == error ? internal::FormatInteger(error) : Json(error).dump();
-}
-
-// Fails on the first repeated (a, b, k) — (b, a, k) counts as the same —
-// naming the later copy and the earlier one.
-void CheckDistinct(const std::vector<CandidateTrack>& tracks, const std::string& source,
-                   const TrackLocator& locate) {
-  std::vector<std::int32_t> order(tracks.size());
-  std::iota(order.begin(), order.end(), 0);
-  auto key = [&tracks](std::int32_t id) {
-    const CandidateTrack& track = tracks[id];
-    return std::tuple(track.target, track.sensor_a, track.sensor_b, id);
-  };
-  std::sort(order.begin(), order.end(),
-            [&key](std::int32_t x, std::int32_t y) { return key(x) < key(y); });
-  std::int32_t earlier = -1;
-  std::int32_t later = -1;
-  for (std::size_t i = 1; i < order.size(); ++i) {
-    const CandidateTrack& previous = tracks[order[i - 1]];
-    const CandidateTrack& current = tracks[order[i]];
-    const bool same = previous.target == current.target && previous.sensor_a == current.sensor_a &&
-                      previous.sensor_b == current.sensor_b;
-    if (same && (later < 0 || order[i] < later)) {
-      earlier = order[i - 1];
-      later = order[i];
-    }
-  }
-  if (later >= 0) {
-    const CandidateTrack& track = tracks[later];
-    throw InputError(source, locate(static_cast<std::size_t>(later), -1),
-                     "duplicates " + locate(static_cast<std::size_t>(earlier), -1) + " (sensors " +
-                         std::to_string(track.sensor_a) + " and " + std::to_string(track.sensor_b) +
-                         ", target " + std::to_string(track.target) + ")");
-  }
 }
 
 void ReadDescription(const JsonReader& reader, const Json& root) {
@@ -277,13 +243,18 @@ SceneInstance ReadScene(const JsonReader& reader, const Json& root, SceneLists&&
 
 }  // namespace
 
-std::vector<CandidateTrack> CheckTracks(std::span<const RawTrack> tracks, int num_sensors,
+namespace {
+
+// CheckTracks' checks of each track alone, for the `count` tracks
+// track_at(0), track_at(1), ...: the tracks as candidates.
+template <typename TrackAt>
+std::vector<CandidateTrack> CheckFields(std::size_t count, const TrackAt& track_at, int num_sensors,
                                         int num_targets, const std::string& source,
                                         const TrackLocator& locate) {
   std::vector<CandidateTrack> candidates;
-  candidates.reserve(tracks.size());
-  for (std::size_t i = 0; i < tracks.size(); ++i) {
-    const RawTrack& track = tracks[i];
+  candidates.reserve(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    const RawTrack track = track_at(i);
     auto fail = [&](int field, const std::string& message) {
       throw InputError(source, locate(i, field), message);
     };
@@ -309,7 +280,44 @@ std::vector<CandidateTrack> CheckTracks(std::span<const RawTrack> tracks, int nu
     candidates.push_back(
         {std::min(a, b), std::max(a, b), static_cast<std::int32_t>(track.target), track.error});
   }
-  CheckDistinct(candidates, source, locate);
+  return candidates;
+}
+
+// Fails on `repeat` of `candidates`, naming the later copy and the earlier
+// one. (b, a, k) repeats (a, b, k) too: the candidates hold a < b.
+[[noreturn]] void FailRepeat(std::span<const CandidateTrack> candidates,
+                             const RepeatedCandidate& repeat, const std::string& source,
+                             const TrackLocator& locate) {
+  const CandidateTrack& track = candidates[repeat.later];
+  throw InputError(source, locate(static_cast<std::size_t>(repeat.later), -1),
+                   "duplicates " + locate(static_cast<std::size_t>(repeat.earlier), -1) +
+                       " (sensors " + std::to_string(track.sensor_a) + " and " +
+                       std::to_string(track.sensor_b) + ", target " + std::to_string(track.target) +
+                       ")");
+}
+
+}  // namespace
+
+std::vector<CandidateTrack> CheckTracks(std::span<const RawTrack> tracks, int num_sensors,
+                                        int num_targets, const std::string& source,
+                                        const TrackLocator& locate) {
+  std::vector<CandidateTrack> candidates = CheckFields(
+      tracks.size(), [tracks](std::size_t i) { return tracks[i]; }, num_sensors, num_targets,
+      source, locate);
+  if (const auto repeat = FindRepeatedCandidate(num_sensors, num_targets, candidates)) {
+    FailRepeat(candidates, *repeat, source, locate);
+  }
+  return candidates;
+}
+
+CandidateSet CheckedCandidateSet(std::size_t count, const TrackSource& track_at, int num_sensors,
+                                 int num_targets, const std::string& source,
+                                 const TrackLocator& locate) {
+  std::optional<RepeatedCandidate> repeat;
+  CandidateSet candidates(num_sensors, num_targets,
+                          CheckFields(count, track_at, num_sensors, num_targets, source, locate),
+                          &repeat);
+  if (repeat) FailRepeat(candidates.tracks(), *repeat, source, locate);
   return candidates;
 }
 

@@ -41,6 +41,7 @@
 #include <variant>
 #include <vector>
 
+#include "foa/candidate_set.h"
 #include "foa/candidate_track.h"
 #include "foa/io/text_file.h"
 #include "foa/scene.h"
@@ -97,10 +98,21 @@ using TrackLocator = std::function<std::string(std::size_t track, int field)>;
 // in [0, kMaxTrackError] (NaN is refused), no (a, b, k) twice. Returns the
 // tracks as candidates with sensor_a < sensor_b, in order; throws
 // InputError(source, locate(track, field), message) at the first offence
-// (the lowest track; for a duplicate, the later copy).
+// (the lowest track; for a duplicate, the later copy). Linear in the
+// tracks, sensors and targets (FindRepeatedCandidate, foa/candidate_set.h).
 std::vector<CandidateTrack> CheckTracks(std::span<const RawTrack> tracks, int num_sensors,
                                         int num_targets, const std::string& source,
                                         const TrackLocator& locate);
+
+// Track `i` of tracks kept elsewhere (columns of numbers), as given.
+using TrackSource = std::function<RawTrack(std::size_t i)>;
+
+// CheckTracks over the `count` tracks track_at(0), track_at(1), ..., read
+// once each, and the candidate set of the checked tracks: the same checks
+// and messages, with the repeat test done once, by the set's construction.
+CandidateSet CheckedCandidateSet(std::size_t count, const TrackSource& track_at, int num_sensors,
+                                 int num_targets, const std::string& source,
+                                 const TrackLocator& locate);
 
 // Parses instance JSON text; `source` names it in error messages.
 Instance ParseInstance(std::string_view text, const std::string& source);
