@@ -68,6 +68,7 @@ nlohmann::ordered_json BenchAssign(const BenchOptions& options,
           {"components", result.components},
           {"largest_component", result.largest_component},
           {"generate_seconds", result.generate_seconds},
+          {"build_seconds", result.build_seconds},
           {"assigners", rows}};
 }
 
@@ -188,6 +189,8 @@ std::function<std::string(std::optional<std::int64_t>)> AddBenchCommands(
       ->check(NumberIn({0, true}, {kInfinity, false}));
   assign->add_option("--threads", a.num_threads, "Threads per assigner, 1 to 1024 (default 1)")
       ->check(IntegerIn(1, 1024));
+  assign->add_flag("!--no-bound", a.bound,
+                   "Do not certify the answers: seconds are the assigners' alone, no gap");
   assign->add_option("--seed", a.seed, "Seed of the instance (default 1)")
       ->check(Digits<std::uint64_t>());
   for (CLI::App* command : {pf, metric, line, circle}) {

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
+#include <vector>
 
 #include "foa/candidate_components.h"
 #include "foa/input_error.h"
@@ -61,6 +63,19 @@ AssignBenchmarkResult RunAssignBenchmark(const AssignBenchmarkOptions& options,
   const CandidateSet candidates = Generate(options);
   result.generate_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  // The least of a few builds, as the assigners' rows are compared with
+  // warm runs of the same job (an assigner named three times runs three
+  // times).
+  constexpr int kBuilds = 3;
+  result.build_seconds = std::numeric_limits<double>::infinity();
+  for (int build = 0; build < kBuilds; ++build) {
+    std::vector<CandidateTrack> tracks(candidates.tracks().begin(), candidates.tracks().end());
+    const auto build_start = std::chrono::steady_clock::now();
+    const CandidateSet built(candidates.num_sensors(), candidates.num_targets(), std::move(tracks));
+    result.build_seconds = std::min(
+        result.build_seconds,
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - build_start).count());
+  }
   result.sensors = candidates.num_sensors();
   result.targets = candidates.num_targets();
   result.candidates = candidates.size();
@@ -77,7 +92,7 @@ AssignBenchmarkResult RunAssignBenchmark(const AssignBenchmarkOptions& options,
         solvers[i]->Solve({.candidates = candidates,
                            .objective = options.objective,
                            .time_limit_seconds = options.time_limit_seconds,
-                           .bound = true,
+                           .bound = options.bound,
                            .num_threads = options.num_threads});
     result.rows.push_back({options.assigners[i], answer.status, answer.num_tracks,
                            answer.total_error, answer.seconds, answer.stats.upper_bound,

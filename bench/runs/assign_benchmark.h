@@ -16,6 +16,10 @@
 //    views blocked.
 // Every answer is certified (AssignmentProblem::bound), so each row's gap is
 // proven whatever the assigner; the bound's time is part of `seconds`.
+// Without the bound (`bound` false) `seconds` is the assigner's alone, and
+// build_seconds + seconds is what a program pays for that answer from the
+// instance's tracks in memory: the CandidateSet built (its checks and
+// indices), then Assigner::Solve.
 //
 // Warnings:
 //  1. Wall-clock seconds of one run on whatever else the machine runs;
@@ -46,6 +50,7 @@ struct AssignBenchmarkOptions {
   Objective objective = Objective::kMinError;
   double time_limit_seconds = std::numeric_limits<double>::infinity();
   int num_threads = 1;
+  bool bound = true;  // certify every answer
   // Parameters of every assigner that declares them (e.g. {"gap", 1e-3}).
   Parameters parameters;
 };
@@ -69,6 +74,10 @@ struct AssignBenchmarkResult {
   int components = 0;
   int largest_component = 0;  // targets
   double generate_seconds = 0.0;
+  // CandidateSet(num_sensors, num_targets, tracks) from a copy of the
+  // instance's tracks: the checks and indices, the copy not timed; the
+  // least of three builds.
+  double build_seconds = 0.0;
   std::vector<AssignBenchmarkRow> rows;
 };
 
