@@ -4,6 +4,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <exception>
 #include <mutex>
 #include <thread>
@@ -50,14 +51,71 @@ CandidateSet ValidTrackBuilder::Build(const Scene& scene, std::span<const Target
     return InputError("scene", "/targets/" + std::to_string(target), what);
   };
 
-  // One target: the sensors that see it (through the index: only those in
-  // reach, tested only against the occluders in their way), then all their
-  // pairs in one call.
+  // Targets are handed out one at a time from a shared counter. A thread
+  // finds the sensors that see each of its targets (through the index: only
+  // those in reach, tested only against the occluders in their way) and
+  // gathers them into a batch, which it hands the metric in one
+  // EvaluateBatch call when the batch holds `chunk` targets or one more
+  // target's pairs would take it past max_pairs_per_target (so its scratch
+  // is never more than one target's may be). Each target writes only its own
+  // slot, so the result does not depend on the thread count or the batching.
   const internal::VisibilityIndex index(scene);
-  auto build_target = [&](int target, std::vector<int>& visible, std::vector<double>& errors,
-                          internal::VisibilityIndex::Scratch& scratch, long long* nanoseconds) {
-    const TargetBelief& belief = beliefs[target];
-    index.SensorsSeeing(belief.mean, &visible, &scratch);
+  const int num_threads = std::max(1, std::min(options_.num_threads, num_targets));
+  // One chunk for one thread; several a thread otherwise, so that a thread
+  // whose targets cost more does not hold up the others.
+  constexpr int kChunksPerThread = 4;
+  const int num_chunks = num_threads == 1 ? 1 : kChunksPerThread * num_threads;
+  const int chunk = std::max(1, (num_targets + num_chunks - 1) / num_chunks);
+  struct Batch {
+    std::vector<int> targets;
+    std::vector<int> sensors;
+    std::vector<std::int64_t> sensor_begin = {0};
+    std::vector<std::int64_t> pair_begin = {0};
+    std::vector<double> errors;
+  };
+  // Rates a batch's pairs, keeps those within the threshold, empties it.
+  auto evaluate = [&](Batch& batch, long long* nanoseconds) {
+    if (batch.targets.empty()) return;
+    batch.errors.assign(static_cast<std::size_t>(batch.pair_begin.back()), 0.0);
+    const auto metric_start = Clock::now();
+    metric.EvaluateBatch(scene, {.beliefs = beliefs,
+                                 .targets = batch.targets,
+                                 .sensors = batch.sensors,
+                                 .sensor_begin = batch.sensor_begin,
+                                 .pair_begin = batch.pair_begin,
+                                 .errors = batch.errors});
+    *nanoseconds += std::chrono::nanoseconds(Clock::now() - metric_start).count();
+    pairs_rated += batch.pair_begin.back();
+    for (std::size_t t = 0; t < batch.targets.size(); ++t) {
+      const int target = batch.targets[t];
+      const std::span<const int> visible(batch.sensors.data() + batch.sensor_begin[t],
+                                         batch.sensors.data() + batch.sensor_begin[t + 1]);
+      const double* errors = batch.errors.data() + batch.pair_begin[t];
+      std::vector<CandidateTrack>& out = per_target[target];
+      for (std::size_t i = 0; i < visible.size(); ++i) {
+        for (std::size_t j = i + 1; j < visible.size(); ++j) {
+          const double error = *errors++;
+          FOA_CHECK(!std::isnan(error) && error >= 0)
+              << "the metric rated sensors (" << visible[i] << ", " << visible[j] << ") on target "
+              << target << " at " << error << "; a metric returns a value >= 0 or +inf";
+          if (error <= keep_up_to) out.push_back({visible[i], visible[j], target, error});
+        }
+      }
+      if ((kept += static_cast<long long>(out.size())) > options_.max_candidates) {
+        throw too_big(target,
+                      "more than " + std::to_string(options_.max_candidates) +
+                          " candidates in all (ValidTrackBuilder::Options::max_candidates)");
+      }
+    }
+    batch.targets.clear();
+    batch.sensors.clear();
+    batch.sensor_begin.resize(1);
+    batch.pair_begin.resize(1);
+  };
+  // Adds one target to the batch, evaluating the batch first when it is full.
+  auto add_target = [&](int target, Batch& batch, std::vector<int>& visible,
+                        internal::VisibilityIndex::Scratch& scratch, long long* nanoseconds) {
+    index.SensorsSeeing(beliefs[target].mean, &visible, &scratch);
     const long long pairs = NumPairs(visible.size());
     if (pairs > options_.max_pairs_per_target) {
       throw too_big(target, "seen by " + std::to_string(visible.size()) + " sensors, whose " +
@@ -65,42 +123,30 @@ CandidateSet ValidTrackBuilder::Build(const Scene& scene, std::span<const Target
                                 std::to_string(options_.max_pairs_per_target) +
                                 " (ValidTrackBuilder::Options::max_pairs_per_target)");
     }
-    errors.assign(static_cast<std::size_t>(pairs), 0.0);
-    const auto metric_start = Clock::now();
-    metric.EvaluatePairs(scene, belief, visible, errors);
-    *nanoseconds += std::chrono::nanoseconds(Clock::now() - metric_start).count();
-    pairs_rated += pairs;
-    std::vector<CandidateTrack>& out = per_target[target];
-    std::size_t next = 0;
-    for (std::size_t i = 0; i < visible.size(); ++i) {
-      for (std::size_t j = i + 1; j < visible.size(); ++j) {
-        const double error = errors[next++];
-        FOA_CHECK(!std::isnan(error) && error >= 0)
-            << "the metric rated sensors (" << visible[i] << ", " << visible[j] << ") on target "
-            << target << " at " << error << "; a metric returns a value >= 0 or +inf";
-        if (error <= keep_up_to) out.push_back({visible[i], visible[j], target, error});
-      }
+    if (pairs == 0) return;
+    if (static_cast<int>(batch.targets.size()) == chunk ||
+        batch.pair_begin.back() + pairs > options_.max_pairs_per_target) {
+      evaluate(batch, nanoseconds);
     }
-    if ((kept += static_cast<long long>(out.size())) > options_.max_candidates) {
-      throw too_big(target, "more than " + std::to_string(options_.max_candidates) +
-                                " candidates in all (ValidTrackBuilder::Options::max_candidates)");
-    }
+    batch.targets.push_back(target);
+    batch.sensors.insert(batch.sensors.end(), visible.begin(), visible.end());
+    batch.sensor_begin.push_back(static_cast<std::int64_t>(batch.sensors.size()));
+    batch.pair_begin.push_back(batch.pair_begin.back() + pairs);
   };
 
-  // Targets are handed out one at a time from a shared counter; each writes
-  // only its own slot, so the result does not depend on the thread count.
   std::atomic<int> next_target{0};
   std::exception_ptr failure;
   std::mutex failure_mutex;
   auto worker = [&] {
+    Batch batch;
     std::vector<int> visible;
-    std::vector<double> errors;
     internal::VisibilityIndex::Scratch scratch;
     long long nanoseconds = 0;  // this thread's time in the metric
     try {
       for (int target = next_target++; target < num_targets; target = next_target++) {
-        build_target(target, visible, errors, scratch, &nanoseconds);
+        add_target(target, batch, visible, scratch, &nanoseconds);
       }
+      evaluate(batch, &nanoseconds);
       metric_nanoseconds += nanoseconds;
     } catch (...) {
       std::lock_guard<std::mutex> lock(failure_mutex);
@@ -108,7 +154,6 @@ CandidateSet ValidTrackBuilder::Build(const Scene& scene, std::span<const Target
       next_target = num_targets;
     }
   };
-  const int num_threads = std::max(1, std::min(options_.num_threads, num_targets));
   if (num_threads == 1) {
     worker();
   } else {

@@ -10,6 +10,7 @@
 #include <map>
 #include <mutex>
 #include <random>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -321,6 +322,80 @@ TEST(ValidTrackBuilderTest, MetricReceivesTheVisibleSensorsInOrder) {
   }
 }
 
+// MidpointMetric with a batched path of its own: one flat loop over every
+// pair of the batch, indexed from the batch's offsets alone. Checks the
+// batch's layout and records each call's targets.
+class BatchedMidpointMetric : public MidpointMetric {
+ public:
+  void EvaluateBatch(const Scene& scene, const PairBatch& batch) const override {
+    ASSERT_EQ(batch.sensor_begin.size(), batch.targets.size() + 1);
+    ASSERT_EQ(batch.pair_begin.size(), batch.targets.size() + 1);
+    ASSERT_EQ(batch.sensor_begin.back(), static_cast<std::int64_t>(batch.sensors.size()));
+    ASSERT_EQ(batch.pair_begin.back(), static_cast<std::int64_t>(batch.errors.size()));
+    for (int t = 0; t < batch.size(); ++t) {
+      const std::span<const int> sensors = batch.sensors_of(t);
+      ASSERT_EQ(batch.pair_begin[t + 1] - batch.pair_begin[t], NumPairs(sensors.size()));
+      ASSERT_TRUE(std::is_sorted(sensors.begin(), sensors.end()));
+      std::size_t next = static_cast<std::size_t>(batch.pair_begin[t]);
+      for (std::size_t i = 0; i < sensors.size(); ++i) {
+        for (std::size_t j = i + 1; j < sensors.size(); ++j) {
+          batch.errors[next++] =
+              PairError(scene.sensors[sensors[i]], scene.sensors[sensors[j]], batch.belief(t));
+        }
+      }
+    }
+    std::lock_guard<std::mutex> lock(mutex_);
+    calls_.emplace_back(batch.targets.begin(), batch.targets.end());
+  }
+  std::vector<std::vector<int>> calls() const { return calls_; }
+
+ private:
+  mutable std::mutex mutex_;
+  mutable std::vector<std::vector<int>> calls_;
+};
+
+// The batched path gives the candidates of the per-target path (the default
+// EvaluateBatch, one EvaluatePairs per target), bitwise, for every thread
+// count; one thread makes one call, two threads a few (four chunks a
+// thread), and every target seen by two sensors is in exactly one call.
+TEST(ValidTrackBuilderTest, BatchedMetricGivesThePerTargetCandidates) {
+  int batched_targets = 0;
+  for (std::uint64_t seed = 1; seed <= 200; ++seed) {
+    const RandomInstance instance = MakeRandomInstance(seed);
+    const std::vector<CandidateTrack> expected = [&] {
+      const CandidateSet per_target =
+          Build(instance.scene, instance.beliefs, MidpointMetric(), instance.threshold);
+      return std::vector<CandidateTrack>(per_target.tracks().begin(), per_target.tracks().end());
+    }();
+    std::vector<int> seen_by_two;
+    for (int k = 0; k < static_cast<int>(instance.beliefs.size()); ++k) {
+      int seeing = 0;
+      for (int s = 0; s < instance.scene.num_sensors(); ++s) {
+        seeing += instance.scene.Sees(s, instance.beliefs[k].mean);
+      }
+      if (seeing >= 2) seen_by_two.push_back(k);
+    }
+    for (int num_threads : {1, 2}) {
+      const std::string context =
+          "seed " + std::to_string(seed) + ", " + std::to_string(num_threads) + " threads";
+      const BatchedMidpointMetric metric;
+      ExpectSameTracks(
+          Build(instance.scene, instance.beliefs, metric, instance.threshold, num_threads),
+          expected, context);
+      const std::vector<std::vector<int>> calls = metric.calls();
+      std::vector<int> targets;
+      for (const std::vector<int>& call : calls)
+        targets.insert(targets.end(), call.begin(), call.end());
+      std::sort(targets.begin(), targets.end());
+      EXPECT_EQ(targets, seen_by_two) << context;
+      const std::size_t most_calls = num_threads == 1 ? 1 : 8;
+      EXPECT_LE(calls.size(), seen_by_two.empty() ? 0 : most_calls) << context;
+      if (num_threads == 1) batched_targets += static_cast<int>(targets.size());
+    }
+  }
+  EXPECT_GT(batched_targets, 200);  // the batches were not trivially empty
+}
+
 TEST(ValidTrackBuilderTest, OcclusionIsDecidedPerSensorAndTarget) {
   // A pillar at (2, 0.5) sits on the line from sensor 0 at the origin to
   // target 0 at (4, 1), and on no other line of sight. Paper 3.5: delete the
@@ -500,6 +575,20 @@ TEST(ValidTrackBuilderTest, OptionsAreValidated) {
   EXPECT_EQ(why, "num_threads: must be >= 1");
   EXPECT_THROW(ValidTrackBuilder{options}, InvariantError);
   EXPECT_FALSE(options.IsValid(nullptr));
+}
+
+// A batch ends before its pairs would pass max_pairs_per_target: 6 targets
+// each seen by the diamond's 4 sensors (6 pairs), a limit of 13 pairs, so
+// batches of two targets.
+TEST(ValidTrackBuilderTest, BatchesStayWithinThePairLimit) {
+  ValidTrackBuilder::Options options;
+  options.max_pairs_per_target = 13;
+  const std::vector<TargetBelief> beliefs(6, At({1, 0}));
+  const BatchedMidpointMetric metric;
+  const CandidateSet candidates = ValidTrackBuilder(options).Build(Diamond(), beliefs, metric);
+  EXPECT_EQ(candidates.size(), 36);
+  const std::vector<std::vector<int>> expected = {{0, 1}, {2, 3}, {4, 5}};
+  EXPECT_EQ(metric.calls(), expected);
 }
 
 }  // namespace

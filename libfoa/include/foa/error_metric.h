@@ -8,6 +8,11 @@
 //    each pair in O(1) — build once, query many.
 //  * PairErrorMetric, the convenient adapter: implement one method that
 //    rates a single pair.
+// A metric whose every call has a fixed cost (one written in an interpreted
+// language, one that launches a GPU kernel) may also override
+// ErrorMetric::EvaluateBatch, the pairs of many targets in one call; the
+// builder calls it once per thread's chunk of targets, and by default it
+// calls EvaluatePairs once per target.
 //
 //   class BaselineMetric : public foa::PairErrorMetric {
 //    public:
@@ -27,8 +32,12 @@
 //     negative value; the conformance kit (foa/testing/metric_conformance.h)
 //     checks it.
 //  3. Errors are symmetric: the pair (a, b) and (b, a) rate the same.
+//  4. EvaluateBatch must give each target the errors EvaluatePairs gives it,
+//     whatever else is in the batch: the builder's output does not depend on
+//     how its targets were batched (thread count, chunk size).
 #pragma once
 
+#include <cstdint>
 #include <limits>
 #include <span>
 
@@ -40,6 +49,30 @@ namespace foa {
 
 inline constexpr double kInfiniteError = std::numeric_limits<double>::infinity();
 
+// The pairs of several targets, for one ErrorMetric::EvaluateBatch call,
+// as flat arrays: entry t (0 <= t < size()) is the target targets[t], whose
+// belief is beliefs[targets[t]], seen by the sensors
+// sensors[sensor_begin[t] .. sensor_begin[t + 1]) (indices into
+// scene.sensors, ascending); its NumPairs(m) errors go to
+// errors[pair_begin[t] .. pair_begin[t + 1]), in EvaluatePairs' order.
+struct PairBatch {
+  std::span<const TargetBelief> beliefs;       // every target of the step
+  std::span<const int> targets;                // size() entries
+  std::span<const int> sensors;                // sensor_begin[size()] sensors
+  std::span<const std::int64_t> sensor_begin;  // size() + 1 offsets
+  std::span<const std::int64_t> pair_begin;    // size() + 1 offsets
+  std::span<double> errors;                    // pair_begin[size()] errors
+
+  int size() const { return static_cast<int>(targets.size()); }
+  const TargetBelief& belief(int t) const { return beliefs[targets[t]]; }
+  std::span<const int> sensors_of(int t) const {
+    return sensors.subspan(sensor_begin[t], sensor_begin[t + 1] - sensor_begin[t]);
+  }
+  std::span<double> errors_of(int t) const {
+    return errors.subspan(pair_begin[t], pair_begin[t + 1] - pair_begin[t]);
+  }
+};
+
 class ErrorMetric {
  public:
   virtual ~ErrorMetric() = default;
@@ -50,6 +83,10 @@ class ErrorMetric {
   // NumPairs(m) values.
   virtual void EvaluatePairs(const Scene& scene, const TargetBelief& belief,
                              std::span<const int> sensors, std::span<double> errors) const = 0;
+
+  // Every entry of `batch` at once (warning 4). The default calls
+  // EvaluatePairs once per entry, in order.
+  virtual void EvaluateBatch(const Scene& scene, const PairBatch& batch) const;
 };
 
 // Rates one pair at a time; EvaluatePairs loops over the pairs.

@@ -4,7 +4,7 @@
 // A plugin is a shared library (a CMake MODULE library) that exports one
 // extern "C" function, foa_register_plugin. The host (the `foa` command
 // line, or any program using foa::plugins::LoadPlugin from
-// plugins/loader/plugin_loader.h) opens the library, calls that function once
+// foa/plugins/loader/plugin_loader.h) opens the library, calls that function once
 // with a PluginContext, and the plugin registers its factories into the
 // host's registries, as foa::plugins::RegisterBuiltins() does for the
 // built-in algorithms. Use a plugin to add a metric or an assigner to the
@@ -72,8 +72,9 @@ namespace foa {
 // interfaces and the types they take or return (Scene, TargetBelief,
 // CandidateSet, AssignmentProblem, AssignmentResult, ...), Registry, and
 // PluginContext below. Version 3: AssignerStats' algorithm-specific
-// members became named figures (AssignerFigures).
-inline constexpr int kPluginAbiVersion = 3;
+// members became named figures (AssignerFigures). Version 4: ErrorMetric
+// gained the virtual EvaluateBatch (a new slot in every metric's vtable).
+inline constexpr int kPluginAbiVersion = 4;
 
 // What the host hands the plugin. Only `abi_version` is frozen, as the first
 // member in every version, so that any plugin can read it safely; the other

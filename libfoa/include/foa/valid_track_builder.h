@@ -5,9 +5,12 @@
 // Visibility (range, field of view, occlusion) is decided per (sensor,
 // target) before any pair is formed — the paper's "delete all triples that
 // contain both c_i and t_j" — so each target costs one visibility test per
-// sensor and one ErrorMetric::EvaluatePairs call over the m (m - 1) / 2
-// pairs of the m sensors that see it: O(targets x sensors x occluder
-// vertices) for visibility, plus the metric's cost.
+// sensor, and the metric rates the m (m - 1) / 2 pairs of the m sensors that
+// see it: O(targets x sensors x occluder vertices) for visibility, plus the
+// metric's cost. The metric is called once per chunk of targets
+// (ErrorMetric::EvaluateBatch, whose default calls EvaluatePairs per
+// target): one chunk with one thread, four a thread with more, a chunk
+// ending early when its pairs would pass max_pairs_per_target.
 //
 //   foa::ValidTrackBuilder::Options options;
 //   options.threshold = 2.0;
@@ -48,8 +51,9 @@ class ValidTrackBuilder {
     double threshold = std::numeric_limits<double>::infinity();
     // Worker threads over targets, >= 1.
     int num_threads = 1;
-    // The most sensor pairs one target's metric call may rate, >= 1: m
-    // visible sensors make m (m - 1) / 2 pairs, 8 bytes of scratch each.
+    // The most sensor pairs one target may have, >= 1: m visible sensors
+    // make m (m - 1) / 2 pairs, 8 bytes of scratch each. A metric call
+    // rates at most this many pairs (a chunk of targets ends before it).
     long long max_pairs_per_target = 10'000'000;
     // The most candidates kept over all targets, >= 1: 24 bytes each.
     long long max_candidates = 100'000'000;

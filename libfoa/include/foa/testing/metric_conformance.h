@@ -16,6 +16,9 @@
 //     of the scene) gives the same error;
 //  5. thread safety: several std::threads evaluating all targets at once get
 //     bitwise the sequential result;
+//  6. batch: one EvaluateBatch over every belief, in reverse order (all
+//     sensors for one, the subset for the next, in turn), gives each target
+//     bitwise its own EvaluatePairs result;
 // and that EvaluatePairs with fewer than two sensors writes nothing and does
 // not crash. Each check reports one failure naming how many pairs failed and
 // the first of them. ExpectErrorGrowsAsGeometryWorsens() checks the one
@@ -149,7 +152,7 @@ inline std::string Describe(int target, int a, int b, double error) {
 
 }  // namespace internal
 
-// The checks 1-5 of the header comment over every pair of the scene's
+// The checks 1-6 of the header comment over every pair of the scene's
 // sensors and every belief.
 inline void ExpectMetricConformance(const ErrorMetric& metric, const Scene& scene,
                                     std::span<const TargetBelief> beliefs,
@@ -212,6 +215,45 @@ inline void ExpectMetricConformance(const ErrorMetric& metric, const Scene& scen
               "symmetry (the pair rated as (b, a) differs)",
               internal::Describe(target, a, b, error) + ", swapped " + std::to_string(swapped));
         }
+      }
+    }
+  }
+
+  // Batch: every belief in one call, last first, all sensors and the subset
+  // in turn, against the per-target calls above.
+  std::vector<int> batch_targets;
+  std::vector<int> batch_sensors;
+  std::vector<std::int64_t> sensor_begin = {0};
+  std::vector<std::int64_t> pair_begin = {0};
+  for (int target = num_beliefs - 1; target >= 0; --target) {
+    const std::vector<int>& sensors = target % 2 == 0 ? all : even;
+    batch_targets.push_back(target);
+    batch_sensors.insert(batch_sensors.end(), sensors.begin(), sensors.end());
+    sensor_begin.push_back(static_cast<std::int64_t>(batch_sensors.size()));
+    pair_begin.push_back(pair_begin.back() + NumPairs(sensors.size()));
+  }
+  std::vector<double> batch_errors(static_cast<std::size_t>(pair_begin.back()),
+                                   std::numeric_limits<double>::quiet_NaN());
+  const PairBatch batch{.beliefs = beliefs,
+                        .targets = batch_targets,
+                        .sensors = batch_sensors,
+                        .sensor_begin = sensor_begin,
+                        .pair_begin = pair_begin,
+                        .errors = batch_errors};
+  metric.EvaluateBatch(scene, batch);
+  for (int t = 0; t < batch.size(); ++t) {
+    const int target = batch.targets[t];
+    const std::vector<double> alone =
+        target % 2 == 0 ? sequential[target]
+                        : internal::EvaluateAllPairs(metric, scene, beliefs[target], even);
+    const std::span<const double> batched = batch.errors_of(t);
+    for (std::size_t k = 0; k < alone.size(); ++k) {
+      if (!internal::SameError(batched[k], alone[k], 0.0) &&
+          !(std::isnan(batched[k]) && std::isnan(alone[k]))) {
+        failures.Add("batch (EvaluateBatch differs from EvaluatePairs per target)",
+                     "target " + std::to_string(target) + ", pair " + std::to_string(k) + ": " +
+                         std::to_string(alone[k]) + " alone, " + std::to_string(batched[k]) +
+                         " in the batch");
       }
     }
   }
