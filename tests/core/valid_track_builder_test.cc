@@ -300,7 +300,12 @@ class RecordingMetric : public ErrorMetric {
     seen_[{belief.mean.x(), belief.mean.y()}].assign(sensors.begin(), sensors.end());
     std::fill(errors.begin(), errors.end(), 1.0);
   }
-  std::vector<int> SensorsFor(const Vec2& mean) const { return seen_.at({mean.x(), mean.y()}); }
+  // The sensors given for the target at `mean`; empty when it was not
+  // given (a target seen by fewer than two sensors has no pairs to rate).
+  std::vector<int> SensorsFor(const Vec2& mean) const {
+    const auto found = seen_.find({mean.x(), mean.y()});
+    return found == seen_.end() ? std::vector<int>() : found->second;
+  }
 
  private:
   mutable std::mutex mutex_;
@@ -317,6 +322,7 @@ TEST(ValidTrackBuilderTest, MetricReceivesTheVisibleSensorsInOrder) {
       for (int s = 0; s < instance.scene.num_sensors(); ++s) {
         if (instance.scene.Sees(s, belief.mean)) visible.push_back(s);
       }
+      if (visible.size() < 2) visible.clear();
       EXPECT_EQ(metric.SensorsFor(belief.mean), visible) << "seed " << seed;
     }
   }

@@ -10,7 +10,8 @@
 // metric's cost. The metric is called once per chunk of targets
 // (ErrorMetric::EvaluateBatch, whose default calls EvaluatePairs per
 // target): one chunk with one thread, four a thread with more, a chunk
-// ending early when its pairs would pass max_pairs_per_target.
+// ending early when its pairs would pass max_pairs_per_target. A target
+// seen by fewer than two sensors has no pairs and is not in any chunk.
 //
 //   foa::ValidTrackBuilder::Options options;
 //   options.threshold = 2.0;
