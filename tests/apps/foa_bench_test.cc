@@ -63,6 +63,19 @@ TEST_F(FoaTest, BenchAssignCertifiesEveryAnswer) {
     EXPECT_GE(row["gap"].get<double>(), 0.0) << row;
     EXPECT_LE(row["gap"].get<double>(), 1.0) << row;
   }
+  EXPECT_GT(json["build_seconds"].get<double>(), 0.0);
+
+  // Without the bound: greedy's answer, no certificate (lagrangian proves
+  // its bounds itself either way).
+  const Outcome plain = Run({"bench", "assign", "--targets", "30", "--assigners", "greedy",
+                             "--family", "scattered", "--cameras", "60", "--no-bound"});
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  const nlohmann::json unbounded = plain.Json()["assigners"][0];
+  EXPECT_EQ(unbounded["tracks"], greedy["tracks"]);
+  EXPECT_EQ(unbounded["total_error"], greedy["total_error"]);
+  EXPECT_FALSE(unbounded.contains("upper_bound") || unbounded.contains("lower_bound") ||
+               unbounded.contains("gap"))
+      << unbounded;
   const Outcome bad = Run({"bench", "assign", "--family", "grid"});
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find("--family"), std::string::npos) << bad.err;
