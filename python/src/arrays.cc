@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <cstring>
 #include <optional>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
@@ -73,8 +74,7 @@ py::array Column(py::handle column, int field) {
 }
 
 // One column read in place (any strides) as doubles: int32, int64 or
-// float64, as Column() leaves it. The dtype's branch is the same for every
-// element, so it costs next to nothing.
+// float64, as Column() leaves it.
 class ColumnReader {
  public:
   explicit ColumnReader(const py::array& array)
@@ -97,6 +97,19 @@ class ColumnReader {
     return Load<double>(element);
   }
 
+  // Elements first, first + 1, ... into `field` of each of `out`: one loop
+  // per dtype, no branch per element.
+  void Read(std::size_t first, std::span<io::RawTrack> out, double io::RawTrack::*field) const {
+    switch (type_) {
+      case Type::kInt32:
+        return ReadAs<std::int32_t>(first, out, field);
+      case Type::kInt64:
+        return ReadAs<std::int64_t>(first, out, field);
+      case Type::kDouble:
+        return ReadAs<double>(first, out, field);
+    }
+  }
+
  private:
   enum class Type { kInt32, kInt64, kDouble };
   template <typename T>
@@ -104,6 +117,15 @@ class ColumnReader {
     T value;
     std::memcpy(&value, element, sizeof(T));
     return value;
+  }
+
+  template <typename T>
+  void ReadAs(std::size_t first, std::span<io::RawTrack> out, double io::RawTrack::*field) const {
+    const char* element = data_ + static_cast<py::ssize_t>(first) * stride_;
+    for (io::RawTrack& track : out) {
+      track.*field = static_cast<double>(Load<T>(element));
+      element += stride_;
+    }
   }
 
   const char* data_;
@@ -148,8 +170,11 @@ Candidates MakeCandidates(py::handle sensor_a, py::handle sensor_b, py::handle t
   py::gil_scoped_release release;
   auto candidates = std::make_shared<const CandidateSet>(io::CheckedCandidateSet(
       count,
-      [&](std::size_t i) {
-        return io::RawTrack{a[i], b[i], k[i], e[i]};
+      [&](std::size_t first, std::span<io::RawTrack> out) {
+        a.Read(first, out, &io::RawTrack::sensor_a);
+        b.Read(first, out, &io::RawTrack::sensor_b);
+        k.Read(first, out, &io::RawTrack::target);
+        e.Read(first, out, &io::RawTrack::error);
       },
       sensors, targets, kSource,
       [](std::size_t track, int field) {

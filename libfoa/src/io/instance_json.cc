@@ -310,9 +310,19 @@ std::vector<CandidateTrack> CheckTracks(std::span<const RawTrack> tracks, int nu
   return candidates;
 }
 
-CandidateSet CheckedCandidateSet(std::size_t count, const TrackSource& track_at, int num_sensors,
+CandidateSet CheckedCandidateSet(std::size_t count, const TrackSource& read, int num_sensors,
                                  int num_targets, const std::string& source,
                                  const TrackLocator& locate) {
+  constexpr std::size_t kChunk = 4096;  // 128 KiB of raw tracks
+  std::vector<RawTrack> chunk(std::min(count, kChunk));
+  std::size_t chunk_first = count;  // nothing read yet
+  auto track_at = [&](std::size_t i) {
+    if (i < chunk_first || i - chunk_first >= chunk.size()) {
+      chunk_first = i;
+      read(i, std::span(chunk).first(std::min(kChunk, count - i)));
+    }
+    return chunk[i - chunk_first];
+  };
   std::optional<RepeatedCandidate> repeat;
   CandidateSet candidates(num_sensors, num_targets,
                           CheckFields(count, track_at, num_sensors, num_targets, source, locate),

@@ -104,13 +104,15 @@ std::vector<CandidateTrack> CheckTracks(std::span<const RawTrack> tracks, int nu
                                         int num_targets, const std::string& source,
                                         const TrackLocator& locate);
 
-// Track `i` of tracks kept elsewhere (columns of numbers), as given.
-using TrackSource = std::function<RawTrack(std::size_t i)>;
+// Tracks kept elsewhere (columns of numbers): writes tracks first,
+// first + 1, ..., first + out.size() - 1, as given, to `out`.
+using TrackSource = std::function<void(std::size_t first, std::span<RawTrack> out)>;
 
-// CheckTracks over the `count` tracks track_at(0), track_at(1), ..., read
-// once each, and the candidate set of the checked tracks: the same checks
-// and messages, with the repeat test done once, by the set's construction.
-CandidateSet CheckedCandidateSet(std::size_t count, const TrackSource& track_at, int num_sensors,
+// CheckTracks over `count` tracks read from `read` a few thousand at a time
+// (so a column is read in one tight loop), and the candidate set of the
+// checked tracks: the same checks and messages, with the repeat test done
+// once, by the set's construction.
+CandidateSet CheckedCandidateSet(std::size_t count, const TrackSource& read, int num_sensors,
                                  int num_targets, const std::string& source,
                                  const TrackLocator& locate);
 
