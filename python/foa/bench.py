@@ -2,17 +2,20 @@
 measured in the same run (docs/PERFORMANCE.md).
 
 1. Greedy on 10^6 candidates from numpy: foa.Candidates(arrays) and
-   foa.solve(..., "greedy") timed together, conversion included, against
-   the seconds `foa bench assign` reports for greedy on the same instance
-   (foa_make_instance writes it: the nearest family, seed 1). `foa bench
-   assign` certifies every answer, so the Python side solves with
-   bound=True too; the same without the bound is printed beside it, against
-   the C++ time inside Assigner::Solve.
+   foa.solve(..., "greedy") timed together, conversion and checks included,
+   against what a C++ program pays for the same job on the same instance
+   (foa_make_instance writes it: the nearest family, seed 1): the
+   CandidateSet built from the tracks in memory, its checks included, then
+   Assigner::Solve (`foa bench assign --no-bound`: build_seconds + seconds,
+   each the least of three runs in one process).
+   Neither side certifies the answer.
 2. A vectorised Python metric over 10^5 candidates (expected-posterior's
-   determinant in numpy) against the built-in expected-posterior on the
-   same scene, both timed inside the metric by the planner
-   (PlanSummary.metric_seconds); `foa bench metric` on 10^5 candidates is
-   printed for reference.
+   determinant in numpy, every target of the step in one call) against the
+   built-in expected-posterior on the same scene, both timed inside the
+   metric by the planner (PlanSummary.metric_seconds); `foa bench metric`
+   on 10^5 candidates is printed for reference.
+
+Each figure is the best of --repeats runs, on either side.
 
     PYTHONPATH=build/python python3 -m foa.bench [--bin build/bin]
 """
@@ -60,40 +63,70 @@ def greedy_figure(binaries, repeats):
         tracks = foa.load_instance(path).tracks
     columns = [np.ascontiguousarray(tracks[name]) for name in
                ("sensor_a", "sensor_b", "target", "error")]
+
+    # Greedy named `repeats` times runs that many times in one process, and
+    # build_seconds is the least of three builds: warm, as the Python side's
+    # best run is.
     cpp = json.loads(subprocess.run(
         [os.path.join(binaries, "foa"), "bench", "assign", "--targets",
-         str(TARGETS_FOR_A_MILLION), "--assigners", "greedy"],
-        capture_output=True, text=True, check=True).stdout)
-    cpp_seconds = cpp["assigners"][0]["seconds"]
+         str(TARGETS_FOR_A_MILLION), "--assigners", ",".join(["greedy"] * repeats),
+         "--no-bound"], capture_output=True, text=True, check=True).stdout)
+    cpp_solve = min(row["seconds"] for row in cpp["assigners"])
+    cpp_seconds = cpp["build_seconds"] + cpp_solve
 
-    def solve(bound):
-        return foa.solve(foa.Candidates(*columns), "greedy", "min-error", bound=bound)
+    # The counts given, as a C++ program gives them to CandidateSet.
+    counts = {"num_sensors": cpp["sensors"], "num_targets": cpp["targets"]}
 
-    bound_seconds, bounded = best_of(repeats, lambda: solve(True))
-    plain_seconds, plain = best_of(repeats, lambda: solve(False))
-    assert bounded.num_tracks == cpp["assigners"][0]["tracks"]
+    def solve():
+        return foa.solve(foa.Candidates(*columns, **counts), "greedy", "min-error")
+
+    python_seconds, answer = best_of(repeats, solve)
+    assert cpp["candidates"] == len(columns[0])
+    assert answer.num_tracks == cpp["assigners"][0]["tracks"]
     return {"candidates": len(columns[0]),
-            "cpp_bench_assign_seconds": cpp_seconds,
-            "python_seconds": bound_seconds, "ratio": bound_seconds / cpp_seconds,
-            "python_seconds_without_bound": plain_seconds,
-            "cpp_solve_seconds_without_bound": plain.seconds,
-            "ratio_without_bound": plain_seconds / plain.seconds}
+            "python_seconds": python_seconds,
+            "python_solve_seconds": answer.seconds,
+            "cpp_seconds": cpp_seconds,
+            "cpp_build_seconds": cpp["build_seconds"],
+            "cpp_solve_seconds": cpp_solve,
+            "ratio": python_seconds / cpp_seconds}
 
 
-def expected_posterior_determinant(positions, kinds, sigmas, mean, covariance, a, b):
-    """det((P0^-1 + I_a + I_b)^-1) = det(P0) / det(Id + P0 (I_a + I_b)), each
-    sensor's Fisher information at the mean (foa/measurement_information.h)."""
-    offset = mean - positions
-    r = np.linalg.norm(offset, axis=1)
-    u = offset / r[:, None]
+def expected_posterior_determinant(positions, kinds, sigmas, target, means, covariances, a, b):
+    """det((P0^-1 + I_a + I_b)^-1) = det(P0) / det(Id + P0 I_a + P0 I_b), each
+    sensor's Fisher information at its target's mean
+    (foa/measurement_information.h): a bearing sensor's is u' u'^T / (sigma r)^2,
+    u' the unit vector across the line of sight; a range sensor's is
+    u u^T / sigma^2, u along it. Per (sensor, target) row: N = P0 I plus half
+    the identity, so that a pair's M = N_a + N_b is two gathers and a sum;
+    numpy's per-call cost is paid per array, not per target or pair."""
+    offset = means[target] - positions
+    x, y = offset[:, 0], offset[:, 1]
+    r2 = x * x + y * y
     bearing = kinds == foa.BEARING
-    direction = np.where(bearing[:, None], np.stack([-u[:, 1], u[:, 0]], axis=1), u)
-    scale = 1.0 / (sigmas**2 * np.where(bearing, r**2, 1.0))
-    information = scale[:, None, None] * direction[:, :, None] * direction[:, None, :]
-    pair = information[a] + information[b]
-    m = np.eye(2) + covariance @ pair
-    det_m = m[:, 0, 0] * m[:, 1, 1] - m[:, 0, 1] * m[:, 1, 0]
-    return np.linalg.det(covariance) / det_m
+    scale = 1.0 / (sigmas * sigmas * np.where(bearing, r2 * r2, r2))
+    i00 = np.where(bearing, y * y, x * x) * scale
+    i01 = np.where(bearing, -x * y, x * y) * scale
+    i11 = np.where(bearing, x * x, y * y) * scale
+    prior = covariances.reshape(-1, 4)[target]  # each row's target's P0
+    c00, c01, c11 = prior[:, 0], prior[:, 1], prior[:, 3]
+    n00 = 0.5 + c00 * i00 + c01 * i01
+    n01 = c00 * i01 + c01 * i11
+    n10 = c01 * i00 + c11 * i01
+    n11 = 0.5 + c01 * i01 + c11 * i11
+
+    def pair_sum(row_values):
+        values = row_values.take(a)
+        values += row_values.take(b)
+        return values
+
+    m00, m01, m10, m11 = pair_sum(n00), pair_sum(n01), pair_sum(n10), pair_sum(n11)
+    m00 *= m11
+    m01 *= m10
+    m00 -= m01  # det M
+    errors = (c00 * c11 - c01 * c01).take(a)
+    errors /= m00
+    return errors
 
 
 def metric_scene(num_targets, rng):
@@ -118,7 +151,7 @@ def metric_figure(binaries, repeats):
     if "numpy-expected-posterior" not in [info["name"] for info in foa.metrics()]:
         foa.register_metric("numpy-expected-posterior", expected_posterior_determinant)
     scene, beliefs = metric_scene(527, np.random.default_rng(1))  # 100,130 candidates
-    figures = {}
+    figures, plans = {}, {}
     for name in ("expected-posterior", "numpy-expected-posterior"):
         planner = foa.AttentionPlanner(metric=name, assigner="greedy")
         best = float("inf")
@@ -126,6 +159,10 @@ def metric_figure(binaries, repeats):
             plan = planner.plan(scene, beliefs)
             best = min(best, plan.metric_seconds)
         figures[name] = (best, plan.num_candidates)
+        plans[name] = plan
+    # The numpy metric is the built-in's: greedy keeps the same tracks.
+    np.testing.assert_allclose(plans["numpy-expected-posterior"].tracks["error"],
+                               plans["expected-posterior"].tracks["error"], rtol=1e-9)
     cpp = json.loads(subprocess.run(
         [os.path.join(binaries, "foa"), "bench", "metric", "--candidates", "100000"],
         capture_output=True, text=True, check=True).stdout)
