@@ -10,6 +10,8 @@ option(FOA_BUILD_BENCHMARKS "Build the foa benchmarks" ${FOA_IS_TOP_LEVEL})
 option(FOA_BUILD_APPS "Build the foa command line" ${FOA_IS_TOP_LEVEL})
 # libFuzzer harnesses (fuzz/); clang only, scripts/fuzz.sh sets it.
 option(FOA_BUILD_FUZZERS "Build the libFuzzer harnesses" OFF)
+option(FOA_BUILD_PYTHON "Build the Python module (skipped without Python or pybind11)"
+       ${FOA_IS_TOP_LEVEL})
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -53,6 +55,9 @@ endif()
 if(FOA_BUILD_APPS)
   find_package(CLI11 REQUIRED)
   add_subdirectory(apps)
+endif()
+if(FOA_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 if(FOA_BUILD_TESTS)
   add_subdirectory(tests)

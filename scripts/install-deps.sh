@@ -12,6 +12,7 @@ packages=(
   nlohmann-json3-dev libcli11-dev
   coinor-libcbc-dev liblemon-dev
   libyaml-cpp-dev libcairo2-dev
+  python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib
 )
 if [ "${1-}" = "--fuzz" ]; then
   packages+=(clang-14 libfuzzer-14-dev)
