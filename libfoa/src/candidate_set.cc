@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <array>
+#include <numeric>
+#include <tuple>
+#include <utility>
 
 #include "foa/check.h"
 
@@ -78,10 +81,37 @@ std::optional<RepeatedCandidate> FindRepeat(int num_sensors, std::span<const Can
   return found;
 }
 
+// The same answer by sorting the ids by (target, a, b, id): the first two
+// ids of a run of equal triples are a repeat, and the run whose second id is
+// lowest gives the answer. O(n log n) time but O(n) memory, for a few tracks
+// over many declared sensors or targets, where the buckets above would take
+// memory of the declared counts (an explicit file may declare 10^7 of each).
+std::optional<RepeatedCandidate> FindRepeatBySorting(std::span<const CandidateTrack> tracks) {
+  auto triple = [tracks](std::int32_t id) {
+    return std::tuple(tracks[id].target, tracks[id].sensor_a, tracks[id].sensor_b);
+  };
+  std::vector<std::int32_t> ids(tracks.size());
+  std::iota(ids.begin(), ids.end(), 0);
+  std::sort(ids.begin(), ids.end(), [&triple](std::int32_t x, std::int32_t y) {
+    return std::pair(triple(x), x) < std::pair(triple(y), y);
+  });
+  std::optional<RepeatedCandidate> found;
+  for (std::size_t i = 1; i < ids.size(); ++i) {
+    const bool second_of_its_run =
+        triple(ids[i]) == triple(ids[i - 1]) && (i < 2 || triple(ids[i - 2]) != triple(ids[i]));
+    if (second_of_its_run && (!found || ids[i] < found->later)) {
+      found = RepeatedCandidate{ids[i - 1], ids[i]};
+    }
+  }
+  return found;
+}
+
 }  // namespace
 
 std::optional<RepeatedCandidate> FindRepeatedCandidate(int num_sensors, int num_targets,
                                                        std::span<const CandidateTrack> tracks) {
+  const std::size_t declared = static_cast<std::size_t>(num_sensors) + num_targets;
+  if (declared > 4 * tracks.size() + 4096) return FindRepeatBySorting(tracks);
   std::vector<std::int64_t> target_begin;
   std::vector<std::int32_t> target_ids;
   BuildTargetIndex(num_targets, tracks, &target_begin, &target_ids);

@@ -120,12 +120,16 @@ TEST(CandidateSetTest, FindsRepeatsAsABruteForceDoes) {
         }
       }
     }
-    const std::optional<RepeatedCandidate> found =
-        FindRepeatedCandidate(num_sensors, num_targets, tracks);
-    ASSERT_EQ(found.has_value(), expected.has_value()) << "round " << round;
-    if (expected) {
-      EXPECT_EQ(found->earlier, expected->earlier) << "round " << round;
-      EXPECT_EQ(found->later, expected->later) << "round " << round;
+    // Declaring 10^6 more sensors than the tracks use takes the sorting
+    // path, which must agree too.
+    for (const int declared_sensors : {num_sensors, num_sensors + 1'000'000}) {
+      const std::optional<RepeatedCandidate> found =
+          FindRepeatedCandidate(declared_sensors, num_targets, tracks);
+      ASSERT_EQ(found.has_value(), expected.has_value()) << "round " << round;
+      if (expected) {
+        EXPECT_EQ(found->earlier, expected->earlier) << "round " << round;
+        EXPECT_EQ(found->later, expected->later) << "round " << round;
+      }
     }
   }
 }
