@@ -2,7 +2,7 @@
 # Mutation tests of the foa binary at scale (docs/reliability.md#mutation-tests):
 # RUNS (default 10^4) mutated scenarios and instances, SEED (default 1),
 # through build/bin/foa, two at a time, each within 30 s. The test suite's
-# foa_mutation runs 300 of the same cases; a failing case is replayed with
+# foa_mutation runs 240 of the same cases; a failing case is replayed with
 #   build/tests/foa_mutation --foa build/bin/foa --root . --seed SEED --only CASE
 # and its input is kept in foa-mutation-failures/. Uses build/ (scripts/build.sh).
 # Usage: bash scripts/mutate.sh [RUNS [SEED]]

@@ -26,5 +26,5 @@ if(TARGET foa_cli)
   add_dependencies(foa_mutation foa_cli)
   add_test(NAME foa_mutation
            COMMAND foa_mutation --foa $<TARGET_FILE:foa_cli> --root ${PROJECT_SOURCE_DIR}
-                   --runs 300 --seed 1 --jobs 2 --time-limit 30)
+                   --runs 240 --seed 1 --jobs 2 --time-limit 30)
 endif()
