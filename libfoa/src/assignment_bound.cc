@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 #include "foa/candidate_components.h"
@@ -90,6 +91,49 @@ CertifiedBounds EvaluateCertificate(const CandidateSet& candidates, const Certif
     bounds.lower_bound = std::max(0.0, value - RoundingMargin(candidates, magnitude));
   }
   return bounds;
+}
+
+std::vector<int> CandidatesReachingCount(const CandidateSet& candidates,
+                                         std::span<const double> count_prices, int num_tracks) {
+  const PriceAscent at(candidates, PriceAscent::Bound::kTrackCount, num_tracks, count_prices);
+  const std::span<const double> least = at.least_reduced_costs();
+  double magnitude = at.value();  // U(y), a sum of nonnegative terms
+  for (int k = 0; k < candidates.num_targets(); ++k) {
+    if (std::isfinite(least[k])) magnitude += 1.0 + least[k];
+  }
+  const double floor = num_tracks - RoundingMargin(candidates, magnitude);
+  std::vector<int> kept;
+  for (int id = 0; id < candidates.size(); ++id) {
+    const double z = std::max(0.0, 1.0 - least[candidates[id].target]);
+    const double reduced = at.ReducedCost(id) + z - 1.0;
+    if (at.value() - reduced >= floor) kept.push_back(id);
+  }
+  return kept;
+}
+
+std::vector<int> CandidatesWithinError(const CandidateSet& candidates,
+                                       std::span<const double> error_prices, int num_tracks,
+                                       double total_error) {
+  FOA_CHECK(num_tracks >= 1) << num_tracks;
+  const PriceAscent at(candidates, PriceAscent::Bound::kTotalError, num_tracks, error_prices);
+  const std::span<const double> least = at.least_reduced_costs();
+  std::vector<int> chosen;
+  const double sum = SumOfSmallest(least, num_tracks, &chosen);
+  double nth = kInfinity;  // m_(n): +inf when fewer than n targets have candidates
+  if (static_cast<int>(chosen.size()) == num_tracks) {
+    nth = 0.0;
+    for (int target : chosen) nth = std::max(nth, least[target]);
+  }
+  // L_n = sum - prices, so the prices are sum - L_n; each bound adds r_t.
+  const double prices = sum - at.value();
+  std::vector<int> kept;
+  for (int id = 0; id < candidates.size(); ++id) {
+    const double reduced = at.ReducedCost(id);
+    const double bound = at.value() + reduced - std::min(least[candidates[id].target], nth);
+    const double margin = RoundingMargin(candidates, sum + prices + 2.0 * reduced + total_error);
+    if (bound - margin <= total_error) kept.push_back(id);
+  }
+  return kept;
 }
 
 PriceAscent::PriceAscent(const CandidateSet& candidates, Bound bound, int num_tracks,

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <functional>
 #include <limits>
@@ -154,6 +155,103 @@ TEST(EvaluateCertificateTest, FloorsTheCountOfEachComponentAlone) {
                           {3, 5, 2, 5.0}});
   const Certificate half{.count_prices = std::vector<double>(6, 0.5)};
   EXPECT_EQ(EvaluateCertificate(two, half, 2).upper_bound, 2);
+}
+
+TEST(ReducedCostFixingTest, ByHandOnTheTriangle) {
+  const CandidateSet candidates = Triangle();
+  // Half prices: U = 1.5 and every r_t = 0, so each candidate may be in a
+  // packing of one track, none in one of two.
+  const std::vector<double> half(3, 0.5);
+  EXPECT_EQ(CandidatesReachingCount(candidates, half, 1), (std::vector<int>{0, 1, 2}));
+  EXPECT_TRUE(CandidatesReachingCount(candidates, half, 2).empty());
+  // y = 0, one track: m_0 = 1, m_1 = 2, L_1 = 1, and candidate t's bound is
+  // 1 + error_t - min(m_k, 1): 1, 2 and 5. Within error 2 the third is out.
+  const std::vector<double> zero(3, 0.0);
+  EXPECT_EQ(CandidatesWithinError(candidates, zero, 1, 2.0), (std::vector<int>{0, 1}));
+  EXPECT_EQ(CandidatesWithinError(candidates, zero, 1, 5.0), (std::vector<int>{0, 1, 2}));
+  EXPECT_EQ(CandidatesWithinError(candidates, zero, 1, 0.99), (std::vector<int>{}));
+}
+
+// Calls visit(ids, error) for every packing, the empty one included.
+void ForEachPacking(const CandidateSet& candidates,
+                    const std::function<void(const std::vector<int>&, double)>& visit) {
+  std::vector<bool> busy(candidates.num_sensors(), false);
+  std::vector<int> ids;
+  std::function<void(int, double)> search = [&](int target, double error) {
+    if (target == candidates.num_targets()) {
+      visit(ids, error);
+      return;
+    }
+    search(target + 1, error);
+    for (int id : candidates.of_target(target)) {
+      const CandidateTrack& t = candidates[id];
+      if (busy[t.sensor_a] || busy[t.sensor_b]) continue;
+      busy[t.sensor_a] = busy[t.sensor_b] = true;
+      ids.push_back(id);
+      search(target + 1, error + t.error);
+      ids.pop_back();
+      busy[t.sensor_a] = busy[t.sensor_b] = false;
+    }
+  };
+  search(0, 0.0);
+}
+
+// Every packing that reaches the count, or the count and the error, uses
+// only kept candidates: for random prices, and for the prices of price
+// steps, which must also leave some candidates out.
+TEST(ReducedCostFixingTest, KeepsEveryCandidateOfEveryGoodPacking) {
+  std::mt19937_64 rng(23);
+  std::size_t kept_by_steps = 0, candidates_seen = 0;
+  for (std::uint64_t seed = 0; seed < 40; ++seed) {
+    const CandidateSet candidates = testing::RandomCandidates(
+        6 + static_cast<int>(seed % 3), 3 + static_cast<int>(seed % 2), 0.4, seed);
+    const Exhaustive truth = SearchAll(candidates);
+    if (truth.most == 0) continue;
+    const double least = truth.least_error_with[truth.most];
+    PriceAscent count(candidates, PriceAscent::Bound::kTrackCount, truth.most);
+    PriceAscent error(candidates, PriceAscent::Bound::kTotalError, truth.most);
+    for (int i = 0; i < 300 && count.Step(truth.most); ++i) {
+    }
+    for (int i = 0; i < 300 && error.Step(least); ++i) {
+    }
+    std::vector<std::vector<double>> count_prices = {count.best_prices()};
+    std::vector<std::vector<double>> error_prices = {error.best_prices()};
+    for (int trial = 0; trial < 4; ++trial) {
+      count_prices.emplace_back();
+      error_prices.emplace_back();
+      for (int s = 0; s < candidates.num_sensors(); ++s) {
+        count_prices.back().push_back(testing::Uniform01(rng));
+        error_prices.back().push_back(2.0 * testing::Uniform01(rng));
+      }
+    }
+    for (int n = 1; n <= truth.most; ++n) {
+      // Packings within half of the least error over at least n tracks.
+      double within = std::numeric_limits<double>::infinity();
+      for (int m = n; m <= truth.most; ++m) within = std::min(within, truth.least_error_with[m]);
+      within *= 1.5;
+      for (std::size_t p = 0; p < count_prices.size(); ++p) {
+        std::vector<bool> reach(candidates.size(), false), fit(candidates.size(), false);
+        for (int id : CandidatesReachingCount(candidates, count_prices[p], n)) reach[id] = true;
+        for (int id : CandidatesWithinError(candidates, error_prices[p], n, within)) {
+          fit[id] = true;
+        }
+        ForEachPacking(candidates, [&](const std::vector<int>& ids, double total) {
+          if (static_cast<int>(ids.size()) < n) return;
+          for (int id : ids) {
+            EXPECT_TRUE(reach[id]) << "seed " << seed << ", n " << n << ", candidate " << id;
+            if (total <= within) {
+              EXPECT_TRUE(fit[id]) << "seed " << seed << ", n " << n << ", candidate " << id;
+            }
+          }
+        });
+        if (p == 0 && n == truth.most) {
+          kept_by_steps += std::count(fit.begin(), fit.end(), true);
+          candidates_seen += candidates.size();
+        }
+      }
+    }
+  }
+  EXPECT_LT(kept_by_steps, candidates_seen);
 }
 
 TEST(CandidateComponentsTest, SplitsAndRenumbersInOrder) {

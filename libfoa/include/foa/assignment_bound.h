@@ -77,6 +77,32 @@ struct CertifiedBounds {
 CertifiedBounds EvaluateCertificate(const CandidateSet& candidates, const Certificate& certificate,
                                     int num_tracks);
 
+// Reduced-cost fixing (Crowder, Johnson and Padberg 1983) by a
+// certificate's prices: the candidates that can be part of a packing at
+// least as good as a given one. A search for such a packing may leave every
+// other candidate out. With m_k the least reduced cost of target k:
+//  * Count prices y, at least n tracks. With z_k = max(0, 1 - m_k(y)),
+//    m_k the least y_a + y_b over T_k, each candidate's
+//    r_t = y_a + y_b + z_k - 1 is >= 0, and a packing P containing t has
+//        |P| = sum_{u in P} (y_a + y_b + z_k - r_u) <= U(y) - r_t.
+//    Kept: the candidates with U(y) - r_t >= n.
+//  * Error prices y, at least n >= 1 tracks, total error at most E. With
+//    r_t = error_t + y_a + y_b, a packing P containing t (of target k) with
+//    |P| >= n has
+//        error(P) >= L_n(y) + r_t - min(m_k, m_(n)),
+//    m_(n) the n-th smallest m_j: t's term replaces k's among the n
+//    smallest, or the largest of them when k is not one. Kept: the
+//    candidates with that bound <= E.
+// At the LP relaxation's optimal prices r_t is the LP reduced cost, and on
+// near-integral programs few candidates are kept (docs/PERFORMANCE.md:
+// 8,000 of 293,535 on the dense instance). Both keep a rounding margin
+// (warning 1) and return ascending ids in O(N + S + T).
+std::vector<int> CandidatesReachingCount(const CandidateSet& candidates,
+                                         std::span<const double> count_prices, int num_tracks);
+std::vector<int> CandidatesWithinError(const CandidateSet& candidates,
+                                       std::span<const double> error_prices, int num_tracks,
+                                       double total_error);
+
 class PriceAscent {
  public:
   enum class Bound {
