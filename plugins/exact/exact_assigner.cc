@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <iterator>
 #include <mutex>
 #include <numeric>
 #include <optional>
@@ -20,10 +21,11 @@
 #include "CoinPackedMatrix.hpp"
 #include "CoinPackedVector.hpp"
 #include "OsiClpSolverInterface.hpp"
-#include "exact/stop_at_deadline.h"
+#include "foa/assignment_bound.h"
 #include "foa/check.h"
 #include "foa/plugins/greedy/greedy_assigner.h"
-#include "foa/plugins/two_local/two_local_assigner.h"
+#include "foa/plugins/lagrangian/lagrangian_assigner.h"
+#include "lagrangian/stop_at_deadline.h"
 
 namespace foa::plugins {
 namespace {
@@ -168,6 +170,8 @@ struct DriverSearch {
   Clock::duration setup_time{};       // MinimiseWithCbcDriver's
   Clock::duration relaxation_time{};  // from the start to stage 1
   bool lp_stopped = false;            // an LP solve was cut short at the deadline
+  // The preprocessing found no solution better than the cutoff, in time.
+  bool settled_by_preprocessing = false;
 };
 thread_local DriverSearch driver_search;
 
@@ -177,10 +181,13 @@ thread_local DriverSearch driver_search;
 //  * At stage 1 the LP solver's defaults return, for the solves after the
 //    relaxation (MinimiseWithCbcDriver).
 //  * At stage 2 a model marked finished means the preprocessing found no
-//    solution at all. Our programs are never infeasible (no track is a
-//    packing, phase 2's start is one), so that is the preprocessing running
-//    out of time, which CBC 2.10 reports as infeasibility: give up (not a
-//    proof).
+//    solution better than the cutoff: a proof that the search need not go
+//    on (a phase 1 program with no larger packing, a phase 2 program whose
+//    start is optimal; reduced-cost fixing leaves many such programs), or
+//    the preprocessing ran out of time, which CBC 2.10 reports the same
+//    way. Either way give up; the search counts as finished only when time
+//    was left, with a margin for the driver's clock (not a proof
+//    otherwise).
 //  * At stage 2 give up when less time is left than the relaxation took
 //    and kSearchRoom setups: branch and bound begins by setting up the cut
 //    generators, which no deadline stops (half a second on a few hundred
@@ -199,7 +206,13 @@ int DriverStage(CbcModel* model, int stage) {
     driver_search.relaxation_time = now - driver_search.start;
     ClpSolverOf(*model)->setSolveOptions(ClpSolve());
   }
-  if (stage == 2 && model->status() == 0) return kGiveUp;
+  if (stage == 2 && model->status() == 0) {
+    driver_search.settled_by_preprocessing =
+        driver_search.deadline == Clock::time_point::max() ||
+        now + std::max<Clock::duration>(std::chrono::milliseconds(10), driver_search.setup_time) <
+            driver_search.deadline;
+    return kGiveUp;
+  }
   const Clock::duration branch_and_bound_start =
       driver_search.relaxation_time + kSearchRoom * driver_search.setup_time;
   if (stage == 2 && now + branch_and_bound_start >= driver_search.deadline) return kGiveUp;
@@ -245,6 +258,88 @@ std::optional<Relaxation> SolveRelaxation(const OsiClpSolverInterface& program,
                                     [](double x) { return x < kIntegral || x > 1 - kIntegral; });
   return relaxation;
 }
+
+// The candidates a phase searches: all of them without prices, otherwise
+// those that `fixing` keeps (reduced-cost fixing, assignment_bound.h).
+template <typename Fixing>
+std::vector<int> KeptCandidates(const CandidateSet& candidates, std::span<const double> prices,
+                                Fixing fixing) {
+  if (!prices.empty()) return fixing();
+  std::vector<int> all(candidates.size());
+  std::iota(all.begin(), all.end(), 0);
+  return all;
+}
+
+// A phase's integer program (LoadPackingProgram) over some of the
+// candidates, `ids` ascending: its column i is candidate ids[i], with the
+// objective coefficient cost(candidate).
+class Program {
+ public:
+  template <typename Cost>
+  Program(const CandidateSet& whole, std::vector<int> ids, Cost cost)
+      : whole_(whole), ids_(std::move(ids)) {
+    const Clock::time_point start = Clock::now();
+    std::vector<CandidateTrack> tracks;
+    std::vector<double> objective;
+    tracks.reserve(ids_.size());
+    objective.reserve(ids_.size());
+    for (int id : ids_) {
+      tracks.push_back(whole[id]);
+      objective.push_back(cost(whole[id]));
+    }
+    if (!ids_.empty()) {
+      LoadPackingProgram(CandidateSet(whole.num_sensors(), whole.num_targets(), std::move(tracks)),
+                         objective, &solver_);
+    }
+    setup_time_ = Clock::now() - start;
+  }
+
+  bool empty() const { return ids_.empty(); }
+  long long size() const { return static_cast<long long>(ids_.size()); }
+  // Small enough for its relaxation to go first (kRelaxationFirstCandidates).
+  bool relaxation_first() const {
+    return static_cast<int>(ids_.size()) <= kRelaxationFirstCandidates;
+  }
+  const OsiClpSolverInterface& solver() const { return solver_; }
+  // What building it took: a measure of the driver's steps that no deadline
+  // stops (MinimiseWithCbcDriver).
+  Clock::duration setup_time() const { return setup_time_; }
+
+  // Adds the row sum x_t = count.
+  void FixCount(int count) {
+    std::vector<int> columns(ids_.size());
+    std::iota(columns.begin(), columns.end(), 0);
+    solver_.addRow(CoinPackedVector(static_cast<int>(columns.size()), columns.data(), 1.0), count,
+                   count);
+  }
+  // The packing a solution of the program rounds to
+  // (MaximalPackingByPreference over the whole set, so any candidate left
+  // free is added), in the whole set's ids.
+  std::vector<int> Rounded(std::span<const double> solution) const {
+    std::vector<double> preference(whole_.size(), 0.0);
+    for (std::size_t column = 0; column < ids_.size(); ++column) {
+      preference[ids_[column]] = solution[column];
+    }
+    return MaximalPackingByPreference(whole_, preference);
+  }
+  // A MIP start: the 0/1 vector of `packing`, whose candidates are columns.
+  std::vector<double> StartOf(std::span<const int> packing) const {
+    std::vector<double> x(ids_.size(), 0.0);
+    for (int id : packing) {
+      const auto column = std::lower_bound(ids_.begin(), ids_.end(), id);
+      FOA_CHECK(column != ids_.end() && *column == id)
+          << "candidate " << id << " not in the program";
+      x[column - ids_.begin()] = 1.0;
+    }
+    return x;
+  }
+
+ private:
+  const CandidateSet& whole_;
+  std::vector<int> ids_;
+  OsiClpSolverInterface solver_;
+  Clock::duration setup_time_{};
+};
 
 struct SearchOutcome {
   // CBC's best solution, empty when it found none (none better than the
@@ -360,8 +455,11 @@ SearchOutcome MinimiseWithCbcDriver(const OsiClpSolverInterface& solver,
       CbcMain1(static_cast<int>(argv.size()), argv.data(), model, DriverStage, settings);
 
   // Status 0: the search finished, with an optimum or with none better than
-  // the cutoff; 1 (stopped on time) or 2 (abandoned) otherwise.
-  outcome.finished = given_up == 0 && model.status() == 0 && !driver_search.lp_stopped;
+  // the cutoff (so also when the preprocessing settled it in time); 1
+  // (stopped on time) or 2 (abandoned) otherwise.
+  outcome.finished =
+      ((given_up == 0 && model.status() == 0) || driver_search.settled_by_preprocessing) &&
+      !driver_search.lp_stopped;
   outcome.nodes = model.getNodeCount();
   const double* best = model.bestSolution();
   if (best != nullptr && model.getMinimizationObjValue() < cutoff) {
@@ -390,6 +488,8 @@ std::vector<int> ExactAssigner::Assign(const AssignmentProblem& problem,
                                        AssignmentResult* result) const {
   const CandidateSet& candidates = problem.candidates;
   result->stats.figures.Set("nodes", 0);
+  result->stats.figures.Set("count_program_candidates", 0);
+  result->stats.figures.Set("error_program_candidates", 0);
   if (candidates.empty()) {
     result->stats.proven_optimal = true;
     return {};
@@ -412,85 +512,116 @@ std::vector<int> ExactAssigner::Assign(const AssignmentProblem& problem,
     return packing;
   };
 
-  // The seed: the better of the warm start completed greedily and a 2-local
-  // packing grown from it. Every answer, even after an early stop, is at
-  // least as good.
+  // The seed: the better of the warm start completed greedily and the
+  // Lagrangian assigner's answer grown from it (whose count is at least
+  // 2-local's), with the prices of its certificate. Every answer, even after
+  // an early stop, is at least as good.
   std::vector<int> seed =
       MaximalPackingByPreference(candidates, Indicator(num_candidates, problem.initial));
+  Certificate certificate;
   {
     const double seconds_left =
         limit - std::chrono::duration<double>(Clock::now() - start_time).count();
-    const AssignmentResult two_local = TwoLocalAssigner().Solve(
-        {.candidates = candidates, .initial = problem.initial, .time_limit_seconds = seconds_left});
-    if (IsBetter(candidates, two_local.track_ids, seed)) seed = two_local.track_ids;
+    AssignmentResult lagrangian =
+        LagrangianAssigner().Solve({.candidates = candidates,
+                                    .objective = Objective::kMinError,
+                                    .initial = problem.initial,
+                                    .time_limit_seconds = seconds_left / 2});
+    if (IsBetter(candidates, lagrangian.track_ids, seed)) seed = std::move(lagrangian.track_ids);
+    certificate = std::move(lagrangian.certificate);
   }
 
   // Both objectives share the optimum (most tracks, then least total error),
-  // so problem.objective does not change the program.
-  //
-  // Phase 1: minimise -sum x_t. Only packings with more tracks than the seed
-  // are of interest: the cutoff -|seed| - 1/2 says so, and a search that
-  // finds none proves the seed's count optimal. The seed is not given as a
-  // MIP start: with an incumbent the driver skips its feasibility pump,
-  // which is what finds the larger packings here (measured: 3-8 times
-  // slower with the start).
+  // so problem.objective does not change the programs.
   std::vector<int> packing = seed;
-  // A seed at the trivial bound needs no phase 1; with every error zero all
-  // maximum packings tie, and phase 2 is not needed either.
-  const int trivial_bound = TrivialTrackBound(candidates);
-  bool count_proven = static_cast<int>(seed.size()) >= trivial_bound;
+  // A seed at the trivial bound or the certificate's count bound needs no
+  // phase 1; with every error zero all maximum packings tie, and phase 2 is
+  // not needed either.
+  long long most = TrivialTrackBound(candidates);
+  if (!certificate.count_prices.empty()) {
+    most = std::min(most,
+                    *EvaluateCertificate(candidates, {.count_prices = certificate.count_prices}, 0)
+                         .upper_bound);
+  }
+  bool count_proven = static_cast<long long>(seed.size()) >= most;
   double max_error = 0.0;
   for (const CandidateTrack& track : candidates.tracks()) {
     max_error = std::max(max_error, track.error);
   }
   if (count_proven && max_error == 0.0) return proven(packing);
-  // Past the deadline not even the program is built (a large part of a
-  // second on a few hundred thousand candidates).
-  if (Clock::now() >= deadline) {
-    return stop(packing, count_proven ? kTotalErrorNotProven : kCountNotProven);
-  }
-  OsiClpSolverInterface solver;
-  LoadPackingProgram(candidates, std::vector<double>(num_candidates, -1.0), &solver);
-  const Clock::duration setup_time = Clock::now() - start_time;
-  // A small program's relaxation first: its optimum, -sum x, bounds the
-  // count, and the packing its solution rounds to (the candidates by
-  // descending x, each that conflicts with none taken) often reaches it;
-  // an integral solution rounds to itself.
-  const bool relaxation_first = num_candidates <= kRelaxationFirstCandidates;
-  if (!count_proven && relaxation_first) {
-    if (const std::optional<Relaxation> lp = SolveRelaxation(solver, deadline)) {
-      const std::vector<int> rounded = MaximalPackingByPreference(candidates, lp->solution);
-      if (IsBetter(candidates, rounded, packing)) packing = rounded;
-      count_proven = static_cast<double>(packing.size()) >= std::floor(-lp->value + 1e-6);
-    }
-  }
+
+  // Phase 1: minimise -sum x_t. Only packings with more tracks than the seed
+  // are of interest: the cutoff -|seed| - 1/2 says so, and a search that
+  // finds none proves the seed's count optimal. The program holds only the
+  // candidates the count prices leave for such packings (reduced-cost
+  // fixing, assignment_bound.h); with none left, none exists. The seed is
+  // not given as a MIP start: with an incumbent the driver skips its
+  // feasibility pump, which is what finds the larger packings here
+  // (measured: 3-8 times slower with the start).
   if (!count_proven) {
-    const double seed_value = -static_cast<double>(seed.size());
-    const SearchOutcome most_tracks = MinimiseWithCbcDriver(solver, /*start=*/{}, seed_value - 0.5,
-                                                            1.0 - 1e-6, deadline, setup_time);
-    result->stats.figures.Set("nodes", most_tracks.nodes);
-    if (!most_tracks.solution.empty()) {
-      const std::vector<int> found = MaximalPackingByPreference(candidates, most_tracks.solution);
-      if (IsBetter(candidates, found, packing)) packing = found;
+    // Past the deadline not even the program is built (a large part of a
+    // second on a few hundred thousand candidates).
+    if (Clock::now() >= deadline) return stop(packing, kCountNotProven);
+    const int goal = static_cast<int>(seed.size()) + 1;
+    Program program(
+        candidates,
+        KeptCandidates(
+            candidates, certificate.count_prices,
+            [&] { return CandidatesReachingCount(candidates, certificate.count_prices, goal); }),
+        [](const CandidateTrack&) { return -1.0; });
+    result->stats.figures.Set("count_program_candidates", program.size());
+    // Its relaxation first when small: -sum x bounds the count of its
+    // packings, hence of every packing with more tracks than the seed, and
+    // the packing its solution rounds to (the candidates by descending x,
+    // each that conflicts with none taken) often reaches it.
+    count_proven = program.empty();
+    if (!count_proven && program.relaxation_first()) {
+      if (const std::optional<Relaxation> lp = SolveRelaxation(program.solver(), deadline)) {
+        const std::vector<int> rounded = program.Rounded(lp->solution);
+        if (IsBetter(candidates, rounded, packing)) packing = rounded;
+        count_proven = static_cast<double>(packing.size()) >= std::floor(-lp->value + 1e-6);
+      }
     }
-    if (!most_tracks.finished) {
-      // A packing found at the trivial bound has the most tracks all the same.
-      const bool at_bound = static_cast<int>(packing.size()) >= trivial_bound;
-      return stop(packing, at_bound ? kTotalErrorNotProven : kCountNotProven);
+    if (!count_proven) {
+      const double seed_value = -static_cast<double>(seed.size());
+      const SearchOutcome most_tracks =
+          MinimiseWithCbcDriver(program.solver(), /*start=*/{}, seed_value - 0.5, 1.0 - 1e-6,
+                                deadline, program.setup_time());
+      result->stats.figures.Set("nodes", most_tracks.nodes);
+      if (!most_tracks.solution.empty()) {
+        const std::vector<int> found = program.Rounded(most_tracks.solution);
+        if (IsBetter(candidates, found, packing)) packing = found;
+      }
+      if (!most_tracks.finished) {
+        // A packing found at the bound has the most tracks all the same.
+        const bool at_bound = static_cast<long long>(packing.size()) >= most;
+        return stop(packing, at_bound ? kTotalErrorNotProven : kCountNotProven);
+      }
     }
   }
 
-  // Phase 2: fix the count, minimise the total error. Errors are divided by
-  // the largest so the LP sees coefficients in [0, 1].
+  // Phase 2: fix the count, minimise the total error, over the candidates
+  // the error prices leave for packings of that count within the best
+  // packing's error (reduced-cost fixing), the best packing's own included.
+  // Errors are divided by the largest so the LP sees coefficients in [0, 1].
   if (max_error == 0.0) return proven(packing);
   if (Clock::now() >= deadline) return stop(packing, kTotalErrorNotProven);
-  for (int id = 0; id < num_candidates; ++id) {
-    solver.setObjCoeff(id, candidates[id].error / max_error);
+  const int count = static_cast<int>(packing.size());
+  std::vector<int> kept = KeptCandidates(candidates, certificate.error_prices, [&] {
+    return CandidatesWithinError(candidates, certificate.error_prices, count,
+                                 TotalError(candidates, packing));
+  });
+  {
+    std::vector<int> own = packing;
+    std::sort(own.begin(), own.end());
+    std::vector<int> both;
+    std::set_union(kept.begin(), kept.end(), own.begin(), own.end(), std::back_inserter(both));
+    kept = std::move(both);
   }
-  std::vector<int> all(num_candidates);
-  std::iota(all.begin(), all.end(), 0);
-  const double count = static_cast<double>(packing.size());
-  solver.addRow(CoinPackedVector(num_candidates, all.data(), 1.0), count, count);
+  Program program(candidates, std::move(kept),
+                  [max_error](const CandidateTrack& track) { return track.error / max_error; });
+  program.FixCount(count);
+  result->stats.figures.Set("error_program_candidates", program.size());
   // The start is admitted; a better packing must then lower the total error
   // by at least 1e-9 of the largest error: far below any difference that
   // matters.
@@ -498,9 +629,9 @@ std::vector<int> ExactAssigner::Assign(const AssignmentProblem& problem,
   // The relaxation first again: an integral optimum is the least error, and
   // a packing within 1e-9 of the LP's optimum is proven as CBC would prove
   // it (its cutoff increment below).
-  if (relaxation_first) {
-    if (const std::optional<Relaxation> lp = SolveRelaxation(solver, deadline)) {
-      const std::vector<int> rounded = MaximalPackingByPreference(candidates, lp->solution);
+  if (program.relaxation_first()) {
+    if (const std::optional<Relaxation> lp = SolveRelaxation(program.solver(), deadline)) {
+      const std::vector<int> rounded = program.Rounded(lp->solution);
       if (IsBetter(candidates, rounded, packing)) packing = rounded;
       packing_value = TotalError(candidates, packing) / max_error;
       if (lp->integral || packing_value <= lp->value + 1e-9 * std::max(1.0, packing_value)) {
@@ -509,11 +640,11 @@ std::vector<int> ExactAssigner::Assign(const AssignmentProblem& problem,
     }
   }
   const SearchOutcome least_error = MinimiseWithCbcDriver(
-      solver, Indicator(num_candidates, packing),
-      packing_value + 1e-9 * std::max(1.0, packing_value), 1e-9, deadline, setup_time);
+      program.solver(), program.StartOf(packing),
+      packing_value + 1e-9 * std::max(1.0, packing_value), 1e-9, deadline, program.setup_time());
   result->stats.figures.Add("nodes", least_error.nodes);
   if (!least_error.solution.empty()) {
-    const std::vector<int> found = MaximalPackingByPreference(candidates, least_error.solution);
+    const std::vector<int> found = program.Rounded(least_error.solution);
     if (IsBetter(candidates, found, packing)) packing = found;
   }
   if (!least_error.finished) return stop(packing, kTotalErrorNotProven);

@@ -7,7 +7,7 @@
 #include "ClpEventHandler.hpp"
 #include "ClpSimplex.hpp"
 #include "CoinPackedMatrix.hpp"
-#include "exact/stop_at_deadline.h"
+#include "lagrangian/stop_at_deadline.h"
 
 namespace foa::plugins {
 namespace {

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "foa/plugins/lagrangian/lagrangian_assigner.h"
 #include "foa/plugins/two_local/two_local_assigner.h"
 #include "foa/testing/brute_force.h"
 #include "foa/testing/random_instances.h"
@@ -260,7 +261,7 @@ TEST(ExactAssignerTest, MatchesBruteForceOnScatteredCameras) {
   // The certified-assignment family at brute-force size: 5 targets, 8-10
   // cameras, a delta_0 loose enough for a few dozen candidates and some
   // conflicts, with and without blocked views.
-  int instances = 0;
+  int instances = 0, fixed = 0;
   for (std::uint64_t seed = 1; seed <= 20; ++seed) {
     for (double blocked : {0.0, 0.3}) {
       const CandidateSet candidates =
@@ -278,11 +279,37 @@ TEST(ExactAssignerTest, MatchesBruteForceOnScatteredCameras) {
         ExpectPacking(candidates, result);
         EXPECT_EQ(result.num_tracks, optimum.num_tracks);
         EXPECT_NEAR(result.total_error, optimum.total_error, 1e-9 * optimum.total_error);
+        fixed += *result.stats.figures.Integer("error_program_candidates") < candidates.size();
       }
       ++instances;
     }
   }
   EXPECT_EQ(instances, 40);
+  // Reduced-cost fixing left candidates out of every one of these 80 error
+  // programs, and the optima above are brute force's all the same.
+  EXPECT_EQ(fixed, 80);
+}
+
+TEST(ExactAssignerTest, FixingLeavesADenseProgramAFewHundredCandidates) {
+  // The dense instance of docs/PERFORMANCE.md: 80 targets, 160 cameras,
+  // 293,535 candidates, where the `cbc` program takes minutes. Every camera
+  // is needed for 80 tracks, which the Lagrangian seed reaches, so phase 1
+  // is skipped; its prices leave phase 2 a program of a few hundred
+  // candidates. The optimum lies between the certificate's bound and the
+  // Lagrangian answer.
+  const CandidateSet candidates = testing::ScatteredCameraCandidates(
+      {.num_targets = 80, .num_cameras = 160, .threshold = 0.21}, /*seed=*/9);
+  ASSERT_EQ(candidates.size(), 293'535);
+  const AssignmentResult lagrangian =
+      LagrangianAssigner().Solve({.candidates = candidates, .objective = Objective::kMinError});
+  const AssignmentResult result = SolveExactly(candidates, Objective::kMinError);
+  ExpectSolvedOptimally(result);
+  EXPECT_EQ(result.num_tracks, 80);
+  EXPECT_EQ(*result.stats.figures.Integer("count_program_candidates"), 0);
+  EXPECT_LT(*result.stats.figures.Integer("error_program_candidates"), candidates.size() / 100);
+  ASSERT_TRUE(lagrangian.stats.lower_bound.has_value());
+  EXPECT_GE(result.total_error, *lagrangian.stats.lower_bound);
+  EXPECT_LE(result.total_error, lagrangian.total_error);
 }
 
 // 200 targets and 600 cameras of the certified-assignment family, delta_0 =

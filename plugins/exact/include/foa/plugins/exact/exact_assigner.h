@@ -14,17 +14,25 @@
 // objective well scaled (a single weighted objective such as
 // sum (M - error_t) x_t needs a big M and loses the error digits):
 //   0. a seed: the better of the warm start (problem.initial) completed
-//      greedily and a 2-local packing grown from it ("2-local", paper
-//      Table 4); when it reaches the trivial bound (no more tracks than the
-//      targets, nor than half the sensors, that have a candidate), phase 1
-//      is skipped;
+//      greedily and the "lagrangian" answer grown from it (its count at
+//      least 2-local's), whose certificate brings sensor prices, the LP
+//      relaxation's optimal duals whenever its LP solved
+//      (lagrangian_assigner.h); when the seed reaches the trivial bound (no
+//      more tracks than the targets, nor than half the sensors, that have a
+//      candidate) or the prices' count bound, phase 1 is skipped;
 //   1. maximise sum x_t, cut off at the seed's count (only packings with a
 //      track more are searched for): a pure integer objective, so CBC
 //      prunes by whole tracks; its optimum is the largest count, count*;
 //   2. add the row sum x_t = count* and minimise sum error_t x_t, from the
 //      best packing so far (a MIP start) and cut off at its total error.
+// Each phase's program holds only the candidates that the prices leave in
+// play (reduced-cost fixing, assignment_bound.h: any other is in no packing
+// with a track more than the seed, resp. in no packing of count* tracks
+// within the best packing's error). On the near-integral programs of
+// scattered cameras that leaves a few percent of the candidates
+// (docs/PERFORMANCE.md), and a proof over them is a proof over all.
 // On programs of up to 20,000 candidates each phase first solves its LP
-// relaxation with Clp alone, which settles most small instances in
+// relaxation with Clp alone, which settles most small programs in
 // milliseconds: in phase 1 the floor of the relaxation's count bounds the
 // count, reached by the seed or by the relaxation's solution rounded (its
 // candidates by descending x, each that conflicts with none taken); in
@@ -58,13 +66,14 @@
 //
 // Warnings:
 //  1. Time limit: problem.time_limit_seconds is the budget of the whole
-//     Solve(), shared by the seed and both phases (phase 2 gets what phase 1
-//     left). When it runs out the answer is the better of CBC's incumbent
+//     Solve(), shared by the seed (which gets half) and both phases (phase 2
+//     gets what phase 1 left). When it runs out the answer is the better of CBC's incumbent
 //     and the seed, status kTimeLimitReached, stats.proven_optimal false.
 //     Every LP solve stops after the first simplex iteration past the
 //     deadline (and a search with one cut short proves nothing); CBC
 //     checks the clock between its other steps, so one under way that is
-//     no simplex iteration finishes first: the seed's first 2-local pass,
+//     no simplex iteration finishes first: the seed's O(N) passes
+//     (lagrangian_assigner.h, warning 2),
 //     the LP solver's presolve, a preprocessing pass, a cut generator.
 //     Measured (docs/PERFORMANCE.md): at most 0.07 s over on 77,000
 //     candidates, 0.9 s over 20 s on 293,000.
