@@ -29,4 +29,12 @@ cmake --build build-sanitize -j"$(nproc)"
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1"
 export LSAN_OPTIONS="suppressions=$PWD/scripts/sanitizers.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-ctest --test-dir build-sanitize --output-on-failure -j"$(nproc)" "$@"
+ctest --test-dir build-sanitize --output-on-failure -j"$(nproc)" -E '^python_' "$@"
+# The Python tests load foa's module into Debian's uninstrumented python3:
+# the sanitizers' runtimes must be loaded before anything else (LD_PRELOAD),
+# and leak checking is off there, since CPython leaves most of its own
+# objects to the end of the process. Memory errors and undefined behaviour
+# in the module still end its test.
+LD_PRELOAD="$(g++ -print-file-name=libasan.so) $(g++ -print-file-name=libubsan.so)" \
+  ASAN_OPTIONS="detect_leaks=0:abort_on_error=1:strict_string_checks=1" \
+  ctest --test-dir build-sanitize --output-on-failure -j"$(nproc)" -R '^python_' "$@"
