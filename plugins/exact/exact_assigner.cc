@@ -154,6 +154,10 @@ constexpr int kSearchRoom = 2;
 // The time left, in setups, for the LP relaxation to start with Clp's idiot
 // crash, which takes 5 to 14 of them: at most half the time left.
 constexpr int kCrashRoom = 30;
+// Building a program (Program) costs about this many times, per candidate,
+// the seed's greedy pass over all of them: 3 to 6, measured on 20,000 to
+// 293,000 candidates.
+constexpr double kBuildPerPass = 6.0;
 
 // The search the driver is running on this thread, for DriverStage(),
 // which the driver calls with no context of ours.
@@ -518,6 +522,16 @@ std::vector<int> ExactAssigner::Assign(const AssignmentProblem& problem,
   // an early stop, is at least as good.
   std::vector<int> seed =
       MaximalPackingByPreference(candidates, Indicator(num_candidates, problem.initial));
+  const std::chrono::duration<double> pass_time = Clock::now() - start_time;
+  // A program is built only with time to build it and kSearchRoom times
+  // that left: the driver would not start on it otherwise (a large part of
+  // a second on a few hundred thousand candidates, which no deadline stops).
+  auto time_to_search = [&](std::size_t columns) {
+    if (deadline == Clock::time_point::max()) return true;
+    const auto build = kBuildPerPass * pass_time * (static_cast<double>(columns) / num_candidates);
+    return Clock::now() + std::chrono::duration_cast<Clock::duration>((1 + kSearchRoom) * build) <
+           deadline;
+  };
   Certificate certificate;
   {
     const double seconds_left =
@@ -559,16 +573,12 @@ std::vector<int> ExactAssigner::Assign(const AssignmentProblem& problem,
   // feasibility pump, which is what finds the larger packings here
   // (measured: 3-8 times slower with the start).
   if (!count_proven) {
-    // Past the deadline not even the program is built (a large part of a
-    // second on a few hundred thousand candidates).
-    if (Clock::now() >= deadline) return stop(packing, kCountNotProven);
     const int goal = static_cast<int>(seed.size()) + 1;
-    Program program(
-        candidates,
-        KeptCandidates(
-            candidates, certificate.count_prices,
-            [&] { return CandidatesReachingCount(candidates, certificate.count_prices, goal); }),
-        [](const CandidateTrack&) { return -1.0; });
+    std::vector<int> kept = KeptCandidates(candidates, certificate.count_prices, [&] {
+      return CandidatesReachingCount(candidates, certificate.count_prices, goal);
+    });
+    if (!time_to_search(kept.size())) return stop(packing, kCountNotProven);
+    Program program(candidates, std::move(kept), [](const CandidateTrack&) { return -1.0; });
     result->stats.figures.Set("count_program_candidates", program.size());
     // Its relaxation first when small: -sum x bounds the count of its
     // packings, hence of every packing with more tracks than the seed, and
@@ -605,7 +615,6 @@ std::vector<int> ExactAssigner::Assign(const AssignmentProblem& problem,
   // packing's error (reduced-cost fixing), the best packing's own included.
   // Errors are divided by the largest so the LP sees coefficients in [0, 1].
   if (max_error == 0.0) return proven(packing);
-  if (Clock::now() >= deadline) return stop(packing, kTotalErrorNotProven);
   const int count = static_cast<int>(packing.size());
   std::vector<int> kept = KeptCandidates(candidates, certificate.error_prices, [&] {
     return CandidatesWithinError(candidates, certificate.error_prices, count,
@@ -618,6 +627,7 @@ std::vector<int> ExactAssigner::Assign(const AssignmentProblem& problem,
     std::set_union(kept.begin(), kept.end(), own.begin(), own.end(), std::back_inserter(both));
     kept = std::move(both);
   }
+  if (!time_to_search(kept.size())) return stop(packing, kTotalErrorNotProven);
   Program program(candidates, std::move(kept),
                   [max_error](const CandidateTrack& track) { return track.error / max_error; });
   program.FixCount(count);
