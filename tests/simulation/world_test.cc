@@ -31,9 +31,9 @@ TEST(RegionTest, BoxAndDiscContainTheirEdges) {
   EXPECT_TRUE(box.Contains({0, 2.5}));
   EXPECT_FALSE(box.Contains({10.001, 1}));
   const Region disc = Region::Circle({1, 1}, 2);
-  EXPECT_TRUE(disc.Contains({3, 1}));             // on the circle
-  EXPECT_FALSE(disc.Contains({2.5, 2.5}));        // 1.5 sqrt 2 = 2.12 > 2
-  EXPECT_EQ(disc.min, Vec2(-1, -1));              // the bounding box
+  EXPECT_TRUE(disc.Contains({3, 1}));       // on the circle
+  EXPECT_FALSE(disc.Contains({2.5, 2.5}));  // 1.5 sqrt 2 = 2.12 > 2
+  EXPECT_EQ(disc.min, Vec2(-1, -1));        // the bounding box
   EXPECT_EQ(disc.max, Vec2(3, 3));
 }
 
@@ -52,8 +52,8 @@ TEST(RegionTest, UniformPointsFillTheRegion) {
   const CommonRandomNumbers draws(9);
   int inner = 0;
   for (int i = 0; i < 20'000; ++i) {
-    const Vec2 point =
-        disc.UniformPoint([&](int attempt, int axis) { return draws.Uniform(i, 0, attempt, axis); });
+    const Vec2 point = disc.UniformPoint(
+        [&](int attempt, int axis) { return draws.Uniform(i, 0, attempt, axis); });
     ASSERT_TRUE(disc.Contains(point));
     inner += point.squaredNorm() <= 0.5;
   }
@@ -333,7 +333,7 @@ TEST(ProgressMeterTest, ReportsEachHundredthOnceAndTheEnd) {
   calls.clear();
   ProgressMeter coarse(record, 1000);
   for (int i = 0; i < 40; ++i) coarse.Advance(25);
-  EXPECT_EQ(calls.size(), 39u);  // 25 .. 975, not 1000
+  EXPECT_EQ(calls.size(), 39u);                  // 25 .. 975, not 1000
   ProgressMeter silent(ProgressCallback(), 10);  // no callback: nothing to call
   silent.Advance(10);
   silent.Finish();
@@ -355,7 +355,8 @@ std::string ErrorOf(const Parse& parse) {
 TEST(YamlReaderTest, ReadsTypedFields) {
   const YamlReader root = YamlReader::Parse(
       "steps: 20\nratio: 0.5\nname: walk\nseed: 18446744073709551615\nat: [1, -2.5]\n"
-      "list: [3, 4]\nfar: .inf\n", "s.yaml");
+      "list: [3, 4]\nfar: .inf\n",
+      "s.yaml");
   EXPECT_EQ(root.Child("steps").Integer(1, 100), 20);
   EXPECT_EQ(root.Child("ratio").Number(0, 1), 0.5);
   EXPECT_EQ(root.Child("name").Choice({"walk", "run"}), "walk");
@@ -372,12 +373,12 @@ TEST(YamlReaderTest, ReadsTypedFields) {
 
 TEST(YamlReaderTest, ErrorsNameFileLineAndField) {
   const std::string text =
-      "steps: 0\n"             // line 1
-      "camera:\n"              // line 2
-      "  fov_deg: wide\n"      // line 3
-      "  at: [1]\n"            // line 4
-      "  kind: lidar\n"        // line 5
-      "  colour: red\n";       // line 6
+      "steps: 0\n"         // line 1
+      "camera:\n"          // line 2
+      "  fov_deg: wide\n"  // line 3
+      "  at: [1]\n"        // line 4
+      "  kind: lidar\n"    // line 5
+      "  colour: red\n";   // line 6
   const YamlReader root = YamlReader::Parse(text, "s.yaml");
   const YamlReader camera = root.Child("camera");
   EXPECT_EQ(ErrorOf([&] { root.Child("steps").Integer(1, 9); }),
@@ -386,20 +387,25 @@ TEST(YamlReaderTest, ErrorsNameFileLineAndField) {
             "s.yaml:3: /camera/fov_deg: must be a number, got 'wide'");
   EXPECT_EQ(ErrorOf([&] { camera.Child("at").Point(); }),
             "s.yaml:4: /camera/at: must be a point [x, y]");
-  EXPECT_EQ(ErrorOf([&] { camera.Child("kind").Choice({"bearing", "range"}); }),
+  EXPECT_EQ(ErrorOf([&] {
+              camera.Child("kind").Choice({"bearing", "range"});
+            }),
             "s.yaml:5: /camera/kind: must be one of bearing, range, got 'lidar'");
-  EXPECT_EQ(ErrorOf([&] { camera.RejectUnknownKeys({"fov_deg", "at", "kind"}); }),
+  EXPECT_EQ(ErrorOf([&] {
+              camera.RejectUnknownKeys({"fov_deg", "at", "kind"});
+            }),
             "s.yaml:6: /camera/colour: unknown field 'colour' (known: fov_deg, at, kind)");
   // A missing key is reported at the map that lacks it.
-  EXPECT_EQ(ErrorOf([&] { camera.Child("range"); }),
-            "s.yaml:3: /camera: missing field 'range'");
+  EXPECT_EQ(ErrorOf([&] { camera.Child("range"); }), "s.yaml:3: /camera: missing field 'range'");
   EXPECT_EQ(ErrorOf([&] { camera.Child("at").Positive(); }),
             "s.yaml:4: /camera/at: must be a number");
 }
 
 TEST(YamlReaderTest, RepeatedKeysAndNonDecimalIntegersAreErrors) {
   const YamlReader root = YamlReader::Parse("seed: 1\nsteps: 010\nhex: 0x10\nseed: 2\n", "s.yaml");
-  EXPECT_EQ(ErrorOf([&] { root.RejectUnknownKeys({"seed", "steps", "hex"}); }),
+  EXPECT_EQ(ErrorOf([&] {
+              root.RejectUnknownKeys({"seed", "steps", "hex"});
+            }),
             "s.yaml:4: /seed: field 'seed' is given twice");
   EXPECT_EQ(root.Child("steps").Integer(0, 100), 10);  // decimal, not octal 8
   EXPECT_EQ(ErrorOf([&] { root.Child("hex").Integer(0, 100); }),
@@ -407,8 +413,9 @@ TEST(YamlReaderTest, RepeatedKeysAndNonDecimalIntegersAreErrors) {
   EXPECT_EQ(YamlReader::Parse("n: -12\n", "s.yaml").Child("n").Integer(-20, 0), -12);
   for (const char* seed : {"-1", "18446744073709551616", "+3", "0x10", "[1]"}) {
     const YamlReader bad = YamlReader::Parse(std::string("seed: ") + seed + "\n", "s.yaml");
-    EXPECT_NE(ErrorOf([&] { bad.Child("seed").Seed(); })
-                  .find("s.yaml:1: /seed: must be an integer in [0, 18446744073709551615]"),
+    EXPECT_NE(ErrorOf([&] {
+                bad.Child("seed").Seed();
+              }).find("s.yaml:1: /seed: must be an integer in [0, 18446744073709551615]"),
               std::string::npos)
         << seed;
   }
@@ -424,6 +431,10 @@ TEST(YamlReaderTest, SyntaxErrorsAndEmptyDocuments) {
   EXPECT_NE(ErrorOf([] { YamlReader::Parse("a: 1\nb: [2\n", "bad.yaml"); }).find("not valid YAML"),
             std::string::npos);
   EXPECT_EQ(ErrorOf([] { YamlReader::Parse("", "e.yaml"); }), "e.yaml: empty scenario");
+  // Nesting as deep as yaml-cpp's limit says so, not yaml-cpp's "bad file".
+  const std::string deep = "a: " + std::string(2000, '[') + std::string(2000, ']') + "\n";
+  EXPECT_EQ(ErrorOf([&] { YamlReader::Parse(deep, "d.yaml"); }),
+            "d.yaml:1: nested 500 levels deep: no scenario field needs that");
   EXPECT_EQ(ErrorOf([] { YamlReader::Parse("- 1\n- 2\n", "l.yaml"); }),
             "l.yaml:1: must be a map of fields");
   // Three bytes that are not UTF-8: yaml-cpp's message holds a line break,

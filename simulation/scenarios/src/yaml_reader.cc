@@ -1,5 +1,6 @@
 #include "internal/yaml_reader.h"
 
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/parser.h>
 
@@ -83,6 +84,11 @@ YamlReader YamlReader::Parse(const std::string& text, const std::string& source)
   } catch (const AliasFinder::Found& alias) {
     throw InputError(source + ":" + std::to_string(alias.line), "",
                      "aliases (*name) are not allowed in a scenario: write the value out");
+  } catch (const YAML::DeepRecursion& error) {
+    // yaml-cpp refuses nesting past its limit with the message "bad file".
+    throw InputError(
+        source + ":" + std::to_string(error.mark.line + 1), "",
+        "nested " + std::to_string(error.depth()) + " levels deep: no scenario field needs that");
   } catch (const YAML::Exception& error) {
     throw InputError(source + ":" + std::to_string(error.mark.line + 1), "",
                      "not valid YAML: " + error.msg);
