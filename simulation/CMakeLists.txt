@@ -12,6 +12,8 @@
 #   world          foa::simulation_world          truth, noise, regions, output folders,
 #                                                 progress
 #   scene_drawing  foa::simulation_scene_drawing  the scene snapshot (charts, world)
+#   replay         foa::simulation_replay         the replay's recorder and its format
+#                                                 (scene_drawing)
 #   scenarios      foa::simulation_scenarios      the YAML scenario files of the demo and
 #                                                 the experiments (world)
 #   demo           foa::simulation_demo           the plane-scattered camera demo, paper
@@ -36,7 +38,7 @@ function(foa_add_simulation_library name)
   foa_set_warnings(foa_simulation_${name})
 endfunction()
 
-set(FOA_SIMULATION_LIBRARIES charts world scene_drawing scenarios demo experiments)
+set(FOA_SIMULATION_LIBRARIES charts world scene_drawing replay scenarios demo experiments)
 foreach(library IN LISTS FOA_SIMULATION_LIBRARIES)
   add_subdirectory(${library})
 endforeach()

@@ -18,3 +18,5 @@ foa_add_test(NAME demo_test SOURCES demo_test.cc
 foa_add_test(NAME experiment_test SOURCES experiment_test.cc
              LIBS foa::simulation_experiments nlohmann_json::nlohmann_json)
 foa_add_test(NAME scene_view_test SOURCES scene_view_test.cc LIBS foa::simulation_scene_drawing)
+foa_add_test(NAME replay_test SOURCES replay_test.cc
+             LIBS foa::simulation_replay nlohmann_json::nlohmann_json)

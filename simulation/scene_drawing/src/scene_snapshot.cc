@@ -282,9 +282,7 @@ void DrawTargets(Canvas& canvas, const Frame& frame, const SceneSnapshot& snapsh
   };
   for (int target : drawn(snapshot.beliefs)) {
     const Eigen::Matrix2Xd& particles = snapshot.beliefs[target].particles;
-    // Every stride-th particle: at most view.max_particles, the same ones
-    // every time.
-    const Eigen::Index stride = (particles.cols() + view.max_particles - 1) / view.max_particles;
+    const Eigen::Index stride = ParticleStride(particles.cols(), view.max_particles);
     for (Eigen::Index p = 0; p < particles.cols(); p += stride) {
       const WidePoint pixel = ToPixel(frame, particles.col(p));
       if (!Inside(guard, pixel)) continue;

@@ -97,6 +97,10 @@ std::pair<int, int> BusiestTarget(const std::vector<Vec2>& positions, const Vec2
 
 }  // namespace
 
+long long ParticleStride(long long count, int max_particles) {
+  return std::max(1LL, (count + max_particles - 1) / max_particles);
+}
+
 SceneView ChooseSceneView(const Scene& scene, const Region& region,
                           const std::vector<Vec2>& target_positions,
                           const std::vector<SnapshotTrack>& tracks,

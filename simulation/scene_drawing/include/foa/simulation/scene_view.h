@@ -72,7 +72,7 @@ struct SceneView {
   std::vector<int> wedge_sensors;
   std::vector<int> targets;
   std::vector<int> tracks;
-  // Particles drawn per target, at most: every k-th, k = ceil(n / this).
+  // Particles drawn per target, at most (ParticleStride).
   int max_particles = 500;
   // Windowed: the target the window is centred on, the one with the most
   // targets (itself included) in the window about it, the lowest index among
@@ -80,6 +80,12 @@ struct SceneView {
   int busiest_target = -1;
   int busiest_count = 0;
 };
+
+// The particles shown of a cloud of `count`: every k-th, from the first,
+// k = ceil(count / max_particles) (at least 1), so at most max_particles
+// (>= 1), the same ones every time. The scene picture and the replay
+// (replay_recorder.h) subsample alike.
+long long ParticleStride(long long count, int max_particles);
 
 // What to draw of a scene at one step. Whole when the scene has at most
 // options.max_whole_scene_sensors sensors. Otherwise a square window of side
