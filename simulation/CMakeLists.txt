@@ -12,8 +12,8 @@
 #   world          foa::simulation_world          truth, noise, regions, output folders,
 #                                                 progress
 #   scene_drawing  foa::simulation_scene_drawing  the scene snapshot (charts, world)
-#   replay         foa::simulation_replay         the replay's recorder and its format
-#                                                 (scene_drawing)
+#   replay         foa::simulation_replay         the replay's recorder and its page,
+#                                                 replay.html (scene_drawing)
 #   scenarios      foa::simulation_scenarios      the YAML scenario files of the demo and
 #                                                 the experiments (world)
 #   demo           foa::simulation_demo           the plane-scattered camera demo, paper

@@ -1,7 +1,7 @@
-// Tests of the replay recorder (foa/simulation/replay_recorder.h) on a
-// hand-laid scene: the statuses of docs/replay.md, the quantisation, the
-// candidates kept, the particle offsets, the step budget and the
-// container's layout.
+// Tests of the replay recorder and its page (foa/simulation/replay_recorder.h,
+// replay_page.h) on a hand-laid scene: the statuses of docs/replay.md, the
+// quantisation, the candidates kept, the particle offsets, the step budget,
+// the container's layout, and a page that holds its data and loads nothing.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "foa/check.h"
+#include "foa/simulation/replay_page.h"
 #include "foa/simulation/replay_recorder.h"
 #include "replay_reader.h"
 
@@ -274,6 +275,50 @@ TEST(ReplayOptions, RangesAreChecked) {
   EXPECT_FALSE((ReplayOptions{.candidates_per_target = 256}.IsValid(&why)));
   EXPECT_EQ(why, "candidates_per_target: must be in [0, 255], got 256");
   EXPECT_FALSE((ReplayOptions{.max_bytes = 0}.IsValid(&why)));
+}
+
+// The base64 of `text`, decoded by hand (RFC 4648).
+std::string FromBase64(const std::string& text) {
+  const std::string digits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string bytes;
+  std::uint32_t group = 0;
+  int bits = 0;
+  for (char c : text) {
+    if (c == '=') break;
+    group = group << 6 | static_cast<std::uint32_t>(digits.find(c));
+    bits += 6;
+    if (bits >= 8) {
+      bits -= 8;
+      bytes.push_back(static_cast<char>((group >> bits) & 0xff));
+    }
+  }
+  return bytes;
+}
+
+TEST(ReplayPage, HoldsItsDataAndLoadsNothing) {
+  for (int steps : {1, 2, 3}) {  // three lengths: every base64 padding
+    const std::string bytes = RecordEveryStatus(steps);
+    const std::string page = ReplayHtml(bytes);
+    const std::string open = "<script type=\"application/octet-stream\" id=\"foa-replay-data\">";
+    const std::size_t begin = page.find(open);
+    ASSERT_NE(begin, std::string::npos);
+    const std::size_t data = begin + open.size();
+    const std::size_t end = page.find("</script>", data);
+    EXPECT_EQ(FromBase64(page.substr(data, end - data)), bytes) << steps;
+  }
+  const std::string page = ReplayHtml(RecordEveryStatus(1));
+  // Every marker filled, every source in, nothing fetched from elsewhere.
+  EXPECT_EQ(page.find("@foa:"), std::string::npos);
+  for (const char* name : {"replay.css", "replay_data.js", "replay.js"}) {
+    ASSERT_FALSE(ReplayPageSource(name).empty()) << name;
+    EXPECT_NE(page.find(ReplayPageSource(name)), std::string::npos) << name;
+  }
+  EXPECT_TRUE(ReplayPageSource("other.js").empty());
+  for (const char* fetch : {"http:", "https:", "src=", "@import", "url(", "fetch(", "XMLHttp"}) {
+    EXPECT_EQ(page.find(fetch), std::string::npos) << fetch;
+  }
+  EXPECT_NE(page.find("Content-Security-Policy\"\n      content=\"default-src 'none'"),
+            std::string::npos);
 }
 
 }  // namespace

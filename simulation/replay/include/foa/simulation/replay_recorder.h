@@ -4,7 +4,8 @@
 // per target its best candidate pairs with their errors or the reason it
 // went untracked — kept compact while the run goes (positions quantised to
 // 16 bits about the scene's box, particles to 8-bit offsets from their
-// estimate), then encoded into the replay format of docs/replay.md.
+// estimate), then encoded into the replay format of docs/replay.md, which
+// replay_page.h wraps into one self-contained replay.html.
 //
 //   foa::simulation::ReplaySetup setup;
 //   setup.kind = "demo";
