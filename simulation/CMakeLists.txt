@@ -17,9 +17,9 @@
 #   scenarios      foa::simulation_scenarios      the YAML scenario files of the demo and
 #                                                 the experiments (world)
 #   demo           foa::simulation_demo           the plane-scattered camera demo, paper
-#                                                 3.5.1 (scenarios, scene_drawing)
+#                                                 3.5.1 (scenarios, scene_drawing, replay)
 #   experiments    foa::simulation_experiments    the line and circle experiments, 3.2.3
-#                                                 and 3.3.1 (scenarios, charts)
+#                                                 and 3.3.1 (scenarios, charts, replay)
 # and foa::simulation, all of them. The chart kit and the world know nothing
 # of each other; nothing but demo and experiments knows foa::plugins.
 find_package(yaml-cpp REQUIRED)

@@ -31,11 +31,14 @@ struct DemoFlags {
   std::string metric;
   int threads = 1;
   bool json = false;
+  bool no_replay = false;
+  int replay_particles = foa::simulation::ReplayOptions{}.particles_per_target;
   CLI::Option* scenario_option = nullptr;
   CLI::Option* steps_option = nullptr;
   CLI::Option* seed_option = nullptr;
   CLI::Option* metric_option = nullptr;
   CLI::Option* threads_option = nullptr;
+  CLI::Option* replay_particles_option = nullptr;
 };
 
 [[noreturn]] void Fail(const std::string& option, const std::string& message) {
@@ -54,9 +57,9 @@ std::function<std::string(std::optional<std::int64_t>)> AddDemoCommand(
       "particle filters, greedy against 2-local; prints a table and writes a folder of results");
   (*demo)->footer(
       "Writes DIR/steps.csv (one row per step and strategy), DIR/summary.json (what --json "
-      "prints),\nDIR/scene.png|svg (the last step, like Fig. 14 left) and "
-      "DIR/valid_tracks.png|svg.\nScenario files: docs/scenarios.md; the "
-      "default is scenarios/demo.yaml.");
+      "prints),\nDIR/scene.png|svg (the last step, like Fig. 14 left), "
+      "DIR/valid_tracks.png|svg and DIR/replay.html\n(the run to play back in a browser, "
+      "docs/replay.md).\nScenario files: docs/scenarios.md; the default is scenarios/demo.yaml.");
   flags->scenario_option =
       (*demo)
           ->add_option("--scenario", flags->scenario,
@@ -93,6 +96,15 @@ std::function<std::string(std::optional<std::int64_t>)> AddDemoCommand(
                                           "Error metric instead of the scenario's (default "
                                           "particle-expected); `foa metrics` lists them")
                              ->type_name("NAME");
+  (*demo)->add_flag("--no-replay", flags->no_replay, "Do not record the run nor write replay.html");
+  flags->replay_particles_option =
+      (*demo)
+          ->add_option("--replay-particles", flags->replay_particles,
+                       "Particles a target and step that replay.html shows, 0 to 100000 "
+                       "(default " +
+                           std::to_string(flags->replay_particles) + ")")
+          ->type_name("N")
+          ->check(IntegerIn(0, 100'000));
   AddPluginOption(*demo, plugin_paths);
 
   const foa::MetricRegistry* metric_registry = &metrics;
@@ -109,6 +121,13 @@ std::function<std::string(std::optional<std::int64_t>)> AddDemoCommand(
     if (flags->metric_option->count() > 0) {
       if (flags->metric.empty()) Fail("--metric", "needs a metric name");
       options.metric = flags->metric;
+    }
+    if (flags->no_replay && flags->replay_particles_option->count() > 0) {
+      Fail("--replay-particles", "has no replay to shape with --no-replay");
+    }
+    if (!flags->no_replay) {
+      options.replay =
+          foa::simulation::ReplayOptions{.particles_per_target = flags->replay_particles};
     }
     if (flags->out.empty()) Fail("--out", "needs a directory name");
     // A --out that can never be a directory fails now, not after the run.

@@ -26,6 +26,7 @@ struct ExperimentFlags {
   std::vector<std::string> strategies;
   double switch_cost = 0;
   bool json = false;
+  bool no_replay = false;
   CLI::Option* scenario_option = nullptr;
   CLI::Option* steps_option = nullptr;
   CLI::Option* seed_option = nullptr;
@@ -66,8 +67,9 @@ void AddFlags(ExperimentFlags* flags, const std::string& name, const std::string
       command
           ->add_option("--out", flags->out,
                        "Also write DIR/summary.json (what --json prints), DIR/errors.csv (one "
-                       "row per step and strategy) and the histograms DIR/errors.png|svg; "
-                       "created when missing, written only after a successful run")
+                       "row per step and strategy), the histograms DIR/errors.png|svg and "
+                       "DIR/replay.html (the run to play back in a browser); created when "
+                       "missing, written only after a successful run")
           ->type_name("DIR");
   flags->strategies_option =
       command
@@ -87,6 +89,7 @@ void AddFlags(ExperimentFlags* flags, const std::string& name, const std::string
           ->type_name("C")
           ->check(Number());
   AddPluginOption(command, plugin_paths);
+  command->add_flag("--no-replay", flags->no_replay, "With --out, do not write replay.html");
   command->add_flag("--json", flags->json,
                     "Print one JSON object (experiment, steps, seed, strategies: mse, "
                     "variance, reassignments) instead of the table");
@@ -170,7 +173,8 @@ std::function<std::string(std::optional<std::int64_t>)> AddExperimentCommand(
     std::string text = flags->json ? foa::simulation::ExperimentJson(result)
                                    : foa::simulation::ExperimentReport(result);
     if (!flags->out.empty()) {
-      const foa::simulation::OutputFolder folder = foa::simulation::ExperimentOutput(result);
+      const foa::simulation::OutputFolder folder =
+          foa::simulation::ExperimentOutput(result, !flags->no_replay);
       folder.Write(flags->out);
       if (!flags->json) {
         text += "wrote " + flags->out + "/: " + foa::io::JoinNames(folder.names()) + "\n";

@@ -1,5 +1,6 @@
-// `foa demo` end to end: the --json contract, the output folder, the table,
-// and bad input — a bad scenario file, a bad flag, an unknown name (at its
+// `foa demo` end to end: the --json contract, the output folder (the
+// replay's page with --no-replay and --replay-particles), the table, and
+// bad input — a bad scenario file, a bad flag, an unknown name (at its
 // line), an --out that is a file — as one line on stderr, exit 2, and no
 // output directory created or touched.
 #include <filesystem>
@@ -63,6 +64,47 @@ TEST_F(FoaDemoTest, JsonFollowsTheContractAndTheFolderHoldsTheRun) {
     EXPECT_TRUE(fs::is_regular_file(out + "/" + picture)) << picture;
   }
   EXPECT_EQ(ReadAll(out + "/scene.png").substr(1, 3), "PNG");
+  // And the replay page (tests/replay/ opens it in a browser).
+  const std::string page = ReadAll(out + "/replay.html");
+  EXPECT_EQ(page.rfind("<!DOCTYPE html>", 0), 0u);
+  EXPECT_NE(page.find("id=\"foa-replay-data\">Rk9BU"), std::string::npos);  // base64 of "FOAR"
+}
+
+TEST_F(FoaDemoTest, NoReplayLeavesItOutAndReplayParticlesShapeIt) {
+  const std::string out = PathOf("plain");
+  ASSERT_EQ(Run({"demo", "--steps", "2", "--no-replay", "--out", out}).exit_code, 0);
+  EXPECT_TRUE(fs::is_regular_file(out + "/steps.csv"));
+  EXPECT_FALSE(fs::exists(out + "/replay.html"));
+  // Fewer particles a target, a smaller page: 10 targets x 3 strategies x 2
+  // steps x 50 particles of 2 bytes, 4/3 of that in base64, go.
+  const std::string many = PathOf("many"), none = PathOf("none");
+  ASSERT_EQ(Run({"demo", "--steps", "2", "--out", many}).exit_code, 0);
+  ASSERT_EQ(Run({"demo", "--steps", "2", "--replay-particles", "0", "--out", none}).exit_code, 0);
+  EXPECT_GE(fs::file_size(many + "/replay.html") - fs::file_size(none + "/replay.html"),
+            4 * 10 * 3 * 2 * 50 * 2 / 3);
+  ExpectBadInput({"demo", "--replay-particles", "-1", "--out", out}, "command line",
+                 "--replay-particles", "[0, 100000], got -1");
+  ExpectBadInput({"demo", "--no-replay", "--replay-particles", "5", "--out", out}, "command line",
+                 "--replay-particles", "has no replay to shape with --no-replay");
+}
+
+// A replay whose steps cannot fit its budget is bad input, refused before
+// the run: the folder of the run before is left as it was, replay.html too.
+TEST_F(FoaDemoTest, AReplayTooLargeForItsBudgetWritesNothing) {
+  const std::string out = PathOf("kept");
+  ASSERT_EQ(Run({"demo", "--steps", "2", "--out", out}).exit_code, 0);
+  const std::string page = ReadAll(out + "/replay.html");
+  const std::string scenario = Write("crowd.yaml",
+                                     "strategies: [greedy, 2-local]\n"
+                                     "filter: {particles: 10}\n"
+                                     "scatter_cameras: {count: 4}\n"
+                                     "scatter_targets: {count: 100}\n");
+  // 2 strategies x 100 targets x 100,000 particles of 2 bytes: 38 MiB a step.
+  ExpectBadInput({"demo", "--scenario", scenario, "--replay-particles", "100000", "--out", out},
+                 "command line", "--replay-particles",
+                 "a step of the replay would take 38.2 MiB with 100000 particles a target, more "
+                 "than its 32.0 MiB budget");
+  EXPECT_EQ(ReadAll(out + "/replay.html"), page);
 }
 
 TEST_F(FoaDemoTest, WithoutJsonItPrintsTheTableAndStillWritesTheFolder) {

@@ -96,8 +96,8 @@ TEST_F(FoaTest, ExperimentOutWritesTheFolder) {
   for (const auto& entry : fs::directory_iterator(out)) {
     files.insert(entry.path().filename().string());
   }
-  EXPECT_EQ(files,
-            (std::set<std::string>{"summary.json", "errors.csv", "errors.png", "errors.svg"}));
+  EXPECT_EQ(files, (std::set<std::string>{"summary.json", "errors.csv", "errors.png", "errors.svg",
+                                          "replay.html"}));
   EXPECT_EQ(ReadAll(fs::path(out) / "summary.json"), run.out);
   const std::string csv = ReadAll(fs::path(out) / "errors.csv");
   // A header and one row per step and strategy.
@@ -109,6 +109,13 @@ TEST_F(FoaTest, ExperimentOutWritesTheFolder) {
   ASSERT_EQ(table.exit_code, 0) << table.err;
   EXPECT_NE(table.out.find("wrote " + out + "/: summary.json, errors.csv"), std::string::npos)
       << table.out;
+
+  // --no-replay: the folder without replay.html.
+  const std::string plain = PathOf("results/plain");
+  ASSERT_EQ(Run({"experiment", "line", "--steps", "20", "--no-replay", "--out", plain}).exit_code,
+            0);
+  EXPECT_TRUE(fs::is_regular_file(fs::path(plain) / "errors.csv"));
+  EXPECT_FALSE(fs::exists(fs::path(plain) / "replay.html"));
 }
 
 TEST_F(FoaTest, ExperimentReadsAScenarioAndTheFlagsOverrideIt) {

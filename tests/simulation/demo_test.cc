@@ -17,6 +17,8 @@
 
 #include "foa/input_error.h"
 #include "foa/simulation/demo_scenario.h"
+#include "foa/simulation/replay_page.h"
+#include "replay_reader.h"
 
 namespace foa::simulation {
 namespace {
@@ -546,6 +548,79 @@ TEST(Demo, OutputsHoldTheDataAndThePictures) {
     EXPECT_NE(folder.contents(svg).find("<svg"), std::string::npos) << svg;
   }
   EXPECT_NE(DemoTable(result).find("2-local over greedy"), std::string::npos);
+}
+
+// Recording the replay builds each step's candidates a second time; the
+// run's figures do not change.
+TEST(Demo, TheReplayDoesNotChangeTheRun) {
+  DemoOptions options;
+  const DemoResult without = RunDemo(SmallScenario(), options);
+  options.replay = ReplayOptions{};
+  const DemoResult with = RunDemo(SmallScenario(), options);
+  ExpectSameRecords(without, with);
+  EXPECT_TRUE(without.replay.empty());
+  EXPECT_FALSE(with.replay.empty());
+}
+
+// The replay holds every world's steps, and its figures are the records':
+// per step and strategy the pairs are the valid tracks, the statuses other
+// than "tracked" the untracked targets, the candidates counted the
+// candidates, the pairs' errors the total error.
+TEST(Demo, TheReplayHoldsEveryWorldsSteps) {
+  DemoOptions options;
+  options.replay = ReplayOptions{.particles_per_target = 20};
+  const DemoResult result = RunDemo(SmallScenario(), options);
+  const ReplayReader replay(result.replay);
+  const int steps = 25, strategies = 2, targets = 4;
+  EXPECT_EQ(replay.header["kind"], "demo");
+  EXPECT_EQ(replay.header["recorded_steps"], steps);
+  EXPECT_EQ(replay.header["strategies"], (std::vector<std::string>{"greedy", "2-local"}));
+  EXPECT_EQ(replay.header["targets"], targets);
+  EXPECT_EQ(replay.header["sensors"], 8);
+  EXPECT_EQ(replay.header["threshold"], 2.0);
+  const std::vector<double> pair_a = replay.Values("pair_a"), status = replay.Values("status"),
+                            pair_error = replay.Values("pair_error"),
+                            count = replay.Values("candidate_count"), rmse = replay.Values("rmse");
+  int untracked_with_candidates = 0;
+  for (int s = 0; s < strategies; ++s) {
+    for (int step = 0; step < steps; ++step) {
+      const DemoStepRecord& record = result.records[step * strategies + s];
+      int pairs = 0, untracked = 0, candidates = 0;
+      double error = 0.0;
+      for (int t = 0; t < targets; ++t) {
+        const int slot = (s * steps + step) * targets + t;
+        pairs += pair_a[slot] != 255;
+        untracked += status[slot] != 0;
+        untracked_with_candidates += status[slot] == 2 || status[slot] == 3;
+        candidates += static_cast<int>(count[slot]);
+        if (pair_a[slot] != 255) error += pair_error[slot];
+      }
+      EXPECT_EQ(pairs, record.valid_tracks) << s << " " << step;
+      EXPECT_EQ(untracked, targets - record.tracked_targets) << s << " " << step;
+      EXPECT_EQ(candidates, record.candidates) << s << " " << step;
+      EXPECT_NEAR(error, record.total_error, 1e-6 * (1 + record.total_error)) << s << " " << step;
+      EXPECT_EQ(rmse[s * steps + step], static_cast<float>(record.rmse)) << s << " " << step;
+    }
+  }
+  // Four targets on eight cameras: some go untracked with candidates left.
+  EXPECT_GT(untracked_with_candidates, 0);
+  const OutputFolder folder = DemoOutputs(result);
+  EXPECT_EQ(folder.names().back(), "replay.html");
+  EXPECT_EQ(folder.contents("replay.html"), ReplayHtml(result.replay));
+}
+
+TEST(Demo, AReplayStepOverItsBudgetIsABadOption) {
+  DemoOptions options;
+  // 2 worlds x 4 targets x 100,000 particles of 2 bytes: 1.5 MiB a step.
+  options.replay = ReplayOptions{.particles_per_target = 100'000, .max_bytes = 1 << 20};
+  try {
+    RunDemo(SmallScenario(), options);
+    FAIL() << "no error";
+  } catch (const InputError& error) {
+    EXPECT_STREQ(error.what(),
+                 "command line: --replay-particles: a step of the replay would take 1.5 MiB "
+                 "with 100000 particles a target, more than its 1.0 MiB budget");
+  }
 }
 
 // The default scenario runs (a few steps, the paired floor holding, every

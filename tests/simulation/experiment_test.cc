@@ -27,7 +27,9 @@
 #include "foa/simulation/common_random_numbers.h"
 #include "foa/simulation/line_experiment.h"
 #include "foa/simulation/region.h"
+#include "foa/simulation/replay_page.h"
 #include "foa/valid_track_builder.h"
+#include "replay_reader.h"
 
 namespace foa::simulation {
 namespace {
@@ -739,8 +741,10 @@ TEST(RunExperiment, BadStrategiesFailBeforeAnythingRuns) {
 TEST(ExperimentOutput, SummaryCsvAndHistograms) {
   const ExperimentResult result = RunLineExperiment(ShortLine(30));
   const OutputFolder folder = ExperimentOutput(result);
-  EXPECT_EQ(folder.names(),
-            (std::vector<std::string>{"summary.json", "errors.csv", "errors.png", "errors.svg"}));
+  EXPECT_EQ(folder.names(), (std::vector<std::string>{"summary.json", "errors.csv", "errors.png",
+                                                      "errors.svg", "replay.html"}));
+  EXPECT_EQ(folder.contents("replay.html"), ReplayHtml(ExperimentReplay(result)));
+  EXPECT_EQ(ExperimentOutput(result, /*replay=*/false).names().size(), 4u);
   EXPECT_EQ(folder.contents("summary.json"), ExperimentJson(result));
 
   const nlohmann::json json = nlohmann::json::parse(folder.contents("summary.json"));
@@ -765,6 +769,58 @@ TEST(ExperimentOutput, SummaryCsvAndHistograms) {
 
   EXPECT_EQ(folder.contents("errors.png").substr(1, 3), "PNG");
   EXPECT_NE(folder.contents("errors.svg").find("<svg"), std::string::npos);
+}
+
+// The replay holds the run: the sensors, and per step and strategy each
+// target's pair, its estimate (within the quantisation step) and, as "not
+// measured", the fallbacks.
+TEST(ExperimentOutput, TheReplayHoldsEveryStrategysPairsAndEstimates) {
+  for (const ExperimentResult& result :
+       {RunLineExperiment(ShortLine(30)), RunCircleExperiment(ShortCircle(20))}) {
+    const std::string bytes = ExperimentReplay(result);
+    const ReplayReader replay(bytes);
+    const int steps = result.steps, targets = result.num_targets;
+    EXPECT_EQ(replay.header["kind"], result.experiment);
+    EXPECT_EQ(replay.header["first_step"], 0);
+    EXPECT_EQ(replay.header["recorded_steps"], steps);
+    EXPECT_EQ(replay.header["sensors"], result.scene.num_sensors());
+    EXPECT_EQ(replay.header["metric"], result.metric);
+    const std::vector<double> pair_a = replay.Values("pair_a"), pair_b = replay.Values("pair_b"),
+                              status = replay.Values("status"),
+                              estimate = replay.Values("estimate"), rmse = replay.Values("rmse");
+    const std::vector<double> low = replay.header["box"]["low"],
+                              high = replay.header["box"]["high"];
+    int fallbacks = 0;
+    for (std::size_t s = 0; s < result.strategies.size(); ++s) {
+      const StrategyOutcome& strategy = result.strategies[s];
+      for (int step = 0; step < steps; ++step) {
+        EXPECT_FLOAT_EQ(rmse[s * steps + step], std::sqrt(strategy.squared_errors[step]));
+        for (int t = 0; t < targets; ++t) {
+          const TargetStep& record = strategy.record(step, t);
+          const std::size_t slot = (s * steps + step) * targets + t;
+          EXPECT_EQ(pair_a[slot], record.pair.sensor_a) << s << " " << step << " " << t;
+          EXPECT_EQ(pair_b[slot], record.pair.sensor_b) << s << " " << step << " " << t;
+          EXPECT_EQ(status[slot], !record.pair.tracked() ? 5
+                                  : record.fallback      ? 4
+                                                         : 0)
+              << s << " " << step << " " << t;
+          fallbacks += record.fallback;
+          // Within the quantisation step, or clamped to the box's edge.
+          for (int axis = 0; axis < 2; ++axis) {
+            const double span = high[axis] - low[axis];
+            EXPECT_NEAR(low[axis] + estimate[2 * slot + axis] / 65534 * span,
+                        std::clamp(record.estimate[axis], low[axis], high[axis]), span / 65534)
+                << s << " " << step << " " << t;
+          }
+        }
+      }
+    }
+    EXPECT_EQ(fallbacks, [&] {
+      long long total = 0;
+      for (const StrategyOutcome& strategy : result.strategies) total += strategy.fallbacks;
+      return total;
+    }());
+  }
 }
 
 TEST(ExperimentOutput, ANonFiniteFigureIsABrokenInvariantNotANull) {

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <iomanip>
 #include <memory>
 #include <mutex>
 #include <set>
@@ -24,6 +25,7 @@
 #include "foa/plugins/builtins.h"
 #include "foa/simulation/common_random_numbers.h"
 #include "foa/simulation/trajectory.h"
+#include "foa/valid_track_builder.h"
 
 namespace foa::simulation {
 namespace {
@@ -102,6 +104,29 @@ void ValidateScenario(const DemoScenario& scenario) {
   }
 }
 
+// The most bytes a step of the replay takes (ReplayRecorder::BytesPerStep).
+long long ReplayStepBytes(const DemoScenario& scenario, const ReplayOptions& replay) {
+  return ReplayRecorder::BytesPerStep(scenario.scene.num_sensors(),
+                                      static_cast<int>(scenario.targets.size()),
+                                      static_cast<int>(scenario.strategies.size()), replay);
+}
+
+// Throws InputError when the replay's options are out of range or its
+// budget cannot hold one step: too many particles a target for this many
+// targets and strategies.
+void CheckReplay(const DemoScenario& scenario, const ReplayOptions& replay) {
+  std::string why;
+  if (!replay.IsValid(&why)) throw InputError("demo options", "replay", why);
+  const long long step_bytes = ReplayStepBytes(scenario, replay);
+  if (step_bytes <= replay.max_bytes) return;
+  constexpr double kMiB = 1 << 20;
+  std::ostringstream message;
+  message << std::fixed << std::setprecision(1) << "a step of the replay would take "
+          << step_bytes / kMiB << " MiB with " << replay.particles_per_target
+          << " particles a target, more than its " << replay.max_bytes / kMiB << " MiB budget";
+  throw InputError("command line", "--replay-particles", message.str());
+}
+
 // The bytes one particle of one world holds: the filter's state and its
 // resampling target (2 x state-size doubles, a structure of arrays), its
 // log-weight, posterior log-weight and weight (3 doubles), its resampling
@@ -114,14 +139,21 @@ double BytesPerParticle(TruthMotion motion) {
 
 // Throws InputError when the run would hold more than kMaxDemoBytes at its
 // peak: the truth, (steps + 1) x targets positions of 16 bytes; the step
-// records, twice (each world's list, then DemoResult::records); and every
-// world's particles. The error names the part that dominates. (In double,
-// so that no product of the counts can overflow.)
+// records, twice (each world's list, then DemoResult::records); the
+// replay, twice (its recording, then its bytes), at most its budget; and
+// every world's particles. The error names the part that dominates. (In
+// double, so that no product of the counts can overflow.)
 void CheckMemory(const DemoScenario& scenario, const DemoOptions& options, int steps) {
   const double targets = static_cast<double>(scenario.targets.size());
   const double worlds = static_cast<double>(scenario.strategies.size());
-  const double step_bytes =
-      (steps + 1.0) * targets * sizeof(Vec2) + 2.0 * steps * worlds * sizeof(DemoStepRecord);
+  double replay_bytes = 0.0;
+  if (options.replay) {
+    replay_bytes =
+        2.0 * std::min(static_cast<double>(options.replay->max_bytes),
+                       static_cast<double>(ReplayStepBytes(scenario, *options.replay)) * steps);
+  }
+  const double step_bytes = (steps + 1.0) * targets * sizeof(Vec2) +
+                            2.0 * steps * worlds * sizeof(DemoStepRecord) + replay_bytes;
   const double particle_bytes =
       worlds * targets * scenario.particles_per_target * BytesPerParticle(scenario.motion.motion);
   const double bytes = step_bytes + particle_bytes;
@@ -160,6 +192,13 @@ filters::FilterOptions ParticleFilters(const DemoScenario& scenario, std::uint64
   return filter;
 }
 
+// Where a world records its steps for the replay: the recorder and the
+// world's index in it.
+struct ReplaySlot {
+  ReplayRecorder* recorder = nullptr;  // null: no replay
+  int strategy = 0;
+};
+
 // One strategy's world: a particle filter per target, and the step of the
 // paper's 3.5.1 loop. It reads the truth and the noise, shared by every
 // world, and owns everything else. The planner's builder threads also step
@@ -169,7 +208,7 @@ class World {
   World(const DemoScenario& scenario, const Trajectories& truth, const CommonRandomNumbers& noise,
         std::uint64_t seed, const AttentionPlanner::Options& planning,
         const MetricRegistry& metrics, const AssignerRegistry& assigners,
-        std::string strategy_source, std::string strategy_location)
+        std::string strategy_source, std::string strategy_location, ReplaySlot replay)
       : scenario_(scenario),
         truth_(truth),
         noise_(noise),
@@ -177,7 +216,12 @@ class World {
         strategy_source_(std::move(strategy_source)),
         strategy_location_(std::move(strategy_location)),
         bank_(ParticleFilters(scenario, seed), planning.builder.num_threads),
-        measurements_(scenario.targets.size()) {
+        measurements_(scenario.targets.size()),
+        replay_(replay) {
+    if (replay_.recorder != nullptr) {
+      replay_metric_ = metrics.Create(planning.metric);
+      replay_builder_ = ValidTrackBuilder(planning.builder);
+    }
     for (const TargetStart& target : scenario.targets) {
       TargetBelief prior;
       prior.mean = target.position;
@@ -266,6 +310,7 @@ class World {
         << "step " << step << ": an estimate is not finite (squared error " << squared_error << ")";
     squared_error_ += squared_error;
     record.rmse = num_targets() > 0 ? std::sqrt(squared_error / num_targets()) : 0.0;
+    if (replay_.recorder != nullptr) Record(beliefs, plan, reports, record.rmse);
     if (keep_snapshot) {
       snapshot_.step = step;
       for (const CandidateTrack& track : plan.tracks) {
@@ -276,6 +321,35 @@ class World {
   }
 
  private:
+  // The step for the replay: the planner's candidates, the posteriors (the
+  // estimates, and each filter's particles, copied one at a time) and which
+  // targets fused a measurement.
+  // The planner keeps its candidate set to itself, so the replay builds it
+  // again from the same beliefs with the same builder and metric, which
+  // give the same set (ValidTrackBuilder, warning 1): its size is checked.
+  void Record(std::span<const TargetBelief> predicted, const AttentionPlanner::Summary& plan,
+              std::span<const filters::UpdateReport> reports, double rmse) {
+    const CandidateSet candidates =
+        replay_builder_.Build(scenario_.scene, predicted, *replay_metric_);
+    FOA_CHECK(candidates.size() == plan.num_candidates)
+        << "the replay's candidates (" << candidates.size() << ") are not the planner's ("
+        << plan.num_candidates << ")";
+    std::vector<Vec2> estimates;
+    std::vector<std::uint8_t> measured;
+    for (int k = 0; k < num_targets(); ++k) {
+      estimates.push_back(bank_.filter(k).PositionMean());
+      measured.push_back(reports[k].num_fused > 0 ? 1 : 0);
+    }
+    replay_.recorder->AddStep(
+        replay_.strategy,
+        {.estimates = estimates,
+         .particles = [this](int k) { return bank_.filter(k).belief().particles; },
+         .tracks = plan.tracks,
+         .candidates = &candidates,
+         .measured = measured,
+         .rmse = rmse});
+  }
+
   const DemoScenario& scenario_;
   const Trajectories& truth_;
   const CommonRandomNumbers& noise_;
@@ -287,6 +361,9 @@ class World {
   std::vector<CandidateTrack> previous_tracks_;  // the last step's assignment
   double squared_error_ = 0.0;
   DemoSnapshot snapshot_;
+  ReplaySlot replay_;
+  std::unique_ptr<ErrorMetric> replay_metric_;  // with a replay: the planner's metric
+  ValidTrackBuilder replay_builder_;            // and its builder
 };
 
 }  // namespace
@@ -371,6 +448,28 @@ DemoStrategySummary Summarise(std::string name, std::span<const DemoStepRecord> 
   return summary;
 }
 
+// What the replay of a run shares over its steps (its result's fields set
+// so far).
+ReplaySetup DemoReplaySetup(const DemoResult& result, const std::vector<std::string>& strategies,
+                            const std::string& metric) {
+  std::ostringstream title;
+  title << "foa demo '" << result.scenario_name << "': " << result.scene.num_sensors()
+        << " cameras, " << result.num_targets << " targets, " << result.steps << " steps, seed "
+        << result.seed;
+  return {.kind = "demo",
+          .title = title.str(),
+          .scene = result.scene,
+          .region = result.region,
+          .strategies = strategies,
+          .steps = result.steps,
+          .first_step = 1,
+          .num_targets = result.num_targets,
+          .candidates = true,
+          .metric = metric,
+          .threshold = result.threshold,
+          .seed = result.seed};
+}
+
 }  // namespace
 
 DemoResult RunDemo(const DemoScenario& scenario, const DemoOptions& options) {
@@ -382,6 +481,7 @@ DemoResult RunDemo(const DemoScenario& scenario, const DemoOptions& options) {
   const AssignerRegistry& assigners =
       options.assigners ? *options.assigners : plugins::Builtins().assigners;
   const std::string metric = CheckNames(scenario, options, metrics, assigners);
+  if (options.replay) CheckReplay(scenario, *options.replay);
   CheckMemory(scenario, options, options.steps.value_or(scenario.steps));
 
   DemoResult result;
@@ -401,6 +501,15 @@ DemoResult RunDemo(const DemoScenario& scenario, const DemoOptions& options) {
   const CommonRandomNumbers noise(result.seed);
 
   const int num_worlds = static_cast<int>(scenario.strategies.size());
+  std::optional<ReplayRecorder> replay;
+  if (options.replay) {
+    replay.emplace(DemoReplaySetup(result, scenario.strategies, metric), *options.replay);
+    std::vector<Vec2> positions(result.num_targets);
+    for (int step = 1; step <= replay->recorded_steps(); ++step) {
+      for (int k = 0; k < result.num_targets; ++k) positions[k] = truth.position(step, k);
+      replay->AddTruth(positions);
+    }
+  }
   const int lanes = std::min(options.num_threads, num_worlds);
   const int builder_threads = std::max(1, options.num_threads / lanes);
   std::vector<std::unique_ptr<World>> worlds;
@@ -412,7 +521,8 @@ DemoResult RunDemo(const DemoScenario& scenario, const DemoOptions& options) {
     planning.builder.num_threads = builder_threads;
     worlds.push_back(std::make_unique<World>(scenario, truth, noise, result.seed, planning, metrics,
                                              assigners, StrategySource(scenario, s),
-                                             "/strategies/" + std::to_string(s)));
+                                             "/strategies/" + std::to_string(s),
+                                             ReplaySlot{replay ? &*replay : nullptr, s}));
   }
 
   // Lane l runs worlds l, l + lanes, ...; lane 0 on this thread. Every lane
@@ -461,6 +571,8 @@ DemoResult RunDemo(const DemoScenario& scenario, const DemoOptions& options) {
   }
   result.snapshot = worlds.back()->TakeSnapshot();
   result.snapshot.strategy = scenario.strategies.back();
+  worlds.clear();  // the particles go before the replay is encoded
+  if (replay) result.replay = replay->Encode();
   result.wall_seconds = SecondsSince(start);
   return result;
 }

@@ -11,6 +11,7 @@
 #include "foa/check.h"
 #include "foa/simulation/charts.h"
 #include "foa/simulation/demo.h"
+#include "foa/simulation/replay_page.h"
 #include "foa/simulation/scene_snapshot.h"
 
 namespace foa::simulation {
@@ -199,6 +200,7 @@ OutputFolder DemoOutputs(const DemoResult& result) {
     out.Add("scene." + extension, RenderSceneSnapshot(snapshot, format));
     out.Add("valid_tracks." + extension, RenderLineChart(chart, format));
   }
+  if (!result.replay.empty()) out.Add("replay.html", ReplayHtml(result.replay));
   return out;
 }
 

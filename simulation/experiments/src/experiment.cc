@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -16,6 +18,8 @@
 #include "foa/simulation/charts.h"
 #include "foa/simulation/circle_experiment.h"
 #include "foa/simulation/line_experiment.h"
+#include "foa/simulation/replay_page.h"
+#include "foa/simulation/replay_recorder.h"
 
 namespace foa::simulation {
 namespace {
@@ -180,7 +184,60 @@ std::string ExperimentReport(const ExperimentResult& result) {
   return text + "\n";
 }
 
-OutputFolder ExperimentOutput(const ExperimentResult& result) {
+std::string ExperimentReplay(const ExperimentResult& result) {
+  ReplaySetup setup;
+  setup.kind = result.experiment;
+  setup.title =
+      fmt::format("foa experiment {}: {}, {} targets, {} steps, seed {}", result.experiment,
+                  Title(result.experiment), result.num_targets, result.steps, result.seed);
+  setup.scene = result.scene;
+  setup.region = result.region;
+  for (const StrategyOutcome& strategy : result.strategies) {
+    setup.strategies.push_back(strategy.name);
+  }
+  setup.steps = result.steps;
+  setup.first_step = 0;
+  setup.num_targets = result.num_targets;
+  setup.candidates = false;
+  setup.metric = result.metric;
+  setup.seed = result.seed;
+  ReplayRecorder recorder(std::move(setup),
+                          {.particles_per_target = 0, .candidates_per_target = 0});
+
+  const int steps = recorder.recorded_steps();
+  const int targets = result.num_targets;
+  std::vector<Vec2> positions(targets);
+  for (int step = 0; step < steps; ++step) {
+    for (int target = 0; target < targets; ++target) {
+      positions[target] = result.truth.position(step, target);
+    }
+    recorder.AddTruth(positions);
+  }
+  std::vector<CandidateTrack> tracks;
+  std::vector<std::uint8_t> measured(targets);
+  for (std::size_t s = 0; s < result.strategies.size(); ++s) {
+    const StrategyOutcome& strategy = result.strategies[s];
+    for (int step = 0; step < steps; ++step) {
+      tracks.clear();
+      for (int target = 0; target < targets; ++target) {
+        const TargetStep& record = strategy.record(step, target);
+        positions[target] = record.estimate;
+        measured[target] = record.fallback ? 0 : 1;
+        if (record.pair.tracked()) {
+          tracks.push_back({record.pair.sensor_a, record.pair.sensor_b, target,
+                            std::numeric_limits<double>::quiet_NaN()});
+        }
+      }
+      recorder.AddStep(static_cast<int>(s), {.estimates = positions,
+                                             .tracks = tracks,
+                                             .measured = measured,
+                                             .rmse = std::sqrt(strategy.squared_errors[step])});
+    }
+  }
+  return recorder.Encode();
+}
+
+OutputFolder ExperimentOutput(const ExperimentResult& result, bool replay) {
   OutputFolder folder;
   folder.Add("summary.json", ExperimentJson(result));
 
@@ -215,6 +272,7 @@ OutputFolder ExperimentOutput(const ExperimentResult& result) {
     folder.Add(std::string("errors.") + ImageFormatExtension(format),
                RenderHistograms(histograms, format));
   }
+  if (replay) folder.Add("replay.html", ReplayHtml(ExperimentReplay(result)));
   return folder;
 }
 

@@ -30,7 +30,8 @@ ExperimentResult RunCircleExperiment(const CircleScenario& scenario,
                                  .dt = scenario.dt,
                                  .acceleration_noise = scenario.acceleration_noise,
                                  .max_speed = scenario.max_speed};
-  ExperimentResult result = internal::StartRun("circle", scenario, robots, motion, scenario.speed);
+  ExperimentResult result =
+      internal::StartRun("circle", scenario, robots, motion, scenario.speed, scene, "range-gdop");
 
   const CommonRandomNumbers noise(scenario.seed);
   const auto noise_pair = [&noise](long long step, int stream, int robot) {
@@ -48,7 +49,7 @@ ExperimentResult RunCircleExperiment(const CircleScenario& scenario,
 
   // Every strategy starts from the exact optimum on the starting means.
   const internal::Registries registries = internal::RegistriesOf(choice);
-  const std::unique_ptr<ErrorMetric> metric = registries.metrics.Create("range-gdop");
+  const std::unique_ptr<ErrorMetric> metric = registries.metrics.Create(result.metric);
   const std::vector<SensorPair> optimum =
       internal::AssignPairs(*registries.assigners.Create("exact"), scene, start, *metric);
   const internal::OwnStrategy own[] = {

@@ -79,7 +79,7 @@ ExperimentResult RunLineExperiment(const LineScenario& scenario, const ProgressC
   ExperimentResult result = internal::StartRun(
       "line", scenario, targets,
       {.region = region, .motion = TruthMotion::kRandomWalk, .step_sigma = scenario.step_sigma},
-      0.0);
+      0.0, scene, "stereo-z-over-b");
 
   // Each strategy's estimates; step 0 is assigned on the true starts.
   std::vector<TargetBelief> start(targets);
@@ -87,7 +87,7 @@ ExperimentResult RunLineExperiment(const LineScenario& scenario, const ProgressC
     start[target].mean = result.truth.position(0, target);
   }
   const internal::Registries registries = internal::RegistriesOf(choice);
-  const std::unique_ptr<ErrorMetric> metric = registries.metrics.Create("stereo-z-over-b");
+  const std::unique_ptr<ErrorMetric> metric = registries.metrics.Create(result.metric);
   const auto reassign = [&](const char* assigner) {
     return internal::MakeReassignRule(scene, *metric, registries.assigners.Create(assigner));
   };

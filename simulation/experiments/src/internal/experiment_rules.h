@@ -133,15 +133,20 @@ std::vector<TargetStart> MakeStarts(const std::vector<Vec2>& explicit_starts, in
 
 // What a run of `experiment` on `scenario` (a LineScenario or a
 // CircleScenario) simulates before any strategy tracks it: its source,
-// steps, seed and `num_targets`, and the truth over steps 0 .. steps - 1 —
-// the targets move by `motion` (region included) from MakeStarts(the
-// scenario's starts, ..., speed), all drawn from the scenario's seed.
+// steps, seed and `num_targets`, its `scene`, its `metric`'s name, and the
+// truth over steps 0 .. steps - 1 — the targets move by `motion` (region
+// included) from MakeStarts(the scenario's starts, ..., speed), all drawn
+// from the scenario's seed.
 template <typename Scenario>
 ExperimentResult StartRun(const std::string& experiment, const Scenario& scenario, int num_targets,
-                          const TrajectoryOptions& motion, double speed) {
+                          const TrajectoryOptions& motion, double speed, const Scene& scene,
+                          const std::string& metric) {
   ExperimentResult result;
   result.experiment = experiment;
   result.scenario = scenario.source;
+  result.scene = scene;
+  result.region = motion.region;
+  result.metric = metric;
   result.steps = scenario.steps;
   result.seed = scenario.seed;
   result.num_targets = num_targets;

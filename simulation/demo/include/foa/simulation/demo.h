@@ -70,7 +70,8 @@
 //     filters; cameras and target starts scattered by the scenario file keep
 //     the file's seed (they were drawn when it was parsed).
 //  7. Pictures are drawn by DemoOutputs(), not by RunDemo(), so a benchmark
-//     of RunDemo() times the tracking alone.
+//     of RunDemo() times the tracking alone (without options.replay, which
+//     builds every step's candidates twice).
 #pragma once
 
 #include <cstdint>
@@ -85,6 +86,7 @@
 #include "foa/simulation/output_folder.h"
 #include "foa/simulation/progress.h"
 #include "foa/simulation/region.h"
+#include "foa/simulation/replay_recorder.h"
 #include "foa/simulation/scene_snapshot.h"
 #include "foa/target_belief.h"
 
@@ -119,6 +121,11 @@ struct DemoOptions {
   // Called with (world-steps done, steps x strategies), about a hundred
   // times, possibly from a worker thread, one call at a time; see progress.h.
   ProgressCallback progress;
+  // Record the run for replay.html (replay_recorder.h): every world's steps,
+  // their candidates built a second time (the planner keeps its own), so
+  // the run takes longer by about the builder's and the metric's time.
+  // nullopt: no replay.
+  std::optional<ReplayOptions> replay;
 
   bool IsValid(std::string* why) const;
 };
@@ -194,6 +201,9 @@ struct DemoResult {
   // steps x strategies records, step-major: records[(step - 1) * S + s].
   std::vector<DemoStepRecord> records;
   DemoSnapshot snapshot;
+  // The replay's bytes (ReplayRecorder::Encode), when options.replay asked
+  // for one; else empty.
+  std::string replay;
   double wall_seconds = 0.0;  // the whole RunDemo call
 
   // 100 (mean valid(2-local) - mean valid(greedy)) / mean valid(greedy),
@@ -231,9 +241,10 @@ std::string DemoStepsCsv(const DemoResult& result);
 // assignment time,
 // then the improvement and where the time went.
 std::string DemoTable(const DemoResult& result);
-// steps.csv, summary.json, scene.png/.svg (the snapshot, like Fig. 14 left)
-// and valid_tracks.png/.svg (valid tracks per step per strategy, Fig. 14
-// centre and right).
+// steps.csv, summary.json, scene.png/.svg (the snapshot, like Fig. 14 left),
+// valid_tracks.png/.svg (valid tracks per step per strategy, Fig. 14
+// centre and right) and, when the run recorded one, replay.html
+// (replay_page.h).
 OutputFolder DemoOutputs(const DemoResult& result);
 
 }  // namespace foa::simulation

@@ -60,9 +60,11 @@
 #include "foa/geometry.h"
 #include "foa/io/text_file.h"
 #include "foa/registry.h"
+#include "foa/scene.h"
 #include "foa/simulation/experiment_scenario.h"
 #include "foa/simulation/output_folder.h"
 #include "foa/simulation/progress.h"
+#include "foa/simulation/region.h"
 #include "foa/simulation/trajectory.h"
 
 namespace foa::simulation {
@@ -121,6 +123,9 @@ struct ExperimentResult {
   int steps = 0;
   std::uint64_t seed = 0;
   int num_targets = 0;
+  Scene scene;         // the sensors
+  Region region;       // where the targets move
+  std::string metric;  // what rates the pairs: "stereo-z-over-b" or "range-gdop"
   // The truth the strategies tracked; steps 0 .. steps - 1 are used.
   Trajectories truth{0, 0};
   std::vector<StrategyOutcome> strategies;
@@ -192,8 +197,17 @@ std::string ExperimentReport(const ExperimentResult& result);
 
 // The files of --out: summary.json (ExperimentJson), errors.csv (one row per
 // step and strategy: step, strategy, squared_error, reassignments,
-// fallbacks) and the histograms of the per-step squared errors, one panel
-// per strategy (Figs. 5 and 12), as errors.png and errors.svg.
-OutputFolder ExperimentOutput(const ExperimentResult& result);
+// fallbacks), the histograms of the per-step squared errors, one panel per
+// strategy (Figs. 5 and 12), as errors.png and errors.svg, and, with
+// `replay`, replay.html (ExperimentReplay).
+OutputFolder ExperimentOutput(const ExperimentResult& result, bool replay = true);
+
+// The replay of a run (replay_recorder.h, docs/replay.md): the sensors on
+// their line or circle, and per step and strategy the true positions, the
+// estimates, the pairs (their errors unknown: NaN) and, as "not measured",
+// the fallbacks; no particles and no candidates. Steps from 0; at most the
+// recorder's budget of them (its first 120,000 or so for the line's default
+// sizes).
+std::string ExperimentReplay(const ExperimentResult& result);
 
 }  // namespace foa::simulation
