@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
 # Installs foa's build dependencies from Debian 12 packages. Idempotent: a
 # package that is already installed is skipped, and apt is not touched at all
-# when everything is present. With --fuzz, also clang and libFuzzer, for
-# scripts/fuzz.sh.
+# when everything is present. Options, in any order:
+#   --fuzz        also clang and libFuzzer, for scripts/fuzz.sh;
+#   --no-browser  without Node and Chromium, which only the replay page's
+#                 tests need (tests/replay/): they then fail, naming this
+#                 script.
 set -euo pipefail
 
 packages=(
@@ -14,8 +17,18 @@ packages=(
   libyaml-cpp-dev libcairo2-dev
   python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib
 )
-if [ "${1-}" = "--fuzz" ]; then
-  packages+=(clang-14 libfuzzer-14-dev)
+browser=yes
+for option in "$@"; do
+  case "$option" in
+    --fuzz) packages+=(clang-14 libfuzzer-14-dev) ;;
+    --no-browser) browser=no ;;
+    *) echo "install-deps: unknown option $option (known: --fuzz, --no-browser)" >&2; exit 2 ;;
+  esac
+done
+# The replay page's tests: Node's test runner, and a headless Chromium that
+# they drive through its DevTools pipe (no npm package, no browser download).
+if [ "$browser" = yes ]; then
+  packages+=(nodejs chromium)
 fi
 
 missing=()

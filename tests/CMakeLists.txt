@@ -1,5 +1,5 @@
 # The test suite mirrors the components: core/, filters/, plugins/, io/, apps/,
-# bench/.
+# bench/; replay/ tests the replay page in JavaScript (Node and Chromium).
 add_subdirectory(core)
 add_subdirectory(filters)
 add_subdirectory(plugins)
@@ -7,6 +7,9 @@ add_subdirectory(simulation)
 add_subdirectory(io)
 add_subdirectory(apps)
 add_subdirectory(bench)
+if(TARGET foa_cli)
+  add_subdirectory(replay)
+endif()
 if(FOA_PYTHON_MODULE)
   add_subdirectory(python)
 endif()
