@@ -178,7 +178,8 @@ class Browser {
     }
     if (this.child.exitCode === null) this.child.kill('SIGKILL');
     await this.exited;
-    fs.rmSync(this.profile, {recursive: true, force: true});
+    // Chromium's helper processes may still be writing the profile: retried.
+    fs.rmSync(this.profile, {recursive: true, force: true, maxRetries: 10, retryDelay: 100});
   }
 }
 

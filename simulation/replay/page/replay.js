@@ -99,7 +99,7 @@
         const canvas = document.createElement('canvas');
         root.append(title, canvas);
         holder.append(root);
-        const pane = {root, title, canvas, ctx: canvas.getContext('2d'), layer: document.createElement('canvas'), layerKey: '', w: 1, h: 1};
+        const pane = {root, title, canvas, ctx: canvas.getContext('2d'), w: 1, h: 1};
         attachPointer(pane);
         return pane;
       });
@@ -113,9 +113,6 @@
       if (pane.canvas.width !== width || pane.canvas.height !== height) {
         pane.canvas.width = width;
         pane.canvas.height = height;
-        pane.layer.width = width;
-        pane.layer.height = height;
-        pane.layerKey = '';
       }
       pane.ratio = ratio;
     }
@@ -218,18 +215,33 @@
     return list;
   }
 
+  // Panes of one size share their layer (they share the view): the layers
+  // of the last frame, by what they depend on.
+  let layers = new Map();
+  let layersUsed = new Map();
   function drawLayer(pane) {
     const key = [pane.w, pane.h, pane.ratio, view.cx, view.cy, view.scale, state.wedges].join();
-    if (pane.layerKey === key) return;
-    pane.layerKey = key;
-    const ctx = pane.layer.getContext('2d');
+    const cached = layersUsed.get(key) || layers.get(key);
+    if (cached) {
+      layersUsed.set(key, cached);
+      Object.assign(pane, cached.about);
+      return cached.canvas;
+    }
+    const layer = {canvas: document.createElement('canvas'), about: {}};
+    layer.canvas.width = Math.round(pane.w * pane.ratio);
+    layer.canvas.height = Math.round(pane.h * pane.ratio);
+    layersUsed.set(key, layer);
+    const ctx = layer.canvas.getContext('2d');
     ctx.setTransform(pane.ratio, 0, 0, pane.ratio, 0, 0);
     ctx.fillStyle = colours.background;
     ctx.fillRect(0, 0, pane.w, pane.h);
     drawRegion(ctx, pane);
     const inSight = sensorsInSight(pane);
-    pane.inSight = inSight.length;
-    pane.allWedges = state.wedges === 'all' || (state.wedges === 'auto' && inSight.length <= ALL_WEDGES_SENSORS);
+    const about = layer.about;
+    about.inSight = inSight.length;
+    about.allWedges = state.wedges === 'all' || (state.wedges === 'auto' && inSight.length <= ALL_WEDGES_SENSORS);
+    about.sensorStyle = inSight.length <= MARKER_SENSORS ? 'markers' : 'dots';
+    Object.assign(pane, about);
     const limit = 2 * Math.hypot(pane.w, pane.h);
     if (pane.allWedges) {
       ctx.beginPath();
@@ -245,7 +257,6 @@
     }
     drawOccluders(ctx, pane);
     ctx.fillStyle = colours.sensor;
-    pane.sensorStyle = inSight.length <= MARKER_SENSORS ? 'markers' : 'dots';
     ctx.beginPath();
     for (const i of inSight) {
       const s = sensors[i];
@@ -272,6 +283,7 @@
       ctx.font = '10px system-ui, sans-serif';
       for (const i of inSight) ctx.fillText(String(i), toScreenX(pane, sensors[i].x) + 6, toScreenY(pane, sensors[i].y) - 5);
     }
+    return layer.canvas;
   }
 
   // A 1-2-5 length of about 90 pixels, bottom left, on a white ground.
@@ -313,23 +325,19 @@
     }
     const stride = Math.max(1, Math.ceil(total / PARTICLE_BUDGET));
     ctx.globalAlpha = 0.45;
-    for (let colour = 0; colour < palette.length; ++colour) {
+    byColour(visible, (t) => t).forEach((bucket, colour) => {
+      if (!bucket.length) return;
       ctx.beginPath();
-      let any = false;
-      for (const t of visible) {
-        if (t % palette.length !== colour) continue;
+      for (const t of bucket) {
         const cloud = replay.particles(strategy, index, t);
         for (let p = 0; p < cloud.length; p += 2 * stride) {
           ctx.rect(toScreenX(pane, cloud[p]) - 0.8, toScreenY(pane, cloud[p + 1]) - 0.8, 1.6, 1.6);
           ++counts.particles;
-          any = true;
         }
       }
-      if (any) {
-        ctx.fillStyle = palette[colour];
-        ctx.fill();
-      }
-    }
+      ctx.fillStyle = palette[colour];
+      ctx.fill();
+    });
     ctx.globalAlpha = 1;
   }
 
@@ -337,32 +345,46 @@
     const limit = 2 * Math.hypot(pane.w, pane.h);
     ctx.lineWidth = 1;
     ctx.globalAlpha = 0.55;
-    for (const [t, a, b] of pairs) {
+    byColour(pairs, (pair) => pair[0]).forEach((bucket, colour) => {
       ctx.beginPath();
-      for (const i of [a, b]) {
-        const reach = Number.isFinite(sensors[i].range) ? Math.min(sensors[i].range * view.scale, limit) : limit;
-        if (inView(pane, sensors[i].x, sensors[i].y, reach) && wedgePath(ctx, pane, i, limit)) ++counts.wedges;
+      for (const [, a, b] of bucket) {
+        for (const i of [a, b]) {
+          const reach = Number.isFinite(sensors[i].range) ? Math.min(sensors[i].range * view.scale, limit) : limit;
+          if (inView(pane, sensors[i].x, sensors[i].y, reach) && wedgePath(ctx, pane, i, limit)) ++counts.wedges;
+        }
       }
-      ctx.strokeStyle = colourOf(t);
+      ctx.strokeStyle = palette[colour];
       ctx.stroke();
-    }
+    });
     ctx.globalAlpha = 1;
   }
 
-  function drawPairs(ctx, pane, strategy, pairs, overlaid) {
+  // Items by their target's palette colour: each colour is then one path,
+  // one stroke or fill, however many items (thousands of separate strokes
+  // are what would make a city slow).
+  function byColour(items, targetOf) {
+    const buckets = palette.map(() => []);
+    for (const item of items) buckets[targetOf(item) % palette.length].push(item);
+    return buckets;
+  }
+
+  function drawPairs(ctx, pane, pairs, overlaid) {
     ctx.lineWidth = overlaid ? 1.4 : 1.6;
     ctx.setLineDash(overlaid ? [6, 4] : []);
-    for (const [t, a, b] of pairs) {
-      const [x, y] = replay.truth(state.index, t);
-      const u = toScreenX(pane, x), v = toScreenY(pane, y);
+    byColour(pairs, (pair) => pair[0]).forEach((bucket, colour) => {
+      if (!bucket.length) return;
       ctx.beginPath();
-      for (const i of [a, b]) {
-        ctx.moveTo(toScreenX(pane, sensors[i].x), toScreenY(pane, sensors[i].y));
-        ctx.lineTo(u, v);
+      for (const [t, a, b] of bucket) {
+        const [x, y] = replay.truth(state.index, t);
+        const u = toScreenX(pane, x), v = toScreenY(pane, y);
+        for (const i of [a, b]) {
+          ctx.moveTo(toScreenX(pane, sensors[i].x), toScreenY(pane, sensors[i].y));
+          ctx.lineTo(u, v);
+        }
       }
-      ctx.strokeStyle = colourOf(t);
+      ctx.strokeStyle = palette[colour];
       ctx.stroke();
-    }
+    });
     ctx.setLineDash([]);
   }
 
@@ -391,49 +413,49 @@
     const index = state.index;
     const [primary, overlay] = pane.strategies;
     const radius = numTargets > 300 && view.scale * 4 < 6 ? 2.2 : 4;
+    const shown = [];
     for (let t = 0; t < numTargets; ++t) {
       const [x, y] = replay.truth(index, t);
-      if (!inView(pane, x, y, 12)) continue;
-      const u = toScreenX(pane, x), v = toScreenY(pane, y);
-      const colour = colourOf(t);
+      if (inView(pane, x, y, 12)) shown.push(t);
+    }
+    const at = (point) => [toScreenX(pane, point[0]), toScreenY(pane, point[1])];
+    const ring = (u, v, r) => { ctx.moveTo(u + r, v); ctx.arc(u, v, r, 0, 2 * Math.PI); };
+    byColour(shown, (t) => t).forEach((bucket, colour) => {
+      if (!bucket.length) return;
       // The estimates: a cross (the pane's strategy), a ring (the overlaid one).
-      const [ex, ey] = replay.estimate(primary, index, t);
-      const eu = toScreenX(pane, ex), ev = toScreenY(pane, ey);
-      ctx.strokeStyle = colour;
-      ctx.lineWidth = 1.6;
       ctx.beginPath();
-      ctx.moveTo(eu - radius, ev - radius); ctx.lineTo(eu + radius, ev + radius);
-      ctx.moveTo(eu - radius, ev + radius); ctx.lineTo(eu + radius, ev - radius);
-      if (overlay !== undefined) {
-        const [ox, oy] = replay.estimate(overlay, index, t);
-        const ou = toScreenX(pane, ox), ov = toScreenY(pane, oy);
-        ctx.moveTo(ou + radius, ov);
-        ctx.arc(ou, ov, radius, 0, 2 * Math.PI);
+      for (const t of bucket) {
+        const [u, v] = at(replay.estimate(primary, index, t));
+        ctx.moveTo(u - radius, v - radius); ctx.lineTo(u + radius, v + radius);
+        ctx.moveTo(u - radius, v + radius); ctx.lineTo(u + radius, v - radius);
+        if (overlay !== undefined) ring(...at(replay.estimate(overlay, index, t)), radius);
       }
+      ctx.strokeStyle = palette[colour];
+      ctx.lineWidth = 1.6;
       ctx.stroke();
-      // The truth: a ringed dot.
+      // The truth: a dot, ringed in white.
       ctx.beginPath();
-      ctx.arc(u, v, radius, 0, 2 * Math.PI);
-      ctx.fillStyle = colour;
+      for (const t of bucket) ring(...at(replay.truth(index, t)), radius);
+      ctx.fillStyle = palette[colour];
       ctx.fill();
       ctx.lineWidth = 1.2;
       ctx.strokeStyle = '#ffffff';
       ctx.stroke();
-      // Untracked by the pane's strategy: a red dashed ring.
-      if (replay.status(primary, index, t) !== 'tracked') {
-        ctx.beginPath();
-        ctx.setLineDash([3, 2]);
-        ctx.arc(u, v, radius + 4, 0, 2 * Math.PI);
-        ctx.strokeStyle = '#c62828';
-        ctx.stroke();
-        ctx.setLineDash([]);
-      }
+    });
+    // Untracked by the pane's strategy: a red dashed ring.
+    ctx.beginPath();
+    for (const t of shown) {
+      if (replay.status(primary, index, t) !== 'tracked') ring(...at(replay.truth(index, t)), radius + 4);
     }
+    ctx.setLineDash([3, 2]);
+    ctx.lineWidth = 1.2;
+    ctx.strokeStyle = '#c62828';
+    ctx.stroke();
+    ctx.setLineDash([]);
     const chosen = state.selected >= 0 ? state.selected : state.hovered;
     if (chosen >= 0) {
-      const [x, y] = replay.truth(index, chosen);
       ctx.beginPath();
-      ctx.arc(toScreenX(pane, x), toScreenY(pane, y), radius + 8, 0, 2 * Math.PI);
+      ring(...at(replay.truth(index, chosen)), radius + 8);
       ctx.lineWidth = 2;
       ctx.strokeStyle = colours.ink;
       ctx.stroke();
@@ -441,10 +463,9 @@
   }
 
   function drawPane(pane) {
-    drawLayer(pane);
     const ctx = pane.ctx;
     ctx.setTransform(1, 0, 0, 1, 0, 0);
-    ctx.drawImage(pane.layer, 0, 0);
+    ctx.drawImage(drawLayer(pane), 0, 0);
     ctx.setTransform(pane.ratio, 0, 0, pane.ratio, 0, 0);
     const counts = {particles: 0, wedges: 0};
     pane.drawnPairs = {};
@@ -454,7 +475,7 @@
       const pairs = replay.pairs(strategy, state.index);
       if (tasked) drawTaskedWedges(ctx, pane, pairs, counts);
       if (state.particles) drawParticles(ctx, pane, strategy, counts);
-      drawPairs(ctx, pane, strategy, pairs, k > 0);
+      drawPairs(ctx, pane, pairs, k > 0);
       pane.drawnPairs[strategies[strategy]] = pairs;
     });
     const chosen = state.selected >= 0 ? state.selected : state.hovered;
@@ -671,7 +692,10 @@
   }
 
   function render() {
+    const start = performance.now();
     frameWanted = false;
+    layers = layersUsed;
+    layersUsed = new Map();
     layoutPanes();
     if (!viewSet) {
       show(header.view.low, header.view.high);
@@ -687,6 +711,7 @@
     $('step-label').textContent = 'step ' + replay.stepNumber(state.index) + ' of ' + replay.stepNumber(0) + '\u2013' + replay.stepNumber(replay.steps - 1);
     $('play').textContent = state.playing ? 'pause' : 'play';
     reflect();
+    body.dataset.renderMs = (performance.now() - start).toFixed(1);
   }
 
   function reflect() {
@@ -924,7 +949,7 @@
         action();
       }
     });
-    new ResizeObserver(() => { for (const pane of panes) pane.layerKey = ''; plot.key = ''; requestRender(); })
+    new ResizeObserver(() => { plot.key = ''; requestRender(); })
         .observe(document.querySelector('main'));
     syncControls();
     pendingHash = location.hash;
