@@ -127,6 +127,36 @@ test('a chosen target shows its candidates and why it is untracked', async () =>
   assertQuiet(page, demo);
 });
 
+test('clicking a target chooses it, clicking the plot jumps to a step, play runs to the end', async () => {
+  const {replay} = demo;
+  const index = replay.indexOf(STEP);
+  const page = await openAt(demo, '#step=' + STEP + '&view=fit');
+  const click = async (x, y) => {
+    for (const type of ['mousePressed', 'mouseReleased']) {
+      await page.send('Input.dispatchMouseEvent', {type, x, y, button: 'left', clickCount: 1});
+    }
+  };
+  // Target 0's true position on the first pane, from the box it shows.
+  const view = JSON.parse((await page.dataset()).view);
+  const pane = await page.evaluate('(() => { const r = document.querySelector(".pane canvas").getBoundingClientRect(); return [r.left, r.top, r.width, r.height]; })()');
+  const [x, y] = replay.truth(index, 0);
+  await click(pane[0] + ((x - view[0]) / (view[2] - view[0])) * pane[2],
+              pane[1] + ((view[3] - y) / (view[3] - view[1])) * pane[3]);
+  await page.waitFor('document.body.dataset.selected === "0"');
+  assert.match(await page.evaluate('document.getElementById("info").innerText'), /target 0/);
+  // The plot's middle: the middle step (its axis runs from 48 px to 130 px
+  // short of its right edge).
+  const plot = await page.evaluate('(() => { const r = document.getElementById("plot").getBoundingClientRect(); return [r.left, r.top, r.width, r.height]; })()');
+  await click(plot[0] + 48 + 0.5 * (plot[2] - 48 - 130), plot[1] + plot[3] / 2);
+  const middle = replay.stepNumber(Math.round(0.5 * (replay.steps - 1)));
+  await page.waitFor('document.body.dataset.step === "' + middle + '"');
+  // Playing at 60 steps a second reaches the last step and stops there.
+  await page.setHash('#step=' + replay.stepNumber(0) + '&play=1&speed=60');
+  await page.waitFor('document.body.dataset.step === "' + replay.stepNumber(replay.steps - 1) + '"');
+  await page.waitFor('document.getElementById("play").textContent === "play"');
+  assertQuiet(page, demo);
+});
+
 test('4,000 cameras: dots and no fields of view at fit, markers and wedges close up', async () => {
   const page = await openAt(many, '#step=1&view=fit');
   let data = await page.dataset();
