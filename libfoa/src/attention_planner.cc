@@ -68,7 +68,8 @@ AttentionPlanner::Summary AttentionPlanner::Plan(const Scene& scene,
                                                  std::span<const TargetBelief> beliefs) {
   Summary summary;
   ValidTrackBuilder::Summary built;
-  const CandidateSet candidates = builder_.Build(scene, beliefs, *metric_, &built);
+  summary.candidates = builder_.Build(scene, beliefs, *metric_, &built);
+  const CandidateSet& candidates = summary.candidates;
   summary.num_candidates = candidates.size();
   summary.metric_seconds = built.metric_seconds;
   summary.build_seconds = built.seconds;

@@ -64,7 +64,11 @@ Summary Plan(PyPlanner& self, const Scene& scene, const py::object& beliefs) {
     for (py::handle belief : beliefs) copied.push_back(ToBelief(belief));
   }
   py::gil_scoped_release release;
-  return self.planner->Plan(scene, copied);
+  Summary summary = self.planner->Plan(scene, copied);
+  // PlanSummary does not show the candidates: a list of summaries kept over
+  // a run would hold every step's.
+  summary.candidates = CandidateSet();
+  return summary;
 }
 
 }  // namespace

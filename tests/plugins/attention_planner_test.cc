@@ -84,6 +84,14 @@ TEST(AttentionPlannerTest, PlansAsTheBuilderGreedyAndTheStrategyByHand) {
       const AssignmentResult result = Builtins().assigners.Create(name)->Solve(problem);
 
       EXPECT_EQ(plan.num_candidates, candidates.size());
+      // The summary holds the candidates the assignment's ids index.
+      ASSERT_EQ(plan.candidates.size(), candidates.size());
+      for (int id = 0; id < candidates.size(); ++id) {
+        EXPECT_EQ(plan.candidates[id].sensor_a, candidates[id].sensor_a);
+        EXPECT_EQ(plan.candidates[id].sensor_b, candidates[id].sensor_b);
+        EXPECT_EQ(plan.candidates[id].target, candidates[id].target);
+        EXPECT_EQ(plan.candidates[id].error, candidates[id].error);
+      }
       EXPECT_EQ(plan.warm_start_tracks, greedy.num_tracks);
       EXPECT_EQ(plan.assignment.track_ids, result.track_ids);
       EXPECT_EQ(plan.assignment.total_error, result.total_error);

@@ -84,6 +84,10 @@ class AttentionPlanner {
   };
 
   struct Summary {
+    // The candidate tracks under the threshold that the assigner chose from
+    // (assignment.track_ids are ids in it): for a caller that shows or
+    // checks the choice, at no cost to one that drops it.
+    CandidateSet candidates;
     int num_candidates = 0;
     int warm_start_tracks = 0;  // tracks of the warm start handed to the assigner
     AssignmentResult assignment;

@@ -25,7 +25,6 @@
 #include "foa/plugins/builtins.h"
 #include "foa/simulation/common_random_numbers.h"
 #include "foa/simulation/trajectory.h"
-#include "foa/valid_track_builder.h"
 
 namespace foa::simulation {
 namespace {
@@ -218,10 +217,6 @@ class World {
         bank_(ParticleFilters(scenario, seed), planning.builder.num_threads),
         measurements_(scenario.targets.size()),
         replay_(replay) {
-    if (replay_.recorder != nullptr) {
-      replay_metric_ = metrics.Create(planning.metric);
-      replay_builder_ = ValidTrackBuilder(planning.builder);
-    }
     for (const TargetStart& target : scenario.targets) {
       TargetBelief prior;
       prior.mean = target.position;
@@ -310,7 +305,7 @@ class World {
         << "step " << step << ": an estimate is not finite (squared error " << squared_error << ")";
     squared_error_ += squared_error;
     record.rmse = num_targets() > 0 ? std::sqrt(squared_error / num_targets()) : 0.0;
-    if (replay_.recorder != nullptr) Record(beliefs, plan, reports, record.rmse);
+    if (replay_.recorder != nullptr) Record(plan, reports, record.rmse);
     if (keep_snapshot) {
       snapshot_.step = step;
       for (const CandidateTrack& track : plan.tracks) {
@@ -324,16 +319,8 @@ class World {
   // The step for the replay: the planner's candidates, the posteriors (the
   // estimates, and each filter's particles, copied one at a time) and which
   // targets fused a measurement.
-  // The planner keeps its candidate set to itself, so the replay builds it
-  // again from the same beliefs with the same builder and metric, which
-  // give the same set (ValidTrackBuilder, warning 1): its size is checked.
-  void Record(std::span<const TargetBelief> predicted, const AttentionPlanner::Summary& plan,
-              std::span<const filters::UpdateReport> reports, double rmse) {
-    const CandidateSet candidates =
-        replay_builder_.Build(scenario_.scene, predicted, *replay_metric_);
-    FOA_CHECK(candidates.size() == plan.num_candidates)
-        << "the replay's candidates (" << candidates.size() << ") are not the planner's ("
-        << plan.num_candidates << ")";
+  void Record(const AttentionPlanner::Summary& plan, std::span<const filters::UpdateReport> reports,
+              double rmse) {
     std::vector<Vec2> estimates;
     std::vector<std::uint8_t> measured;
     for (int k = 0; k < num_targets(); ++k) {
@@ -345,7 +332,7 @@ class World {
         {.estimates = estimates,
          .particles = [this](int k) { return bank_.filter(k).belief().particles; },
          .tracks = plan.tracks,
-         .candidates = &candidates,
+         .candidates = &plan.candidates,
          .measured = measured,
          .rmse = rmse});
   }
@@ -362,8 +349,6 @@ class World {
   double squared_error_ = 0.0;
   DemoSnapshot snapshot_;
   ReplaySlot replay_;
-  std::unique_ptr<ErrorMetric> replay_metric_;  // with a replay: the planner's metric
-  ValidTrackBuilder replay_builder_;            // and its builder
 };
 
 }  // namespace
