@@ -96,7 +96,7 @@ class Browser {
       '--no-default-browser-check', '--disable-extensions', '--disable-background-networking',
       '--disable-component-update', '--disable-sync', '--hide-scrollbars', '--mute-audio',
       '--user-data-dir=' + profile, ...extraArguments, 'about:blank',
-    ], {stdio: ['ignore', 'ignore', 'pipe', 'pipe', 'pipe']});
+    ], {stdio: ['ignore', 'ignore', 'pipe', 'pipe', 'pipe'], detached: true});
     const browser = new Browser(child, profile);
     await browser.send('Target.setDiscoverTargets', {discover: false});
     return browser;
@@ -178,7 +178,13 @@ class Browser {
     }
     if (this.child.exitCode === null) this.child.kill('SIGKILL');
     await this.exited;
-    // Chromium's helper processes may still be writing the profile: retried.
+    // Chromium's helper processes (its own process group: detached) may
+    // outlive it and still write the profile: they go first.
+    try {
+      process.kill(-this.child.pid, 'SIGKILL');
+    } catch (error) {
+      // None left.
+    }
     fs.rmSync(this.profile, {recursive: true, force: true, maxRetries: 10, retryDelay: 100});
   }
 }
