@@ -34,7 +34,10 @@ ctest --test-dir build-sanitize --output-on-failure -j"$(nproc)" -E '^python_' "
 # the sanitizers' runtimes must be loaded before anything else (LD_PRELOAD),
 # and leak checking is off there, since CPython leaves most of its own
 # objects to the end of the process. Memory errors and undefined behaviour
-# in the module still end its test.
+# in the module still end its test. test_memory is left out: it measures
+# the process's RSS, which under AddressSanitizer is mostly the quarantine
+# of freed blocks held back to catch a use after free (256 MB).
 LD_PRELOAD="$(g++ -print-file-name=libasan.so) $(g++ -print-file-name=libubsan.so)" \
   ASAN_OPTIONS="detect_leaks=0:abort_on_error=1:strict_string_checks=1" \
-  ctest --test-dir build-sanitize --output-on-failure -j"$(nproc)" -R '^python_' "$@"
+  ctest --test-dir build-sanitize --output-on-failure -j"$(nproc)" -R '^python_' \
+  -E '^python_test_memory$' "$@"
