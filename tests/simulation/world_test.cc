@@ -431,6 +431,12 @@ TEST(YamlReaderTest, SyntaxErrorsAndEmptyDocuments) {
   EXPECT_NE(ErrorOf([] { YamlReader::Parse("a: 1\nb: [2\n", "bad.yaml"); }).find("not valid YAML"),
             std::string::npos);
   EXPECT_EQ(ErrorOf([] { YamlReader::Parse("", "e.yaml"); }), "e.yaml: empty scenario");
+  // A document that starts with a flow indicator, which yaml-cpp would
+  // start again for ever.
+  EXPECT_EQ(ErrorOf([] { YamlReader::Parse(",\n", "c.yaml"); }),
+            "c.yaml:1: not valid YAML: the parser gets no further here");
+  EXPECT_EQ(ErrorOf([] { YamlReader::Parse(std::string(128, ',') + "\n", "c.yaml"); }),
+            "c.yaml:1: not valid YAML: the parser gets no further here");
   // Nesting as deep as yaml-cpp's limit says so, not yaml-cpp's "bad file".
   const std::string deep = "a: " + std::string(2000, '[') + std::string(2000, ']') + "\n";
   EXPECT_EQ(ErrorOf([&] { YamlReader::Parse(deep, "d.yaml"); }),

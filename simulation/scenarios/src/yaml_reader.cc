@@ -30,14 +30,22 @@ std::string Printable(std::string text) {
 }
 
 // Stops a yaml-cpp parse at the first alias (warning 6), reading the text
-// as events, without building its tree.
+// as events, without building its tree. It also stops one that makes no
+// progress: on a document that starts with a flow indicator (",") yaml-cpp
+// 0.7 starts the same empty document again and again, for ever.
 class AliasFinder : public YAML::EventHandler {
  public:
   struct Found {
     int line;
   };
+  struct Stuck {
+    int line;
+  };
   void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { throw Found{mark.line + 1}; }
-  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    if (documents_++ > 0 && mark.pos <= last_start_) throw Stuck{mark.line + 1};
+    last_start_ = mark.pos;
+  }
   void OnDocumentEnd() override {}
   void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
   void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
@@ -48,6 +56,10 @@ class AliasFinder : public YAML::EventHandler {
   void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
                   YAML::EmitterStyle::value) override {}
   void OnMapEnd() override {}
+
+ private:
+  int documents_ = 0;
+  int last_start_ = 0;  // where the last document started, in characters
 };
 
 }  // namespace
@@ -81,6 +93,9 @@ YamlReader YamlReader::Parse(const std::string& text, const std::string& source)
     while (parser.HandleNextDocument(aliases)) {
     }
     root = YAML::Load(text);
+  } catch (const AliasFinder::Stuck& stuck) {
+    throw InputError(source + ":" + std::to_string(stuck.line), "",
+                     "not valid YAML: the parser gets no further here");
   } catch (const AliasFinder::Found& alias) {
     throw InputError(source + ":" + std::to_string(alias.line), "",
                      "aliases (*name) are not allowed in a scenario: write the value out");
