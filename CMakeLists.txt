@@ -12,6 +12,9 @@ option(FOA_BUILD_APPS "Build the foa command line" ${FOA_IS_TOP_LEVEL})
 option(FOA_BUILD_FUZZERS "Build the libFuzzer harnesses" OFF)
 option(FOA_BUILD_PYTHON "Build the Python module (skipped without Python or pybind11)"
        ${FOA_IS_TOP_LEVEL})
+# `foa campaign` across the ranks of an MPI job (simulation/campaigns/);
+# without MPI, or with this off, a campaign runs in one process.
+option(FOA_WITH_MPI "Share campaign cells across MPI ranks when MPI is found" ON)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -35,6 +38,12 @@ find_package(Threads REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FOA_CBC REQUIRED IMPORTED_TARGET cbc)
+find_package(Boost 1.74 REQUIRED)  # Boost.Math, headers only: the campaigns' Student's t
+set(FOA_MPI OFF)  # whether the campaigns use MPI; foaConfig.cmake finds it then
+if(FOA_WITH_MPI)
+  find_package(MPI COMPONENTS CXX)
+  set(FOA_MPI ${MPI_CXX_FOUND})
+endif()
 
 # Test support comes first: each plugin folder declares its own tests.
 if(FOA_BUILD_TESTS)

@@ -10,7 +10,7 @@ target_include_directories(foa_cli_options PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/fo
 target_link_libraries(foa_cli_options PUBLIC foa::io CLI11::CLI11)
 foa_set_warnings(foa_cli_options)
 
-add_executable(foa_cli foa/main.cc foa/bench_commands.cc foa/demo_command.cc
+add_executable(foa_cli foa/main.cc foa/bench_commands.cc foa/campaign_command.cc foa/demo_command.cc
                foa/experiment_command.cc foa/plugin_option.cc foa/progress_bar.cc)
 set_target_properties(foa_cli PROPERTIES OUTPUT_NAME foa)
 target_link_libraries(foa_cli PRIVATE foa_cli_options foa::plugins foa_plugin_loader foa_bench_runs

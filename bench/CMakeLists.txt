@@ -26,6 +26,14 @@ if(FOA_BUILD_BENCHMARKS)
   target_link_libraries(foa_bench PRIVATE foa_bench_runs benchmark::benchmark)
   foa_set_warnings(foa_bench)
 
+  # The campaign machinery against running its cells by hand.
+  add_executable(foa_campaign_bench campaign_bench.cc)
+  target_link_libraries(foa_campaign_bench PRIVATE foa_bench_runs foa::simulation_campaigns
+                        benchmark::benchmark)
+  target_compile_definitions(foa_campaign_bench PRIVATE
+    FOA_CAMPAIGN_FILE="${CMAKE_CURRENT_SOURCE_DIR}/campaign-40.yaml")
+  foa_set_warnings(foa_campaign_bench)
+
   add_executable(foa_make_instance make_instance.cc)
   target_link_libraries(foa_make_instance PRIVATE foa::core)
   foa_set_warnings(foa_make_instance)

@@ -20,6 +20,9 @@
 #                                                 3.5.1 (scenarios, scene_drawing, replay)
 #   experiments    foa::simulation_experiments    the line and circle experiments, 3.2.3
 #                                                 and 3.3.1 (scenarios, charts, replay)
+#   campaigns      foa::simulation_campaigns      many seeded runs of either, in threads and
+#                                                 MPI ranks, with their statistics (demo,
+#                                                 experiments)
 # and foa::simulation, all of them. The chart kit and the world know nothing
 # of each other; nothing but demo and experiments knows foa::plugins.
 find_package(yaml-cpp REQUIRED)
@@ -38,7 +41,8 @@ function(foa_add_simulation_library name)
   foa_set_warnings(foa_simulation_${name})
 endfunction()
 
-set(FOA_SIMULATION_LIBRARIES charts world scene_drawing replay scenarios demo experiments)
+set(FOA_SIMULATION_LIBRARIES charts world scene_drawing replay scenarios demo experiments
+    campaigns)
 foreach(library IN LISTS FOA_SIMULATION_LIBRARIES)
   add_subdirectory(${library})
 endforeach()

@@ -1,5 +1,5 @@
-// foa: the command line — `foa demo`, `foa experiment`, `foa solve`,
-// `foa assigners`, `foa metrics` and `foa bench` (docs/cli.md). This file
+// foa: the command line — `foa demo`, `foa experiment`, `foa campaign`,
+// `foa solve`, `foa assigners`, `foa metrics` and `foa bench` (docs/cli.md). This file
 // wires the commands' flags (the commands themselves are library code:
 // foa::io, foa::simulation) and loads the --plugin libraries.
 //
@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "bench_commands.h"
+#include "campaign_command.h"
 #include "demo_command.h"
 #include "experiment_command.h"
 #include "foa/input_error.h"
@@ -168,6 +169,8 @@ int Run(int argc, char** argv) {
   CLI::App* experiment = nullptr;
   const auto run_experiment =
       AddExperimentCommand(&app, &experiment, metrics, assigners, &plugin_paths);
+  CLI::App* campaign = nullptr;
+  const auto run_campaign = AddCampaignCommand(&app, &campaign, metrics, assigners, &plugin_paths);
   CLI::App* bench = nullptr;
   const auto run_bench = AddBenchCommands(&app, &bench, metrics, assigners);
 
@@ -194,6 +197,8 @@ int Run(int argc, char** argv) {
     output = run_demo(max_input_bytes);
   } else if (experiment->parsed()) {
     output = run_experiment(max_input_bytes);
+  } else if (campaign->parsed()) {
+    output = run_campaign(max_input_bytes);
   } else if (solve->parsed()) {
     if (epsilon_option->count() > 0) {
       SetAssignerParameter("--epsilon", "epsilon", epsilon, &options);

@@ -1,5 +1,5 @@
-# The scenario files: the demo's (demo_scenario.h) and the experiments'
-# (experiment_scenario.h), read through one located YAML reader
+# The scenario files: the demo's (demo_scenario.h), the experiments'
+# (experiment_scenario.h) and the campaigns' (campaign_file.h), read through one located YAML reader
 # (src/internal/yaml_reader.h), with the scattered cameras and targets drawn
 # from the file's seed. Nothing here runs or draws a scenario.
 #
@@ -14,6 +14,7 @@ foa_add_simulation_library(scenarios
   src/demo_scenario.cc
   ${CMAKE_CURRENT_BINARY_DIR}/default_scenario.cc
   src/experiment_scenario.cc
+  src/campaign_file.cc
   src/yaml_reader.cc)
 target_link_libraries(foa_simulation_scenarios
   PUBLIC foa_simulation_world foa::core foa::io foa::filters PRIVATE yaml-cpp)

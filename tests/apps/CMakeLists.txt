@@ -14,7 +14,17 @@ if(TARGET foa_cli)
   foa_use_test_plugins(foa_demo_test)
   foa_add_test(NAME foa_experiment_test SOURCES foa_experiment_test.cc
                LIBS nlohmann_json::nlohmann_json)
-  foreach(test foa_solve_test foa_plugin_test foa_bench_test foa_demo_test foa_experiment_test)
+  # With MPI, mpirun (MPIEXEC_EXECUTABLE, FindMPI's) runs two ranks of foa.
+  foa_add_test(NAME foa_campaign_test SOURCES foa_campaign_test.cc
+               LIBS nlohmann_json::nlohmann_json)
+  if(FOA_MPI)
+    target_compile_definitions(foa_campaign_test PRIVATE FOA_HAVE_MPI=1
+                               FOA_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+  else()
+    target_compile_definitions(foa_campaign_test PRIVATE FOA_HAVE_MPI=0)
+  endif()
+  foreach(test foa_solve_test foa_plugin_test foa_bench_test foa_demo_test foa_experiment_test
+               foa_campaign_test)
     target_compile_definitions(${test} PRIVATE FOA_BINARY="$<TARGET_FILE:foa_cli>")
     add_dependencies(${test} foa_cli)
   endforeach()

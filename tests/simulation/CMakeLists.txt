@@ -20,3 +20,22 @@ foa_add_test(NAME experiment_test SOURCES experiment_test.cc
 foa_add_test(NAME scene_view_test SOURCES scene_view_test.cc LIBS foa::simulation_scene_drawing)
 foa_add_test(NAME replay_test SOURCES replay_test.cc
              LIBS foa::simulation_replay nlohmann_json::nlohmann_json)
+foa_add_test(NAME campaign_file_test SOURCES campaign_file_test.cc
+             LIBS foa::simulation_scenarios)
+target_compile_definitions(campaign_file_test PRIVATE
+  FOA_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/scenarios")
+foa_add_test(NAME campaign_statistics_test SOURCES campaign_statistics_test.cc
+             LIBS foa::simulation_campaigns)
+foa_add_test(NAME campaign_test SOURCES campaign_test.cc
+             LIBS foa::simulation_campaigns nlohmann_json::nlohmann_json)
+# The campaigns as a build without MPI has them (FOA_HAVE_MPI 0), whatever
+# this build found: what a process that mpirun started then does.
+get_target_property(campaign_sources foa_simulation_campaigns SOURCES)
+list(TRANSFORM campaign_sources PREPEND ${FOA_SIMULATION_DIR}/campaigns/)
+foa_add_test(NAME campaign_without_mpi_test SOURCES campaign_without_mpi_test.cc
+             ${campaign_sources}
+             LIBS foa::simulation_scenarios foa::simulation_demo foa::simulation_experiments
+                  foa::simulation_charts Boost::headers nlohmann_json::nlohmann_json)
+target_compile_definitions(campaign_without_mpi_test PRIVATE FOA_HAVE_MPI=0)
+target_include_directories(campaign_without_mpi_test PRIVATE
+  ${FOA_SIMULATION_DIR}/campaigns/include ${FOA_SIMULATION_DIR}/campaigns/src)

@@ -74,7 +74,6 @@ namespace {
 constexpr char kFontFamily[] = "sans-serif";
 constexpr double kTitleFontSize = 15.0;
 constexpr double kLabelFontSize = 12.0;
-constexpr double kTickFontSize = 10.0;
 constexpr double kLegendFontSize = 11.0;
 constexpr double kLegendRowHeight = 18.0;
 

@@ -1,4 +1,5 @@
-// The chart kit's line chart and histograms (charts.h), drawn on a Canvas.
+// The chart kit's line chart, histograms and interval chart (charts.h),
+// drawn on a Canvas.
 #include "foa/simulation/charts.h"
 
 #include <algorithm>
@@ -75,6 +76,30 @@ std::vector<LegendEntry> PanelLegend(const ChartSeries& panel, const PanelCounts
   return entries;
 }
 
+// Draws the path of `values` at x = u(j): a line through consecutive
+// finite values, a dot for one alone between gaps; then strokes it.
+template <typename XOf>
+void StrokeSeries(Canvas& canvas, const Frame& frame, const std::vector<double>& values, XOf u,
+                  const Rgb& colour) {
+  cairo_t* cr = canvas.cr();
+  const auto finite = [&](size_t j) { return j < values.size() && std::isfinite(values[j]); };
+  for (size_t j = 0; j < values.size(); ++j) {
+    if (!finite(j)) continue;
+    const double x = u(j), y = frame.Y(values[j]);
+    if (j > 0 && finite(j - 1)) {
+      cairo_line_to(cr, x, y);
+    } else if (finite(j + 1)) {
+      cairo_move_to(cr, x, y);
+    } else {  // alone between gaps: a dot, stroked with the line below
+      cairo_new_sub_path(cr);
+      cairo_arc(cr, x, y, 1.0, 0.0, kTwoPi);
+    }
+  }
+  canvas.SetColour(colour);
+  cairo_set_line_width(cr, 2.0);
+  cairo_stroke(cr);
+}
+
 }  // namespace
 
 std::string RenderLineChart(const LineChart& chart, ImageFormat format, PictureSize size) {
@@ -89,27 +114,12 @@ std::string RenderLineChart(const LineChart& chart, ImageFormat format, PictureS
   DrawAxes(canvas, frame, NiceTicks(0.0, x_max, MaxIntervals(plot.width)), y_ticks);
   DrawAxisLabels(canvas, plot, chart.x_label, chart.y_label);
 
-  cairo_t* cr = canvas.cr();
   std::vector<LegendEntry> legend;
   for (size_t i = 0; i < chart.series.size(); ++i) {
-    const std::vector<double>& values = chart.series[i].values;
-    const auto finite = [&](size_t j) { return j < values.size() && std::isfinite(values[j]); };
-    for (size_t j = 0; j < values.size(); ++j) {
-      if (!finite(j)) continue;
-      const double u = frame.X(static_cast<double>(j)), v = frame.Y(values[j]);
-      if (j > 0 && finite(j - 1)) {
-        cairo_line_to(cr, u, v);
-      } else if (finite(j + 1)) {
-        cairo_move_to(cr, u, v);
-      } else {  // alone between gaps: a dot, stroked with the line below
-        cairo_new_sub_path(cr);
-        cairo_arc(cr, u, v, 1.0, 0.0, kTwoPi);
-      }
-    }
     const Rgb colour = PaletteColour(static_cast<int>(i));
-    canvas.SetColour(colour);
-    cairo_set_line_width(cr, 2.0);
-    cairo_stroke(cr);
+    StrokeSeries(
+        canvas, frame, chart.series[i].values,
+        [&frame](size_t j) { return frame.X(static_cast<double>(j)); }, colour);
     legend.push_back({chart.series[i].label, colour, Marker::kLine});
   }
   canvas.Title(chart.title);
@@ -169,6 +179,70 @@ std::string RenderHistograms(const Histograms& histograms, ImageFormat format, P
   }
   DrawAxisLabels(canvas, plot, histograms.x_label, "count");
   canvas.Title(histograms.title);
+  return canvas.Finish();
+}
+
+std::string RenderIntervalChart(const IntervalChart& chart, ImageFormat format, PictureSize size) {
+  const size_t categories = chart.categories.size();
+  for (const IntervalSeries& series : chart.series) {
+    FOA_CHECK(series.means.size() == categories && series.lows.size() == categories &&
+              series.highs.size() == categories)
+        << "interval series '" << series.label << "' has not one value per category";
+  }
+  Canvas canvas(format, size);
+  const Rect plot = canvas.PlotRect();
+  std::vector<ChartSeries> ends;
+  for (const IntervalSeries& series : chart.series) {
+    ends.push_back({"", series.means});
+    ends.push_back({"", series.lows});
+    ends.push_back({"", series.highs});
+  }
+  const auto [y_low, y_high] = FiniteRangeWithZero(ends);
+  const Ticks y_ticks = NiceAxis(y_low, y_high, MaxIntervals(plot.height, 60.0));
+  // Category c at x = c, with half a category of margin on either side.
+  const double x_max = std::max<double>(1.0, static_cast<double>(categories));
+  const Frame frame{plot, -0.5, x_max - 0.5, y_ticks.values.front(), y_ticks.values.back()};
+  DrawAxes(canvas, frame, Ticks{1.0, {}}, y_ticks);
+  for (size_t c = 0; c < categories; ++c) {
+    canvas.Text(chart.categories[c], frame.X(static_cast<double>(c)), plot.bottom() + 11,
+                kTickFontSize, 0.5);
+  }
+  DrawAxisLabels(canvas, plot, chart.x_label, chart.y_label);
+
+  cairo_t* cr = canvas.cr();
+  const double spread = std::min(0.3, 0.08 * static_cast<double>(chart.series.size()));
+  std::vector<LegendEntry> legend;
+  for (size_t i = 0; i < chart.series.size(); ++i) {
+    const IntervalSeries& series = chart.series[i];
+    const Rgb colour = PaletteColour(static_cast<int>(i));
+    const double offset =
+        chart.series.size() < 2
+            ? 0.0
+            : spread * (static_cast<double>(i) / (chart.series.size() - 1.0) - 0.5);
+    const auto u = [&](size_t c) { return frame.X(static_cast<double>(c) + offset); };
+    for (size_t c = 0; c < categories; ++c) {
+      if (!std::isfinite(series.lows[c]) || !std::isfinite(series.highs[c])) continue;
+      const double x = u(c), top = frame.Y(series.highs[c]), bottom = frame.Y(series.lows[c]);
+      cairo_move_to(cr, x, top);
+      cairo_line_to(cr, x, bottom);
+      cairo_move_to(cr, x - 4.0, top);
+      cairo_line_to(cr, x + 4.0, top);
+      cairo_move_to(cr, x - 4.0, bottom);
+      cairo_line_to(cr, x + 4.0, bottom);
+    }
+    canvas.SetColour(colour);
+    cairo_set_line_width(cr, 1.5);
+    cairo_stroke(cr);
+    StrokeSeries(canvas, frame, series.means, u, colour);
+    for (size_t c = 0; c < categories; ++c) {
+      if (std::isfinite(series.means[c])) {
+        DrawMarker(canvas, Marker::kDot, u(c), frame.Y(series.means[c]), 3.5, colour);
+      }
+    }
+    legend.push_back({series.label, colour, Marker::kDot});
+  }
+  canvas.Title(chart.title);
+  DrawLegend(canvas, LegendLeft(plot), plot.top + 8, legend);
   return canvas.Finish();
 }
 

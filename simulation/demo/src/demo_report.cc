@@ -10,6 +10,7 @@
 
 #include "foa/check.h"
 #include "foa/simulation/charts.h"
+#include "foa/simulation/csv_field.h"
 #include "foa/simulation/demo.h"
 #include "foa/simulation/replay_page.h"
 #include "foa/simulation/scene_snapshot.h"
@@ -32,14 +33,6 @@ std::string Format(const char* format, Args... args) {
 double Checked(double value, const char* what) {
   FOA_CHECK(!std::isnan(value)) << what << " is NaN";
   return value;
-}
-
-// An RFC 4180 field: quoted when it holds a comma, a quote or a line break.
-std::string CsvField(const std::string& text) {
-  if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
-  std::string quoted = "\"";
-  for (char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return quoted + "\"";
 }
 
 nlohmann::ordered_json OptionalNumber(const std::optional<double>& value) {

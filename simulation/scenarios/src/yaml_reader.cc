@@ -147,24 +147,31 @@ std::vector<YamlReader> YamlReader::Elements() const {
   return elements;
 }
 
-void YamlReader::RejectUnknownKeys(std::initializer_list<std::string_view> known) const {
+std::vector<YamlReader::Entry> YamlReader::Entries() const {
   if (!node_.IsMap()) Fail("must be a map of fields");
-  std::vector<std::string> seen;
+  std::vector<Entry> entries;
   for (const auto& entry : node_) {
     const std::string key = entry.first.Scalar();
-    const YamlReader at(entry.first, source_, path_ + "/" + Printable(key),
-                        LineOf(entry.first, line_));
+    const YamlReader at_key(entry.first, source_, path_ + "/" + Printable(key),
+                            LineOf(entry.first, line_));
     // yaml-cpp keeps the first of two equal keys; a repeat is a mistake.
-    for (const std::string& earlier : seen) {
-      if (earlier == key) at.Fail("field '" + Printable(key) + "' is given twice");
+    for (const Entry& earlier : entries) {
+      if (earlier.key == key) at_key.Fail("field '" + Printable(key) + "' is given twice");
     }
-    seen.push_back(key);
+    const YamlReader value(entry.second, source_, at_key.path_, LineOf(entry.second, at_key.line_));
+    entries.push_back({key, at_key, value});
+  }
+  return entries;
+}
+
+void YamlReader::RejectUnknownKeys(std::initializer_list<std::string_view> known) const {
+  for (const Entry& entry : Entries()) {
     bool found = false;
-    for (std::string_view name : known) found = found || name == key;
+    for (std::string_view name : known) found = found || name == entry.key;
     if (found) continue;
     std::string names;
     for (std::string_view name : known) names += (names.empty() ? "" : ", ") + std::string(name);
-    at.Fail("unknown field '" + Printable(key) + "' (known: " + names + ")");
+    entry.at_key.Fail("unknown field '" + Printable(entry.key) + "' (known: " + names + ")");
   }
 }
 

@@ -61,6 +61,7 @@ class YamlReader {
   const std::string& path() const { return path_; }
   int line() const;
 
+  bool IsMap() const { return node_.IsMap(); }
   bool Has(std::string_view key) const;
   // A required key of this map: absent → "missing field '<key>'".
   YamlReader Child(std::string_view key) const;
@@ -68,6 +69,10 @@ class YamlReader {
   std::optional<YamlReader> Find(std::string_view key) const;
   // The elements of a sequence (this node must be one).
   std::vector<YamlReader> Elements() const;
+  // A map's entries in the file's order: the key (a reader at the key, for
+  // errors about it) and its value. A repeated key is an error.
+  struct Entry;
+  std::vector<Entry> Entries() const;
   // Every key of this map must be in `known`; otherwise the error names the
   // unknown key and lists the known ones.
   void RejectUnknownKeys(std::initializer_list<std::string_view> known) const;
@@ -99,6 +104,12 @@ class YamlReader {
   std::string source_;
   std::string path_;
   int line_;  // 1-based; of the parent map for a missing key
+};
+
+struct YamlReader::Entry {
+  std::string key;
+  YamlReader at_key;
+  YamlReader value;
 };
 
 }  // namespace foa::simulation::internal

@@ -56,6 +56,8 @@ inline constexpr double kPlotTop = 44.0;
 inline constexpr double kPlotBottom = 52.0;
 inline constexpr double kFullLayoutWidth = 600.0;
 inline constexpr double kFullLayoutHeight = 450.0;
+// Tick labels, 11 px below the plot (x) or 5 px left of it (y).
+inline constexpr double kTickFontSize = 10.0;
 
 // Axis ticks: `step` is 1, 2 or 5 times a power of ten; `values` are its
 // multiples, ascending.

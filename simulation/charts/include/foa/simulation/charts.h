@@ -1,9 +1,11 @@
-// The chart kit's two charts, drawn with cairo into PNG or SVG bytes (not
+// The chart kit's three charts, drawn with cairo into PNG or SVG bytes (not
 // files: an OutputFolder writes them once the run has succeeded):
 //  * a line chart of per-step series, e.g. valid tracks over time for each
 //    strategy (the paper's Fig. 14, centre and right);
 //  * histograms of per-strategy samples, one panel per strategy on a common
-//    axis (the paper's Figs. 5 and 12).
+//    axis (the paper's Figs. 5 and 12);
+//  * an interval chart: means with their confidence intervals against the
+//    values of a campaign's grid axis, one line per strategy.
 //
 //   foa::simulation::LineChart chart;
 //   chart.title = "Valid tracks per step";
@@ -72,5 +74,29 @@ struct Histograms {
 
 std::string RenderHistograms(const Histograms& histograms, ImageFormat format,
                              PictureSize size = {});
+
+// x is categorical: the categories equally spaced, labelled below, in
+// order. Each series draws its means as dots joined by a line and each
+// [low, high] as a bar with caps, a series a little to the side of the one
+// before so that bars do not hide each other. y spans 1-2-5 ticks over 0
+// and every finite mean and end. A NaN mean is left out (the line breaks
+// there), a NaN end leaves the bar out.
+struct IntervalSeries {
+  std::string label;
+  std::vector<double> means;  // one per category
+  std::vector<double> lows;
+  std::vector<double> highs;
+};
+
+struct IntervalChart {
+  std::string title;
+  std::string x_label;
+  std::string y_label;
+  std::vector<std::string> categories;
+  std::vector<IntervalSeries> series;  // each of categories.size() values
+};
+
+std::string RenderIntervalChart(const IntervalChart& chart, ImageFormat format,
+                                PictureSize size = {});
 
 }  // namespace foa::simulation

@@ -1,0 +1,381 @@
+// Running a campaign (campaign.h): one cell, its file, and the queue that
+// shares the cells among threads and MPI ranks.
+#include <algorithm>
+#include <chrono>
+#include <exception>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "foa/assigner.h"
+#include "foa/check.h"
+#include "foa/input_error.h"
+#include "foa/io/text_file.h"
+#include "foa/plugins/builtins.h"
+#include "foa/simulation/campaign.h"
+#include "foa/simulation/circle_experiment.h"
+#include "foa/simulation/demo.h"
+#include "foa/simulation/experiment_scenario.h"
+#include "foa/simulation/line_experiment.h"
+#include "internal/mpi_world.h"
+
+namespace foa::simulation {
+
+const bool kBuiltWithMpi = FOA_HAVE_MPI;
+
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+std::vector<double> DemoFigures(const DemoStrategySummary& s) {
+  return {s.mean_valid_tracks,
+          s.mean_greedy_tracks,
+          s.mean_candidates,
+          s.rmse,
+          static_cast<double>(s.untracked_target_steps),
+          static_cast<double>(s.weight_collapses),
+          static_cast<double>(s.reassignments)};
+}
+
+std::vector<double> ExperimentFigures(const StrategyOutcome& s) {
+  return {s.statistics.mean, s.statistics.variance, static_cast<double>(s.reassignments),
+          static_cast<double>(s.fallbacks)};
+}
+
+// The cell's run, filling `result` (which throws for the cell's failure).
+void RunCell(const CampaignFile& campaign, long long cell, const CampaignRegistries& registries,
+             CellResult& result) {
+  const std::string text = campaign.CellScenarioText(cell);
+  const std::string source = "cell " + std::to_string(cell);
+  const MetricRegistry* metrics =
+      registries.metrics != nullptr ? registries.metrics : &plugins::Builtins().metrics;
+  const AssignerRegistry* assigners =
+      registries.assigners != nullptr ? registries.assigners : &plugins::Builtins().assigners;
+  if (campaign.base == CampaignBase::kDemo) {
+    DemoScenario scenario = ParseDemoScenario(text, source);
+    if (!campaign.strategies.empty()) {
+      scenario.strategies = campaign.strategies;
+      scenario.strategy_lines.clear();
+    }
+    DemoOptions options;
+    options.metrics = metrics;
+    options.assigners = assigners;
+    const DemoResult run = RunDemo(scenario, options);
+    for (const DemoStrategySummary& strategy : run.strategies) {
+      result.strategies.push_back(strategy.name);
+      result.figures.push_back(DemoFigures(strategy));
+    }
+    return;
+  }
+  const StrategyChoice choice{campaign.strategies, assigners, metrics, 0.0};
+  const ExperimentResult run =
+      campaign.base == CampaignBase::kLine
+          ? RunLineExperiment(ParseLineScenario(text, source), {}, choice)
+          : RunCircleExperiment(ParseCircleScenario(text, source), {}, choice);
+  for (const StrategyOutcome& strategy : run.strategies) {
+    result.strategies.push_back(strategy.name);
+    result.figures.push_back(ExperimentFigures(strategy));
+  }
+}
+
+std::string CellFileName(long long cell) {
+  std::string digits = std::to_string(cell);
+  return std::string(digits.size() < 7 ? 7 - digits.size() : 0, '0') + digits + ".json";
+}
+
+// Rank 0's queue: the cells to run, and every result, each written to its
+// file as it arrives.
+class CellQueue {
+ public:
+  CellQueue(const CampaignFile& campaign, const CampaignOptions& options,
+            std::vector<std::optional<CellResult>> known)
+      : campaign_(campaign),
+        options_(options),
+        cells_dir_((fs::path(options.out_directory) / "cells").string()),
+        results_(std::move(known)) {
+    std::error_code error;
+    fs::create_directories(cells_dir_, error);
+    if (error) {
+      throw InputError(cells_dir_, "", "cannot create the cells' directory: " + error.message());
+    }
+    for (long long cell = 0; cell < static_cast<long long>(results_.size()); ++cell) {
+      if (results_[static_cast<std::size_t>(cell)]) {
+        ++done_;
+      } else {
+        todo_.push_back(cell);
+      }
+    }
+    resumed_ = done_;
+    std::reverse(todo_.begin(), todo_.end());  // taken from the back, in cell order
+  }
+
+  long long resumed() const { return resumed_; }
+
+  std::optional<long long> Next() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (todo_.empty()) return std::nullopt;
+    const long long cell = todo_.back();
+    todo_.pop_back();
+    return cell;
+  }
+
+  // Keeps the result as its file holds it (parsed back from `json`), so
+  // that a result is the same whether it was run now or resumed.
+  void Finish(const std::string& json) {
+    CellResult result = ParseCellResultJson(campaign_, json, "a worker's result");
+    io::WriteTextFileAtomically((fs::path(cells_dir_) / CellFileName(result.cell)).string(),
+                                json + "\n");
+    std::lock_guard<std::mutex> lock(mutex_);
+    FOA_CHECK(!results_[static_cast<std::size_t>(result.cell)])
+        << "cell " << result.cell << " finished twice";
+    results_[static_cast<std::size_t>(result.cell)] = std::move(result);
+    ++done_;
+    if (options_.progress) options_.progress(done_, static_cast<long long>(results_.size()));
+  }
+
+  std::vector<CellResult> TakeResults() {
+    std::vector<CellResult> cells;
+    cells.reserve(results_.size());
+    for (std::optional<CellResult>& result : results_) {
+      FOA_CHECK(result.has_value()) << "a cell was never run";
+      cells.push_back(std::move(*result));
+    }
+    return cells;
+  }
+
+ private:
+  const CampaignFile& campaign_;
+  const CampaignOptions& options_;
+  std::string cells_dir_;
+  std::mutex mutex_;
+  std::vector<long long> todo_;
+  std::vector<std::optional<CellResult>> results_;
+  long long done_ = 0;
+  long long resumed_ = 0;
+};
+
+// The results already in <out>/cells, by cell; refuses another campaign's,
+// and, without `resume`, any.
+std::vector<std::optional<CellResult>> ReadKnownCells(const CampaignFile& campaign,
+                                                      const CampaignOptions& options) {
+  std::vector<std::optional<CellResult>> known(static_cast<std::size_t>(campaign.num_cells()));
+  OutputFolder::CheckDirectory(options.out_directory);
+  const fs::path cells_dir = fs::path(options.out_directory) / "cells";
+  std::error_code error;
+  if (!fs::is_directory(cells_dir, error)) return known;
+  for (const fs::directory_entry& entry : fs::directory_iterator(cells_dir)) {
+    const std::string name = entry.path().filename().string();
+    if (name.empty() || name[0] == '.' || entry.path().extension() != ".json") continue;
+    if (!options.resume) {
+      throw InputError("command line", "--out",
+                       options.out_directory +
+                           " holds a campaign's cells already: add --resume to go on with it, or "
+                           "choose another --out");
+    }
+    CellResult result = ParseCellResultJson(campaign, io::ReadTextFile(entry.path().string()),
+                                            entry.path().string());
+    if (CellFileName(result.cell) != name) {
+      throw InputError(entry.path().string(), "/cell",
+                       "holds cell " + std::to_string(result.cell) + ", not its name's");
+    }
+    known[static_cast<std::size_t>(result.cell)] = std::move(result);
+  }
+  return known;
+}
+
+void CheckStrategies(const CampaignFile& campaign, const CampaignRegistries& registries) {
+  const AssignerRegistry& assigners =
+      registries.assigners != nullptr ? *registries.assigners : plugins::Builtins().assigners;
+  const bool experiment_own_ok = campaign.base != CampaignBase::kDemo;
+  for (std::size_t i = 0; i < campaign.strategies.size(); ++i) {
+    const std::string& name = campaign.strategies[i];
+    const bool own =
+        experiment_own_ok && (name == "static" || name == "line-2approx" || name == "circle-1.42");
+    if (!own && !assigners.Contains(name)) {
+      throw InputError(campaign.source, "/strategies/" + std::to_string(i),
+                       "unknown strategy '" + name + "' (see `foa assigners`)");
+    }
+  }
+}
+
+// Workers of this process: each runs a cell, hands its JSON on, and asks
+// for the next, until `next` has no more. The first exception of a worker
+// (a cell file that cannot be written) stops the others from taking more,
+// and is rethrown once they have finished.
+void RunWorkers(int threads, const CampaignFile& campaign, const CampaignRegistries& registries,
+                const std::function<std::optional<long long>(const std::string*)>& next) {
+  std::mutex mutex;
+  std::exception_ptr failure;
+  const auto work = [&] {
+    try {
+      std::string finished;
+      for (std::optional<long long> cell = next(nullptr); cell; cell = next(&finished)) {
+        {
+          std::lock_guard<std::mutex> lock(mutex);
+          if (failure) return;
+        }
+        finished = CellResultJson(campaign, RunCampaignCell(campaign, *cell, registries));
+      }
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(mutex);
+      if (!failure) failure = std::current_exception();
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int i = 1; i < threads; ++i) pool.emplace_back(work);
+  work();
+  for (std::thread& thread : pool) thread.join();
+  if (failure) std::rethrow_exception(failure);
+}
+
+}  // namespace
+
+const std::vector<std::string>& CampaignFigures(CampaignBase base) {
+  static const std::vector<std::string> kDemo = {
+      "mean_valid_tracks",      "mean_greedy_tracks", "mean_candidates", "rmse",
+      "untracked_target_steps", "weight_collapses",   "reassignments"};
+  static const std::vector<std::string> kExperiment = {"mse", "variance", "reassignments",
+                                                       "fallbacks"};
+  return base == CampaignBase::kDemo ? kDemo : kExperiment;
+}
+
+CellResult RunCampaignCell(const CampaignFile& campaign, long long cell,
+                           const CampaignRegistries& registries) {
+  FOA_CHECK(cell >= 0 && cell < campaign.num_cells()) << "no cell " << cell;
+  CellResult result;
+  result.cell = cell;
+  result.values = campaign.CellValues(cell);
+  const Clock::time_point start = Clock::now();
+  try {
+    RunCell(campaign, cell, registries, result);
+  } catch (const InputError& error) {
+    result.error = (error.location().empty() ? "" : error.location() + ": ") + error.message();
+  } catch (const std::exception& error) {
+    result.error = error.what();
+  }
+  if (!result.error.empty()) {
+    result.strategies.clear();
+    result.figures.clear();
+  }
+  result.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  return result;
+}
+
+std::string CellResultJson(const CampaignFile& campaign, const CellResult& result) {
+  nlohmann::ordered_json json;
+  json["campaign"] = campaign.Fingerprint();
+  json["cell"] = result.cell;
+  json["values"] = result.values;
+  json["error"] =
+      result.error.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json(result.error);
+  json["strategies"] = result.strategies;
+  json["figures"] = result.figures;
+  json["seconds"] = result.seconds;
+  return json.dump();
+}
+
+CellResult ParseCellResultJson(const CampaignFile& campaign, const std::string& text,
+                               const std::string& source) {
+  CellResult result;
+  try {
+    const nlohmann::json json = nlohmann::json::parse(text);
+    if (json.at("campaign").get<std::string>() != campaign.Fingerprint()) {
+      throw InputError(source, "/campaign",
+                       "is another campaign's result (a different file, base scenario, grid or "
+                       "strategies): choose another --out");
+    }
+    result.cell = json.at("cell").get<long long>();
+    if (result.cell < 0 || result.cell >= campaign.num_cells()) {
+      throw InputError(source, "/cell", "no such cell: " + std::to_string(result.cell));
+    }
+    result.values = json.at("values").get<std::vector<std::string>>();
+    if (result.values != campaign.CellValues(result.cell)) {
+      throw InputError(source, "/values", "are not the values of its cell");
+    }
+    if (!json.at("error").is_null()) result.error = json.at("error").get<std::string>();
+    result.strategies = json.at("strategies").get<std::vector<std::string>>();
+    result.figures = json.at("figures").get<std::vector<std::vector<double>>>();
+    result.seconds = json.at("seconds").get<double>();
+  } catch (const nlohmann::json::exception& error) {
+    throw InputError(source, "", std::string("not a campaign cell's result: ") + error.what());
+  }
+  const std::size_t figures = CampaignFigures(campaign.base).size();
+  bool shaped = result.figures.size() == result.strategies.size() &&
+                (result.error.empty() || result.strategies.empty());
+  for (const std::vector<double>& row : result.figures) shaped = shaped && row.size() == figures;
+  if (!shaped) throw InputError(source, "/figures", "do not match its strategies and figures");
+  return result;
+}
+
+CampaignResult RunCampaign(const CampaignFile& campaign, const CampaignOptions& options) {
+  if (options.num_threads < 1 || options.num_threads > kMaxThreads) {
+    throw InputError("command line", "--threads",
+                     "must be in [1, " + std::to_string(kMaxThreads) + "], got " +
+                         std::to_string(options.num_threads));
+  }
+  const Clock::time_point start = Clock::now();
+  const std::unique_ptr<internal::MpiWorld> world = internal::MpiWorld::JoinIfLaunched();
+  CampaignResult result;
+  result.processes = world ? world->size() : 1;
+  const int rank = world ? world->rank() : RankFromLauncher().rank;
+  if (rank != 0) {
+    result.gathered = false;
+    if (!world || !world->BroadcastFromRoot(false)) return result;
+    RunWorkers(options.num_threads, campaign, options.registries,
+               [&world](const std::string* finished) { return world->NextCell(finished); });
+    return result;
+  }
+
+  // Rank 0: its checks first, and the other ranks stop when they fail.
+  std::optional<CellQueue> queue;
+  try {
+    CheckStrategies(campaign, options.registries);
+    std::vector<std::optional<CellResult>> known = ReadKnownCells(campaign, options);
+    queue.emplace(campaign, options, std::move(known));
+  } catch (...) {
+    if (world) world->BroadcastFromRoot(false);
+    throw;
+  }
+  if (world) world->BroadcastFromRoot(true);
+  const auto local_next = [&queue](const std::string* finished) {
+    if (finished != nullptr) queue->Finish(*finished);
+    return queue->Next();
+  };
+  if (world) {
+    // This thread is the one that calls MPI; the workers only the queue.
+    std::exception_ptr failure;
+    std::thread workers([&] {
+      try {
+        RunWorkers(options.num_threads, campaign, options.registries, local_next);
+      } catch (...) {
+        failure = std::current_exception();
+      }
+    });
+    try {
+      world->ServeCells([&queue] { return queue->Next(); },
+                        [&queue](const std::string& json) { queue->Finish(json); },
+                        options.num_threads);
+    } catch (const std::exception& error) {
+      // The other ranks wait on this one: end them all.
+      world->Abort(error.what());
+    }
+    workers.join();
+    if (failure) std::rethrow_exception(failure);
+  } else {
+    RunWorkers(options.num_threads, campaign, options.registries, local_next);
+  }
+  result.resumed = queue->resumed();
+  result.cells = queue->TakeResults();
+  for (const CellResult& cell : result.cells) result.failed += !cell.error.empty();
+  result.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  return result;
+}
+
+}  // namespace foa::simulation
