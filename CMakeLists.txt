@@ -39,7 +39,7 @@ find_package(nlohmann_json 3.11 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FOA_CBC REQUIRED IMPORTED_TARGET cbc)
 find_package(Boost 1.74 REQUIRED)  # Boost.Math, headers only: the campaigns' Student's t
-set(FOA_MPI OFF)  # whether the campaigns use MPI; foaConfig.cmake finds it then
+set(FOA_MPI OFF)  # whether the campaigns have their MPI module (simulation/campaigns/)
 if(FOA_WITH_MPI)
   find_package(MPI COMPONENTS CXX)
   set(FOA_MPI ${MPI_CXX_FOUND})

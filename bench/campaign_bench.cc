@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <string>
 
+#include "foa/logger.h"
 #include "foa/simulation/campaign.h"
 #include "foa/simulation/campaign_file.h"
 #include "foa/simulation/demo.h"
@@ -31,8 +32,10 @@ void BM_CellsByHand(benchmark::State& state) {
     for (long long cell = 0; cell < campaign.num_cells(); ++cell) {
       foa::simulation::DemoScenario scenario =
           foa::simulation::ParseDemoScenario(campaign.CellScenarioText(cell), "cell");
-      scenario.strategies = campaign.strategies;
-      scenario.strategy_lines.clear();
+      if (!campaign.strategies.empty()) {
+        scenario.strategies = campaign.strategies;
+        scenario.strategy_lines.clear();
+      }
       benchmark::DoNotOptimize(foa::simulation::RunDemo(scenario));
     }
   }
@@ -68,6 +71,8 @@ int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::AddCustomContext("processor", foa::bench::ProcessorModel());
+  // The filters' warnings (particles re-spread) would interleave the table.
+  foa::logger()->set_level(spdlog::level::err);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return 0;

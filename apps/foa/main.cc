@@ -7,6 +7,7 @@
 // stderr ("file: /json/pointer: what is wrong") and no output file written;
 // 1 on an internal error (a broken invariant), also one line.
 #include <glog/logging.h>
+#include <malloc.h>
 
 #include <CLI/CLI.hpp>
 #include <cstdint>
@@ -235,6 +236,16 @@ int Run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // glibc gives the free memory at the top of a thread's heap back to the
+  // system once 128 KiB are free, and the thread faults it in again at its
+  // next allocation. The demo's worlds on two threads, each building and
+  // solving a program every step, spent a tenth of their time in those page
+  // faults, and as much as a third more in their assigners depending on
+  // where the allocator's heaps happened to fall (docs/PERFORMANCE.md, "The
+  // demo's tracking loop"). Keeping up to 256 MiB free per heap, and
+  // growing heaps 16 MiB at a time, removes both.
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);
+  mallopt(M_TOP_PAD, 16 << 20);
   try {
     return Run(argc, argv);
   } catch (const foa::InputError& error) {

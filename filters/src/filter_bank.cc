@@ -76,9 +76,14 @@ std::vector<UpdateReport> FilterBank::Update(
 }
 
 std::vector<TargetBelief> FilterBank::Beliefs() const {
-  std::vector<TargetBelief> beliefs(filters_.size());
-  ForEachTarget([&](int k) { beliefs[k] = filters_[k]->belief(); });
+  std::vector<TargetBelief> beliefs;
+  WriteBeliefs(beliefs);
   return beliefs;
+}
+
+void FilterBank::WriteBeliefs(std::vector<TargetBelief>& beliefs) const {
+  beliefs.resize(filters_.size());
+  ForEachTarget([&](int k) { filters_[k]->WriteBelief(beliefs[k]); });
 }
 
 void FilterBank::ForEachTarget(const std::function<void(int)>& task) const {

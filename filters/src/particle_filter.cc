@@ -175,14 +175,14 @@ double ParticleFilter<Motion>::Weigh(std::span<const Measurement> measurements,
   if (max >= kDirectExponentFloor) {
     *effective_sample_size = CombineBlockSums(block_sum, block_sum_of_squares, &sum);
   } else {
-    *effective_sample_size = Exponentiate(posterior_, max, &weights_, &sum);
+    *effective_sample_size = Exponentiate(posterior_, max, weights_, &sum);
   }
   return max;
 }
 
 template <MotionModel Motion>
 double ParticleFilter<Motion>::Exponentiate(const std::vector<double>& log_weights,
-                                            double max_log_weight, std::vector<double>* weights,
+                                            double max_log_weight, std::span<double> weights,
                                             double* sum) const {
   std::vector<double> block_sum(num_blocks());
   std::vector<double> block_sum_of_squares(num_blocks());
@@ -190,7 +190,7 @@ double ParticleFilter<Motion>::Exponentiate(const std::vector<double>& log_weigh
     const int begin = block * kBlockSize;
     const int count = std::min(options_.num_particles, begin + kBlockSize) - begin;
     const internal::BlockSums sums = internal::ExponentiateBlock(
-        log_weights.data() + begin, max_log_weight, count, weights->data() + begin);
+        log_weights.data() + begin, max_log_weight, count, weights.data() + begin);
     block_sum[block] = sums.sum;
     block_sum_of_squares[block] = sums.sum_of_squares;
   });
@@ -201,7 +201,7 @@ template <MotionModel Motion>
 std::vector<double> ParticleFilter<Motion>::weights() const {
   std::vector<double> w(options_.num_particles);
   double sum = 0.0;
-  Exponentiate(log_weights_, 0.0, &w, &sum);  // the log-weights' maximum is 0
+  Exponentiate(log_weights_, 0.0, w, &sum);  // the log-weights' maximum is 0
   for (double& value : w) value /= sum;
   return w;
 }
@@ -248,19 +248,28 @@ typename ParticleFilter<Motion>::StateMatrix ParticleFilter<Motion>::covariance(
 
 template <MotionModel Motion>
 TargetBelief ParticleFilter<Motion>::belief() const {
-  // One pass of exp() for the moments and the belief's weights alike.
-  const std::vector<double> w = weights();
+  TargetBelief belief;
+  WriteBelief(belief);
+  return belief;
+}
+
+template <MotionModel Motion>
+void ParticleFilter<Motion>::WriteBelief(TargetBelief& out) const {
+  // One pass of exp() for the moments and the belief's weights alike, into
+  // the belief's own storage (resize() keeps it when n is unchanged).
+  const int n = options_.num_particles;
+  out.weights.resize(n);
+  const std::span<double> w(out.weights.data(), static_cast<std::size_t>(n));
+  double sum = 0.0;
+  Exponentiate(log_weights_, 0.0, w, &sum);  // the log-weights' maximum is 0
+  out.weights /= sum;
   State m;
   StateMatrix c;
   Moments(w, &m, &c);
-  TargetBelief belief;
-  belief.mean = m.template head<2>();
-  belief.covariance = c.template topLeftCorner<2, 2>();
-  const int n = options_.num_particles;
-  belief.particles.resize(2, n);
-  for (int i = 0; i < n; ++i) belief.particles.col(i) = Vec2(state_[0][i], state_[1][i]);
-  belief.weights = Eigen::Map<const Eigen::VectorXd>(w.data(), n);
-  return belief;
+  out.mean = m.template head<2>();
+  out.covariance = c.template topLeftCorner<2, 2>();
+  out.particles.resize(2, n);
+  for (int i = 0; i < n; ++i) out.particles.col(i) = Vec2(state_[0][i], state_[1][i]);
 }
 
 template <MotionModel Motion>

@@ -104,6 +104,32 @@ TEST(FilterBankTest, EveryKindStepsLikeItsFilterAloneForAnyThreadCount) {
   }
 }
 
+TEST(FilterBankTest, WrittenBeliefsAreTheBeliefsInTheSameStorage) {
+  for (const FilterOptions& options : {Particles(), FilterOptions{}}) {
+    FilterBank bank(options, 2);
+    for (int k = 0; k < 3; ++k) bank.Add(Prior(10.0 * k, 30.0));
+    std::vector<TargetBelief> kept;
+    bank.WriteBeliefs(kept);
+    ASSERT_EQ(kept.size(), 3u);
+    const double* storage = kept[1].particles.data();
+    for (int step = 0; step < 3; ++step) {
+      bank.Predict(1.0);
+      bank.Update(std::vector<std::vector<Measurement>>{Bearings(Vec2(1, 31)), {}, {}});
+      bank.WriteBeliefs(kept);
+      const std::vector<TargetBelief> fresh = bank.Beliefs();
+      for (int k = 0; k < 3; ++k) {
+        EXPECT_EQ(kept[k].mean, fresh[k].mean);
+        EXPECT_EQ(kept[k].covariance, fresh[k].covariance);
+        EXPECT_EQ(kept[k].particles, fresh[k].particles);
+        EXPECT_EQ(kept[k].weights, fresh[k].weights);
+      }
+      // The particle filter's cloud is refilled where it was, not allocated
+      // again (the Kalman filters have none: null throughout).
+      EXPECT_EQ(kept[1].particles.data(), storage);
+    }
+  }
+}
+
 TEST(FilterBankTest, ARandomWalkMovesByItsTargetsOdometry) {
   // The random walk's prediction, by hand: mean + u, covariance + 0.1 I + U.
   FilterOptions walk;  // extended Kalman over a random walk

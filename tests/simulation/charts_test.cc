@@ -70,6 +70,43 @@ TEST(NiceTicksTest, DegenerateSpansBecomeUnitSpans) {
   EXPECT_LE(NiceTicks(1e16, 1e16 + 2, 8).values.size(), 1001u);
 }
 
+// ---- Interval chart ----
+//
+// Two categories over x in [-0.5, 1.5]: u = 64 + 666 (c + 0.5) / 2, so 230.5
+// and 563.5, pixel centres, where a 1.5 px bar covers its column fully. y:
+// NiceAxis(0, 8, 10) = [0, 8] by 1, v = 44 + 604 (8 - y) / 8.
+double IntervalV(double y) { return 44.0 + 604.0 * (8.0 - y) / 8.0; }
+
+TEST(IntervalChartTest, BarsSpanTheirIntervalsAtTheirCategories) {
+  IntervalChart chart{"tracks", "threshold", "tracks", {"0.3", "1"}, {}};
+  chart.series.push_back({"greedy", {2, 4}, {1, 3}, {3, 8}});
+  const DecodedPng image(RenderIntervalChart(chart, ImageFormat::kPng));
+  ASSERT_TRUE(image.ok());
+  const Rgb colour = PaletteColour(0);
+  EXPECT_TRUE(HasColour(image, 230.5, IntervalV(1.5), colour));  // inside [1, 3]
+  EXPECT_TRUE(HasColour(image, 230.5, IntervalV(0.5), kBackgroundColour));
+  EXPECT_TRUE(HasColour(image, 230.5, IntervalV(3.5), kBackgroundColour));
+  EXPECT_TRUE(HasColour(image, 563.5, IntervalV(6.5), colour));  // inside [3, 8]
+  EXPECT_TRUE(HasColour(image, 563.5, IntervalV(2.5), kBackgroundColour));
+  EXPECT_TRUE(HasColour(image, 230.5, IntervalV(2), colour));  // the mean's dot
+}
+
+TEST(IntervalChartTest, AnUndefinedIntervalLeavesTheDotAlone) {
+  IntervalChart chart{"tracks", "threshold", "tracks", {"0.3", "1"}, {}};
+  chart.series.push_back({"greedy", {2, 4}, {kNan, 3}, {kNan, 8}});
+  const DecodedPng image(RenderIntervalChart(chart, ImageFormat::kPng));
+  ASSERT_TRUE(image.ok());
+  EXPECT_TRUE(HasColour(image, 230.5, IntervalV(2), PaletteColour(0)));
+  EXPECT_TRUE(HasColour(image, 230.5, IntervalV(1.5), kBackgroundColour));
+  EXPECT_TRUE(HasColour(image, 563.5, IntervalV(6.5), PaletteColour(0)));
+}
+
+TEST(IntervalChartTest, ASeriesOfTheWrongLengthIsAProgrammingError) {
+  IntervalChart chart{"tracks", "threshold", "tracks", {"0.3", "1"}, {}};
+  chart.series.push_back({"greedy", {2}, {1}, {3}});
+  EXPECT_THROW(RenderIntervalChart(chart, ImageFormat::kPng), InvariantError);
+}
+
 // ---- Line chart ----
 //
 // "flat" is 2.5 with gaps, "falling" is 9 - step over 10 steps. x spans

@@ -27,11 +27,18 @@ std::string Shortest(double value) {
   return std::string(text, end);
 }
 
-// A grid value in JSON: a number when the YAML text is one, else a string.
+// A grid value in JSON: an integer or a number when the YAML text is one
+// ("20", "0.3"), else a string.
 nlohmann::ordered_json ValueJson(const std::string& text) {
+  const char* end_of_text = text.data() + text.size();
+  long long integer = 0;
+  if (const auto [end, error] = std::from_chars(text.data(), end_of_text, integer);
+      error == std::errc() && end == end_of_text) {
+    return integer;
+  }
   double number = 0.0;
-  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), number);
-  if (error == std::errc() && end == text.data() + text.size() && std::isfinite(number)) {
+  const auto [end, error] = std::from_chars(text.data(), end_of_text, number);
+  if (error == std::errc() && end == end_of_text && std::isfinite(number)) {
     return number;
   }
   return text;

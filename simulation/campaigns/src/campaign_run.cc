@@ -26,9 +26,6 @@
 #include "internal/mpi_world.h"
 
 namespace foa::simulation {
-
-const bool kBuiltWithMpi = FOA_HAVE_MPI;
-
 namespace {
 
 namespace fs = std::filesystem;
@@ -190,15 +187,14 @@ std::vector<std::optional<CellResult>> ReadKnownCells(const CampaignFile& campai
   return known;
 }
 
+// Every strategy is an assigner's name, or an experiment's own `static`.
 void CheckStrategies(const CampaignFile& campaign, const CampaignRegistries& registries) {
   const AssignerRegistry& assigners =
       registries.assigners != nullptr ? *registries.assigners : plugins::Builtins().assigners;
-  const bool experiment_own_ok = campaign.base != CampaignBase::kDemo;
   for (std::size_t i = 0; i < campaign.strategies.size(); ++i) {
     const std::string& name = campaign.strategies[i];
-    const bool own =
-        experiment_own_ok && (name == "static" || name == "line-2approx" || name == "circle-1.42");
-    if (!own && !assigners.Contains(name)) {
+    if (campaign.base != CampaignBase::kDemo && name == "static") continue;
+    if (!assigners.Contains(name)) {
       throw InputError(campaign.source, "/strategies/" + std::to_string(i),
                        "unknown strategy '" + name + "' (see `foa assigners`)");
     }

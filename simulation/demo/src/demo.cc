@@ -239,7 +239,8 @@ class World {
     //    the metric reads.
     Clock::time_point start = Clock::now();
     bank_.Predict(scenario_.motion.dt);
-    const std::vector<TargetBelief> beliefs = bank_.Beliefs();
+    bank_.WriteBeliefs(beliefs_);
+    const std::vector<TargetBelief>& beliefs = beliefs_;
     record.seconds.filter = SecondsSince(start);
 
     // 2-3. The plan: the valid tracks (pairs that see the estimate, error
@@ -345,6 +346,7 @@ class World {
   std::string strategy_location_;  // "/strategies/<i>", for errors
   filters::FilterBank bank_;
   std::vector<std::vector<filters::Measurement>> measurements_;
+  std::vector<TargetBelief> beliefs_;            // the step's, kept so their storage is reused
   std::vector<CandidateTrack> previous_tracks_;  // the last step's assignment
   double squared_error_ = 0.0;
   DemoSnapshot snapshot_;

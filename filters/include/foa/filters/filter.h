@@ -91,6 +91,12 @@ class Filter {
   // a particle filter also fills the weighted particles.
   virtual TargetBelief belief() const = 0;
 
+  // belief() written into `out`, reusing its storage: a particle filter
+  // whose particle count is unchanged allocates nothing, so a loop that
+  // keeps its beliefs does not ask the allocator for the particles of every
+  // target at every step.
+  virtual void WriteBelief(TargetBelief& out) const { out = belief(); }
+
   // belief().mean without building the belief (a particle filter's
   // belief() copies its particles): the position estimate, m.
   virtual Vec2 PositionMean() const = 0;

@@ -77,6 +77,10 @@ class FilterBank {
 
   // Every filter's belief, by position: the planner's input.
   std::vector<TargetBelief> Beliefs() const;
+  // The same into `beliefs` (resized to size()), reusing each belief's
+  // storage (Filter::WriteBelief): a loop that keeps one vector allocates
+  // no particles after its first step.
+  void WriteBeliefs(std::vector<TargetBelief>& beliefs) const;
 
  private:
   // task(k) for every position on the pool; the first exception a task

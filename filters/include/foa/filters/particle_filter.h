@@ -124,6 +124,7 @@ class ParticleFilter final : public Filter {
   void Predict(double dt, const ControlInput& control) override;
   UpdateReport Update(std::span<const Measurement> measurements) override;
   TargetBelief belief() const override;
+  void WriteBelief(TargetBelief& out) const override;
   Vec2 PositionMean() const override { return mean().template head<2>(); }
 
   // Weighted mean and covariance of the full state, O(N) (warning 1).
@@ -155,7 +156,7 @@ class ParticleFilter final : public Filter {
   // weights[i] = exp(log_weights[i] - max_log_weight), their sum into *sum;
   // returns the effective sample size.
   double Exponentiate(const std::vector<double>& log_weights, double max_log_weight,
-                      std::vector<double>* weights, double* sum) const;
+                      std::span<double> weights, double* sum) const;
   // Mean and covariance of the state under the normalised `weights` (either
   // output may be null).
   void Moments(std::span<const double> weights, State* mean, StateMatrix* covariance) const;

@@ -5,56 +5,54 @@
 // before its next request. Only the thread that joined calls MPI on rank 0;
 // on the other ranks every call is under one mutex (MPI_THREAD_SERIALIZED).
 //
-// Waiting is by MPI_Iprobe and a sleep of a millisecond, not a blocking
-// receive: Open MPI's blocking calls spin, and a spinning rank 0 would take
-// a core from the workers.
+// The Open MPI side is a module of its own, libfoa_campaign_mpi.so
+// (mpi_module.cc), which JoinIfLaunched() loads only when a launcher started
+// this process as one of several ranks. So `foa` and every program linking
+// foa::simulation never load libmpi otherwise: loading it (and hwloc and
+// udev with it) slows unrelated multithreaded code, e.g. the demo's
+// assigners on two threads by about a third (docs/PERFORMANCE.md,
+// "Campaigns").
 #pragma once
 
 #include <functional>
 #include <memory>
-#include <mutex>
 #include <optional>
 #include <string>
-
-#include "foa/simulation/campaign.h"
 
 namespace foa::simulation::internal {
 
 class MpiWorld {
  public:
   // The job's world when a launcher started this process with more than one
-  // rank and the build has MPI; else null.
+  // rank and the build has MPI; else null. Throws foa::InputError when the
+  // module cannot be loaded, std::runtime_error when MPI cannot start.
   static std::unique_ptr<MpiWorld> JoinIfLaunched();
-  ~MpiWorld();  // MPI_Finalize
-  MpiWorld(const MpiWorld&) = delete;
-  MpiWorld& operator=(const MpiWorld&) = delete;
+  virtual ~MpiWorld() = default;  // MPI_Finalize
 
-  int rank() const { return rank_; }
-  int size() const { return size_; }
+  virtual int rank() const = 0;
+  virtual int size() const = 0;
 
   // Rank 0's `ok` on every rank (a collective call).
-  bool BroadcastFromRoot(bool ok);
+  virtual bool BroadcastFromRoot(bool ok) = 0;
 
   // Rank 0: answers the other ranks' requests from `next` and hands their
   // results to `finish` until each of their `workers_per_rank` workers has
   // been told there is no more.
-  void ServeCells(const std::function<std::optional<long long>()>& next,
-                  const std::function<void(const std::string&)>& finish, int workers_per_rank);
+  virtual void ServeCells(const std::function<std::optional<long long>()>& next,
+                          const std::function<void(const std::string&)>& finish,
+                          int workers_per_rank) = 0;
 
   // Ends every rank of the job (MPI_Abort), after `why` on stderr: for a
   // failure of rank 0 while other ranks wait on it.
-  [[noreturn]] void Abort(const std::string& why);
+  [[noreturn]] virtual void Abort(const std::string& why) = 0;
 
   // Ranks > 0, from any thread: sends `finished` (a cell's JSON) when
   // given, then asks for the next cell; nullopt: no more.
-  std::optional<long long> NextCell(const std::string* finished);
-
- private:
-  MpiWorld(int rank, int size) : rank_(rank), size_(size) {}
-
-  int rank_;
-  int size_;
-  std::mutex mutex_;  // ranks > 0: one exchange at a time
+  virtual std::optional<long long> NextCell(const std::string* finished) = 0;
 };
 
 }  // namespace foa::simulation::internal
+
+// The module's one entry point: MPI_Init_thread and the world, owned by the
+// caller; throws std::runtime_error when MPI cannot start as needed.
+extern "C" foa::simulation::internal::MpiWorld* foa_campaign_mpi_join();
