@@ -3,7 +3,10 @@
 // and RunDemo'd in a loop — against RunCampaign with one and two threads,
 // its cell files and its outputs (cells.csv, summary.json, the plots)
 // written. The ratio of the first two is the overhead; the speed-up across
-// processes is scripts/bench-campaign.sh's.
+// processes is scripts/bench-campaign.sh's. One run each: this machine's
+// noise needs repetitions, interleaved (docs/PERFORMANCE.md):
+//   build/bin/foa_campaign_bench --benchmark_repetitions=5 \
+//       --benchmark_enable_random_interleaving=true
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
@@ -41,7 +44,7 @@ void BM_CellsByHand(benchmark::State& state) {
   }
   state.counters["cells"] = static_cast<double>(campaign.num_cells());
 }
-BENCHMARK(BM_CellsByHand)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(3);
+BENCHMARK(BM_CellsByHand)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
 
 void BM_Campaign(benchmark::State& state) {
   const foa::simulation::CampaignFile& campaign = Campaign();
@@ -63,7 +66,7 @@ BENCHMARK(BM_Campaign)
     ->ArgName("threads")
     ->Unit(benchmark::kSecond)
     ->UseRealTime()
-    ->Iterations(3);
+    ->Iterations(1);
 
 }  // namespace
 

@@ -237,13 +237,15 @@ int Run(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   // glibc gives the free memory at the top of a thread's heap back to the
-  // system once 128 KiB are free, and the thread faults it in again at its
-  // next allocation. The demo's worlds on two threads, each building and
-  // solving a program every step, spent a tenth of their time in those page
-  // faults, and as much as a third more in their assigners depending on
-  // where the allocator's heaps happened to fall (docs/PERFORMANCE.md, "The
-  // demo's tracking loop"). Keeping up to 256 MiB free per heap, and
-  // growing heaps 16 MiB at a time, removes both.
+  // system once 128 KiB are free, and maps each block above its mmap
+  // threshold afresh; either way the next step faults the pages in again.
+  // The demo's worlds on two threads, each building and solving a program
+  // every step, spent a tenth of their time in those page faults, and as
+  // much as a third more in their assigners depending on where the heaps
+  // happened to fall (docs/PERFORMANCE.md, "Campaigns"). Blocks up to 32
+  // MiB (glibc's largest threshold) come from the heaps, which keep up to
+  // 256 MiB free and grow 16 MiB at a time.
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
   mallopt(M_TRIM_THRESHOLD, 256 << 20);
   mallopt(M_TOP_PAD, 16 << 20);
   try {

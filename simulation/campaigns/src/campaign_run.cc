@@ -123,6 +123,12 @@ class CellQueue {
     return cell;
   }
 
+  // Hands out no more cells.
+  void Close() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    todo_.clear();
+  }
+
   // Keeps the result as its file holds it (parsed back from `json`), so
   // that a result is the same whether it was run now or resumed.
   void Finish(const std::string& json) {
@@ -317,35 +323,38 @@ CampaignResult RunCampaign(const CampaignFile& campaign, const CampaignOptions& 
                          std::to_string(options.num_threads));
   }
   const Clock::time_point start = Clock::now();
-  const std::unique_ptr<internal::MpiWorld> world = internal::MpiWorld::JoinIfLaunched();
   CampaignResult result;
-  result.processes = world ? world->size() : 1;
-  const int rank = world ? world->rank() : RankFromLauncher().rank;
-  if (rank != 0) {
+  if (RankFromLauncher().rank != 0) {
     result.gathered = false;
+    const std::unique_ptr<internal::MpiWorld> world = internal::MpiWorld::JoinIfLaunched();
     if (!world || !world->BroadcastFromRoot(false)) return result;
+    result.processes = world->size();
     RunWorkers(options.num_threads, campaign, options.registries,
                [&world](const std::string* finished) { return world->NextCell(finished); });
     return result;
   }
 
-  // Rank 0: its checks first, and the other ranks stop when they fail.
+  // Rank 0: its checks first; when they fail the other ranks are told to
+  // stop.
   std::optional<CellQueue> queue;
   try {
     CheckStrategies(campaign, options.registries);
     std::vector<std::optional<CellResult>> known = ReadKnownCells(campaign, options);
     queue.emplace(campaign, options, std::move(known));
   } catch (...) {
-    if (world) world->BroadcastFromRoot(false);
+    if (const auto world = internal::MpiWorld::JoinIfLaunched()) world->BroadcastFromRoot(false);
     throw;
   }
-  if (world) world->BroadcastFromRoot(true);
   const auto local_next = [&queue](const std::string* finished) {
     if (finished != nullptr) queue->Finish(*finished);
     return queue->Next();
   };
-  if (world) {
-    // This thread is the one that calls MPI; the workers only the queue.
+  if (RankFromLauncher().size <= 1) {
+    RunWorkers(options.num_threads, campaign, options.registries, local_next);
+  } else {
+    // Its own workers start at once, while this thread joins the MPI job
+    // (MPI_Init takes about 0.3 s) and then serves the other ranks; only
+    // this thread calls MPI.
     std::exception_ptr failure;
     std::thread workers([&] {
       try {
@@ -354,18 +363,28 @@ CampaignResult RunCampaign(const CampaignFile& campaign, const CampaignOptions& 
         failure = std::current_exception();
       }
     });
+    std::unique_ptr<internal::MpiWorld> world;
     try {
-      world->ServeCells([&queue] { return queue->Next(); },
-                        [&queue](const std::string& json) { queue->Finish(json); },
-                        options.num_threads);
-    } catch (const std::exception& error) {
-      // The other ranks wait on this one: end them all.
-      world->Abort(error.what());
+      world = internal::MpiWorld::JoinIfLaunched();
+    } catch (...) {
+      queue->Close();  // the workers take no more cells
+      workers.join();
+      throw;
+    }
+    if (world) {
+      result.processes = world->size();
+      world->BroadcastFromRoot(true);
+      try {
+        world->ServeCells([&queue] { return queue->Next(); },
+                          [&queue](const std::string& json) { queue->Finish(json); },
+                          options.num_threads);
+      } catch (const std::exception& error) {
+        // The other ranks wait on this one: end them all.
+        world->Abort(error.what());
+      }
     }
     workers.join();
     if (failure) std::rethrow_exception(failure);
-  } else {
-    RunWorkers(options.num_threads, campaign, options.registries, local_next);
   }
   result.resumed = queue->resumed();
   result.cells = queue->TakeResults();

@@ -28,7 +28,9 @@
 //     another campaign's or, without `resume`, any campaign's cell files;
 //     an unknown strategy) come before any cell runs.
 //  2. MPI: a process joins its job's world when `mpirun` (or another PMI
-//     launcher) started it and foa was built with MPI (kBuiltWithMpi);
+//     launcher) started it and foa was built with MPI (kBuiltWithMpi),
+//     through the module libfoa_campaign_mpi.so, opened then only (from
+//     the build tree, the install's lib folder, or $FOA_MPI_MODULE).
 //     RunCampaign initializes MPI and finalizes it, so a process runs one
 //     campaign across ranks. Every rank must run the same campaign with the
 //     same options. A rank that dies ends the job (mpirun's rule): the cells
