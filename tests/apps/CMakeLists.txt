@@ -17,6 +17,7 @@ if(TARGET foa_cli)
   # With MPI, mpirun (MPIEXEC_EXECUTABLE, FindMPI's) runs two ranks of foa.
   foa_add_test(NAME foa_campaign_test SOURCES foa_campaign_test.cc
                LIBS nlohmann_json::nlohmann_json)
+  foa_use_test_plugins(foa_campaign_test)
   if(FOA_MPI)
     target_compile_definitions(foa_campaign_test PRIVATE FOA_HAVE_MPI=1
                                FOA_MPIEXEC="${MPIEXEC_EXECUTABLE}")

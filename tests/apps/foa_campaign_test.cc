@@ -139,5 +139,21 @@ TEST_F(FoaCampaignTest, AFailingCellIsReportedAndTheOthersComplete) {
   EXPECT_NE(ReadAll(PathOf("out/cells.csv")).find("\"/threshold: must be"), std::string::npos);
 }
 
+TEST_F(FoaCampaignTest, APluginsStrategyRunsInEveryCell) {
+  // The test plugin's "nothing" tracks no target; greedy, beside it, does.
+  const std::string campaign =
+      Write("c.yaml",
+            "base: demo\nstrategies: [greedy, nothing]\ngrid:\n  steps: [5]\n"
+            "  filter.particles: [50]\n  seed: {from: 1, count: 2}\n");
+  ExpectBadInput({"campaign", campaign, "--out", PathOf("out")}, campaign, "/strategies/1",
+                 "unknown strategy 'nothing'");
+  const Outcome outcome = Run({"campaign", campaign, "--out", PathOf("out"), "--plugin",
+                               FOA_ASSIGNER_ONLY_PLUGIN, "--json"});
+  ASSERT_EQ(outcome.exit_code, 0) << outcome.err;
+  const nlohmann::json tracks = outcome.Json()["points"][0]["strategies"];
+  EXPECT_EQ(tracks["nothing"]["mean_valid_tracks"]["mean"], 0.0);
+  EXPECT_GT(tracks["greedy"]["mean_valid_tracks"]["mean"].get<double>(), 0.0);
+}
+
 }  // namespace
 }  // namespace foa::cli_testing

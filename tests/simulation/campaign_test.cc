@@ -7,11 +7,16 @@
 
 #include <cmath>
 #include <filesystem>
+#include <memory>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "foa/assigner.h"
 #include "foa/input_error.h"
+#include "foa/plugins/builtins.h"
+#include "foa/registry.h"
 #include "foa/simulation/campaign_statistics.h"
 #include "foa/simulation/demo.h"
 #include "foa/simulation/demo_scenario.h"
@@ -184,6 +189,46 @@ TEST(RunCampaign, AnUnknownStrategyFailsBeforeAnyCell) {
               "c.yaml: /strategies/1: unknown strategy 'no-such' (see `foa assigners`)");
   }
   EXPECT_FALSE(fs::exists(scratch.path() / "out"));
+}
+
+// An assigner that throws, as a broken plugin might.
+class ThrowingAssigner : public Assigner {
+ public:
+  AssignerTraits traits() const override {
+    AssignerTraits traits;
+    traits.supports_max_tracks = true;
+    traits.summary = "throws (test)";
+    return traits;
+  }
+
+ protected:
+  std::vector<int> Assign(const AssignmentProblem&, AssignmentResult*) const override {
+    throw std::runtime_error("the plugin broke");
+  }
+};
+
+TEST(RunCampaign, AStrategyThatThrowsFailsItsCellsAndTheCampaignEnds) {
+  MetricRegistry metrics;
+  AssignerRegistry assigners;
+  plugins::RegisterBuiltins(metrics, assigners);
+  assigners.Register("throws", "throws (test)", {},
+                     [](const Parameters&, std::string*) -> std::unique_ptr<Assigner> {
+                       return std::make_unique<ThrowingAssigner>();
+                     });
+  const test_support::ScratchDirectory scratch;
+  const CampaignFile campaign = Parse(
+      "base: demo\nstrategies: [greedy, throws]\ngrid:\n  steps: [3]\n"
+      "  filter.particles: [50]\n  seed: {from: 1, count: 2}\n");
+  CampaignOptions options;
+  options.out_directory = (scratch.path() / "out").string();
+  options.num_threads = 2;
+  options.registries = {&metrics, &assigners};
+  const CampaignResult result = RunCampaign(campaign, options);
+  ASSERT_EQ(result.cells.size(), 2u);
+  EXPECT_EQ(result.failed, 2);
+  for (const CellResult& cell : result.cells) {
+    EXPECT_NE(cell.error.find("the plugin broke"), std::string::npos) << cell.error;
+  }
 }
 
 // Hand-made results of a 2 x 3 line campaign, so the summary can be

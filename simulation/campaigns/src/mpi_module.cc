@@ -36,6 +36,11 @@ MPI_Status AwaitMessage(int source, int tag) {
 class OpenMpiWorld final : public MpiWorld {
  public:
   OpenMpiWorld() {
+    // Open MPI tries UCX first, whose probing of network devices takes 0.2
+    // of MPI_Init's 0.3 s here; a campaign's messages are a cell number and
+    // a cell's JSON, which its ob1 layer (shared memory, TCP) carries as
+    // well. A choice made with `mpirun --mca pml ...` or OMPI_MCA_pml stays.
+    setenv("OMPI_MCA_pml", "ob1", /*overwrite=*/0);
     int provided = 0;
     MPI_Init_thread(nullptr, nullptr, MPI_THREAD_SERIALIZED, &provided);
     if (provided < MPI_THREAD_SERIALIZED) {
