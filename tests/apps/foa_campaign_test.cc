@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 #include <thread>
@@ -61,8 +62,21 @@ TEST_F(FoaCampaignTest, OneProcessTwoThreadsAndTwoRanksWriteTheSame) {
   // Tests run as root, which mpirun refuses unless told.
   setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 1);
   setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
+  // Open MPI unloads its components in MPI_Finalize and leaves allocations
+  // of theirs that LeakSanitizer (scripts/test-sanitizers.sh) can name no
+  // module of, so no suppression can match them: the ranks run without
+  // leak checks, memory errors still end them, and the runs above check
+  // the same campaign code for leaks. Without sanitizers this is unread.
+  const char* asan = std::getenv("ASAN_OPTIONS");
+  const std::string asan_options = asan != nullptr ? asan : "";
+  setenv("ASAN_OPTIONS", (asan_options + ":detect_leaks=0").c_str(), 1);
   const Outcome ranks = Run({"campaign", campaign, "--out", PathOf("ranks"), "--json"},
                             {FOA_MPIEXEC, "-n", "2", "--oversubscribe"});
+  if (asan != nullptr) {
+    setenv("ASAN_OPTIONS", asan_options.c_str(), 1);
+  } else {
+    unsetenv("ASAN_OPTIONS");
+  }
   ASSERT_EQ(ranks.exit_code, 0) << ranks.err;
   EXPECT_EQ(Outputs("one"), Outputs("ranks"));
   EXPECT_EQ(ranks.out, ReadAll(PathOf("one/summary.json")));
