@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Times `foa campaign` on a campaign (default bench/campaign-40.yaml, 40
-# cells of the default demo) three ways, back to back on this machine: one process, one thread;
-# one process, --threads 2; and mpirun -n 2, one thread a rank. Prints the
+# cells of the default demo) three ways, interleaved on this machine: one
+# process, one thread; one process, --threads 2; and mpirun -n 2, one
+# thread a rank. Prints the
 # processor, each wall time (the best of RUNS, default 3), the speed-ups
 # over one process, and checks that the three summaries are the same. The
 # machinery's overhead over running the cells by hand is foa_campaign_bench's
@@ -21,25 +22,26 @@ trap 'rm -rf "$scratch"' EXIT
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 
 echo "processor: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2- | sed 's/^ *//'), $(nproc) cores"
-# best_of NAME COMMAND...: the least wall time of `runs` runs, in seconds.
-best_of() {
-  local name=$1 best="" start end seconds
+# time_run NAME COMMAND...: one run's wall time, in seconds.
+time_run() {
+  local name=$1 start end
   shift
-  for ((run = 0; run < runs; ++run)); do
-    rm -rf "$scratch/$name"
-    start=$(date +%s.%N)
-    "$@" --out "$scratch/$name" --json > "$scratch/$name.json"
-    end=$(date +%s.%N)
-    seconds=$(awk -v a="$start" -v b="$end" 'BEGIN { printf "%.3f", b - a }')
-    if [ -z "$best" ] || awk -v s="$seconds" -v b="$best" 'BEGIN { exit !(s < b) }'; then
-      best=$seconds
-    fi
-  done
-  echo "$best"
+  rm -rf "$scratch/$name"
+  start=$(date +%s.%N)
+  "$@" --out "$scratch/$name" --json > "$scratch/$name.json"
+  end=$(date +%s.%N)
+  awk -v a="$start" -v b="$end" 'BEGIN { printf "%.3f", b - a }'
 }
-one=$(best_of one "$foa" campaign "$campaign")
-threads=$(best_of threads "$foa" campaign "$campaign" --threads 2)
-ranks=$(best_of ranks mpirun -n 2 --oversubscribe "$foa" campaign "$campaign")
+# min A B: the smaller.
+min() { awk -v a="$1" -v b="$2" 'BEGIN { print (a == "" || b < a) ? b : a }'; }
+# The three ways interleaved, run after run, so that a slow minute of this
+# shared machine slows all three; the best run of each is kept.
+one="" threads="" ranks=""
+for ((run = 0; run < runs; ++run)); do
+  one=$(min "$one" "$(time_run one "$foa" campaign "$campaign")")
+  threads=$(min "$threads" "$(time_run threads "$foa" campaign "$campaign" --threads 2)")
+  ranks=$(min "$ranks" "$(time_run ranks mpirun -n 2 --oversubscribe "$foa" campaign "$campaign")")
+done
 cmp -s "$scratch/one.json" "$scratch/threads.json" || { echo "bench-campaign: --threads 2 differs" >&2; exit 1; }
 cmp -s "$scratch/one.json" "$scratch/ranks.json" || { echo "bench-campaign: mpirun -n 2 differs" >&2; exit 1; }
 echo "campaign: $campaign"
