@@ -127,6 +127,19 @@ TEST(CampaignFile, AKeyMustNameAScalar) {
             "c.yaml:3: /grid/filter..particles: a key is field names joined by '.'");
 }
 
+TEST(CampaignFile, AMapOrListTheBaseDoesNotSpellOutIsNoScalar) {
+  // The line's default scenario is an empty map: cameras.x is its list.
+  EXPECT_EQ(ErrorOf("base: line\ngrid:\n  cameras.x: [1]\n"),
+            "c.yaml:3: /grid/cameras.x: not a scalar of the line scenario: /cameras/x: must be "
+            "a list");
+  EXPECT_EQ(ErrorOf("base: demo\ngrid:\n  filter.particles: [100]\n  filter: [x]\n"),
+            "c.yaml:4: /grid/filter: overlaps the axis 'filter.particles': one sets a field of "
+            "the other");
+  EXPECT_EQ(ErrorOf("base: demo\ngrid:\n  strategies.0: [greedy]\n"),
+            "c.yaml:3: /grid/strategies.0: the strategies are the campaign's `strategies:`, "
+            "not an axis");
+}
+
 TEST(CampaignFile, MalformedGridsAndFieldsAreLocated) {
   EXPECT_EQ(ErrorOf("base: demo\ngrid: {}\n"), "c.yaml:2: /grid: the grid needs at least one axis");
   EXPECT_EQ(ErrorOf("base: demo\n"), "c.yaml:1: missing field 'grid'");

@@ -34,7 +34,9 @@ nlohmann::ordered_json ValueJson(const std::string& text) {
   long long integer = 0;
   if (const auto [end, error] = std::from_chars(text.data(), end_of_text, integer);
       error == std::errc() && end == end_of_text) {
-    return integer;
+    // "010" stays a string: two values of an axis stay two.
+    if (std::to_string(integer) == text) return integer;
+    return text;
   }
   double number = 0.0;
   const auto [end, error] = std::from_chars(text.data(), end_of_text, number);
@@ -336,7 +338,7 @@ std::string CampaignSummaryJson(const CampaignFile& campaign,
     point["differences"] = differences;
     json["points"].push_back(point);
   }
-  return json.dump(2) + "\n";
+  return json.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
 }
 
 std::string CampaignTable(const CampaignFile& campaign, const std::vector<CellResult>& cells) {

@@ -173,7 +173,11 @@ std::vector<std::optional<CellResult>> ReadKnownCells(const CampaignFile& campai
   const fs::path cells_dir = fs::path(options.out_directory) / "cells";
   std::error_code error;
   if (!fs::is_directory(cells_dir, error)) return known;
-  for (const fs::directory_entry& entry : fs::directory_iterator(cells_dir)) {
+  fs::directory_iterator entries(cells_dir, error);
+  if (error) {
+    throw InputError(cells_dir.string(), "", "cannot list the cells: " + error.message());
+  }
+  for (const fs::directory_entry& entry : entries) {
     const std::string name = entry.path().filename().string();
     if (name.empty() || name[0] == '.' || entry.path().extension() != ".json") continue;
     if (!options.resume) {
@@ -208,9 +212,9 @@ void CheckStrategies(const CampaignFile& campaign, const CampaignRegistries& reg
 }
 
 // Workers of this process: each runs a cell, hands its JSON on, and asks
-// for the next, until `next` has no more. The first exception of a worker
-// (a cell file that cannot be written) stops the others from taking more,
-// and is rethrown once they have finished.
+// for the next, until `next` has no more. After the first exception of a
+// worker (a cell file that cannot be written) the others finish the cell
+// they run and stop; it is rethrown once they have.
 void RunWorkers(int threads, const CampaignFile& campaign, const CampaignRegistries& registries,
                 const std::function<std::optional<long long>(const std::string*)>& next) {
   std::mutex mutex;
@@ -218,11 +222,12 @@ void RunWorkers(int threads, const CampaignFile& campaign, const CampaignRegistr
   const auto work = [&] {
     try {
       std::string finished;
-      for (std::optional<long long> cell = next(nullptr); cell; cell = next(&finished)) {
-        {
-          std::lock_guard<std::mutex> lock(mutex);
-          if (failure) return;
-        }
+      const auto failed = [&] {
+        std::lock_guard<std::mutex> lock(mutex);
+        return failure != nullptr;
+      };
+      for (std::optional<long long> cell = next(nullptr); cell && !failed();
+           cell = failed() ? std::nullopt : next(&finished)) {
         finished = CellResultJson(campaign, RunCampaignCell(campaign, *cell, registries));
       }
     } catch (...) {
@@ -261,6 +266,8 @@ CellResult RunCampaignCell(const CampaignFile& campaign, long long cell,
     result.error = (error.location().empty() ? "" : error.location() + ": ") + error.message();
   } catch (const std::exception& error) {
     result.error = error.what();
+  } catch (...) {
+    result.error = "the run threw something that is not a std::exception";
   }
   if (!result.error.empty()) {
     result.strategies.clear();
@@ -280,7 +287,8 @@ std::string CellResultJson(const CampaignFile& campaign, const CellResult& resul
   json["strategies"] = result.strategies;
   json["figures"] = result.figures;
   json["seconds"] = result.seconds;
-  return json.dump();
+  // Messages may hold bytes that are not UTF-8 (a file's, a plugin's).
+  return json.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
 }
 
 CellResult ParseCellResultJson(const CampaignFile& campaign, const std::string& text,
@@ -329,8 +337,13 @@ CampaignResult RunCampaign(const CampaignFile& campaign, const CampaignOptions& 
     const std::unique_ptr<internal::MpiWorld> world = internal::MpiWorld::JoinIfLaunched();
     if (!world || !world->BroadcastFromRoot(false)) return result;
     result.processes = world->size();
-    RunWorkers(options.num_threads, campaign, options.registries,
-               [&world](const std::string* finished) { return world->NextCell(finished); });
+    try {
+      RunWorkers(options.num_threads, campaign, options.registries,
+                 [&world](const std::string* finished) { return world->NextCell(finished); });
+    } catch (const std::exception& error) {
+      // Rank 0 waits for this rank's workers: end the job.
+      world->Abort(error.what());
+    }
     return result;
   }
 
@@ -361,6 +374,7 @@ CampaignResult RunCampaign(const CampaignFile& campaign, const CampaignOptions& 
         RunWorkers(options.num_threads, campaign, options.registries, local_next);
       } catch (...) {
         failure = std::current_exception();
+        queue->Close();  // the other ranks get no more cells either
       }
     });
     std::unique_ptr<internal::MpiWorld> world;
@@ -381,6 +395,8 @@ CampaignResult RunCampaign(const CampaignFile& campaign, const CampaignOptions& 
       } catch (const std::exception& error) {
         // The other ranks wait on this one: end them all.
         world->Abort(error.what());
+      } catch (...) {
+        world->Abort("rank 0 met an exception that is not a std::exception");
       }
     }
     workers.join();

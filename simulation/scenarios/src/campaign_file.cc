@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "foa/check.h"
 #include "foa/input_error.h"
 #include "foa/io/text_file.h"
 #include "foa/simulation/demo_scenario.h"
@@ -144,6 +145,17 @@ void CheckAxisKey(const CampaignFile& campaign, const GridAxis& axis, const Yaml
       at.Fail("not a key of the " + std::string(CampaignBaseName(campaign.base)) +
               " scenario: " + error.location() + ": " + error.message());
     }
+    // A map or list the base's text does not spell out, made a map or a
+    // scalar by the key: "/cameras/x: must be a list".
+    std::string path;
+    for (const std::string& segment : SplitKey(axis.key)) path += "/" + segment;
+    const bool structural = error.message().rfind("must be a list", 0) == 0 ||
+                            error.message().rfind("must be a map", 0) == 0 ||
+                            error.message().rfind("must be a point", 0) == 0;
+    if (structural && path.rfind(error.location(), 0) == 0) {
+      at.Fail("not a scalar of the " + std::string(CampaignBaseName(campaign.base)) +
+              " scenario: " + error.location() + ": " + error.message());
+    }
     // A bad value is its cells' failure, not the campaign's.
   }
 }
@@ -199,9 +211,9 @@ std::string CampaignFile::CellScenarioText(long long cell) const {
   YAML::Node root = YAML::Load(scenario_text);
   for (std::size_t i = 0; i < axes.size(); ++i) {
     const std::string why = SetScalar(root, axes[i].key, values[i]);
-    // Only keys of which one is a prefix of another get here: `filter: x`
-    // with `filter.particles`.
-    if (!why.empty()) throw InputError(source, "/grid/" + axes[i].key, why);
+    // Each key was set alone when the file was read, and no key lies inside
+    // another, so every cell's keys can be set.
+    FOA_CHECK(why.empty()) << "cell " << cell << ": " << why;
   }
   return Emit(root);
 }
@@ -215,11 +227,16 @@ std::string CampaignFile::Fingerprint() const {
       hash *= 1099511628211ULL;
     }
   };
+  // Each list with its length first, so that no two campaigns give one
+  // sequence of parts.
   add(CampaignBaseName(base));
   add(scenario_text);
+  add(std::to_string(strategies.size()));
   for (const std::string& strategy : strategies) add(strategy);
+  add(std::to_string(axes.size()));
   for (const GridAxis& axis : axes) {
     add(axis.key);
+    add(std::to_string(axis.values.size()));
     for (const std::string& value : axis.values) add(value);
   }
   static const char kHex[] = "0123456789abcdef";
@@ -268,11 +285,19 @@ CampaignFile ParseCampaignFile(const std::string& text, const std::string& sourc
   if (entries.empty()) grid.Fail("the grid needs at least one axis");
   long long cells = 1;
   for (const YamlReader::Entry& entry : entries) {
-    if (entry.key == "strategies") {
+    if (entry.key == "strategies" || entry.key.rfind("strategies.", 0) == 0) {
       entry.at_key.Fail("the strategies are the campaign's `strategies:`, not an axis");
     }
     for (const std::string& segment : SplitKey(entry.key)) {
       if (segment.empty()) entry.at_key.Fail("a key is field names joined by '.'");
+    }
+    for (const GridAxis& earlier : campaign.axes) {
+      const auto inside = [](const std::string& key, const std::string& outer) {
+        return key.size() > outer.size() && key.rfind(outer + ".", 0) == 0;
+      };
+      if (inside(entry.key, earlier.key) || inside(earlier.key, entry.key)) {
+        entry.at_key.Fail("overlaps the axis '" + earlier.key + "': one sets a field of the other");
+      }
     }
     GridAxis axis{entry.key, ReadValues(entry.value)};
     cells *= static_cast<long long>(axis.values.size());

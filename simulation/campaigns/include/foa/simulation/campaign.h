@@ -137,8 +137,10 @@ std::string CampaignCellsCsv(const CampaignFile& campaign, const std::vector<Cel
 // strategies the same of their paired difference (docs/campaigns.md). No
 // timing, so byte-identical from run to run.
 std::string CampaignSummaryJson(const CampaignFile& campaign, const std::vector<CellResult>& cells);
-// The terminal table: per grid point and strategy, the first figures'
-// means with their intervals, and the paired differences.
+// The terminal table: per grid point and strategy, three figures' means
+// with their intervals (the demo's valid tracks, RMSE and reassignments;
+// an experiment's mse, variance and reassignments), and the paired
+// differences.
 std::string CampaignTable(const CampaignFile& campaign, const std::vector<CellResult>& cells);
 // cells.csv, summary.json, and per figure and grid axis of two or more
 // values (but `seed`) a plot of the means against the axis with interval

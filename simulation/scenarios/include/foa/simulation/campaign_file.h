@@ -30,9 +30,9 @@
 //     <what>". That includes a key the base's reader does not know (each
 //     axis is tried alone, at its first value, through ParseDemoScenario or
 //     ParseLineScenario or ParseCircleScenario), a key that names a map or a
-//     list, `strategies` as a key, an empty axis, a repeated value, and more
-//     than kMaxCampaignCells cells. A bad *value* (`threshold: [-1]`) is the
-//     cell's failure, found when the cell runs, not here.
+//     list, a key inside another axis's, `strategies` as a key, an empty
+//     axis, a repeated value, and more than kMaxCampaignCells cells. A bad *value* (`threshold:
+//     [-1]`) is the cell's failure, found when the cell runs, not here.
 //  2. Values are kept as the YAML text written (`0.30` stays "0.30"), so a
 //     cell's scenario reads them exactly as a scenario file would.
 //  3. A demo base's scattered cameras and targets are drawn from the cell's
