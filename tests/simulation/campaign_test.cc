@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
@@ -187,6 +188,21 @@ TEST(RunCampaign, AnUnknownStrategyFailsBeforeAnyCell) {
   } catch (const InputError& error) {
     EXPECT_EQ(std::string(error.what()),
               "c.yaml: /strategies/1: unknown strategy 'no-such' (see `foa assigners`)");
+  }
+  EXPECT_FALSE(fs::exists(scratch.path() / "out"));
+  // The base scenario's own names too, when the campaign does not name
+  // the strategies.
+  const std::string base = (scratch.path() / "base.yaml").string();
+  std::ofstream(base) << "metric: no-such-metric\nscatter_cameras: {count: 4}\n"
+                         "scatter_targets: {count: 2}\n";
+  try {
+    RunCampaign(ParseCampaignFile("base: demo\nscenario: base.yaml\ngrid:\n  steps: [3]\n",
+                                  "c.yaml", scratch.path().string()),
+                options);
+    ADD_FAILURE() << "ran";
+  } catch (const InputError& error) {
+    EXPECT_EQ(error.source(), base);
+    EXPECT_EQ(error.location(), "/metric");
   }
   EXPECT_FALSE(fs::exists(scratch.path() / "out"));
 }

@@ -197,17 +197,35 @@ std::vector<std::optional<CellResult>> ReadKnownCells(const CampaignFile& campai
   return known;
 }
 
-// Every strategy is an assigner's name, or an experiment's own `static`.
-void CheckStrategies(const CampaignFile& campaign, const CampaignRegistries& registries) {
+// The names the cells will look up, before any runs: the campaign's
+// strategies (assigners, or an experiment's own `static`), and for a demo
+// base its scenario's metric and, without `strategies:`, its strategies.
+void CheckNames(const CampaignFile& campaign, const CampaignRegistries& registries) {
   const AssignerRegistry& assigners =
       registries.assigners != nullptr ? *registries.assigners : plugins::Builtins().assigners;
+  const MetricRegistry& metrics =
+      registries.metrics != nullptr ? *registries.metrics : plugins::Builtins().metrics;
+  const auto check = [&assigners](const std::string& source, const std::string& location,
+                                  const std::string& name) {
+    if (!assigners.Contains(name)) {
+      throw InputError(source, location, "unknown strategy '" + name + "' (see `foa assigners`)");
+    }
+  };
   for (std::size_t i = 0; i < campaign.strategies.size(); ++i) {
     const std::string& name = campaign.strategies[i];
     if (campaign.base != CampaignBase::kDemo && name == "static") continue;
-    if (!assigners.Contains(name)) {
-      throw InputError(campaign.source, "/strategies/" + std::to_string(i),
-                       "unknown strategy '" + name + "' (see `foa assigners`)");
-    }
+    check(campaign.source, "/strategies/" + std::to_string(i), name);
+  }
+  if (campaign.base != CampaignBase::kDemo) return;
+  const std::string source =
+      campaign.scenario_path.empty() ? "built-in scenario" : campaign.scenario_path;
+  const DemoScenario base = ParseDemoScenario(campaign.scenario_text, source);
+  if (!metrics.Contains(base.metric)) {
+    throw InputError(source, "/metric", "unknown metric '" + base.metric + "' (see `foa metrics`)");
+  }
+  if (!campaign.strategies.empty()) return;
+  for (std::size_t i = 0; i < base.strategies.size(); ++i) {
+    check(source, "/strategies/" + std::to_string(i), base.strategies[i]);
   }
 }
 
@@ -351,7 +369,7 @@ CampaignResult RunCampaign(const CampaignFile& campaign, const CampaignOptions& 
   // stop.
   std::optional<CellQueue> queue;
   try {
-    CheckStrategies(campaign, options.registries);
+    CheckNames(campaign, options.registries);
     std::vector<std::optional<CellResult>> known = ReadKnownCells(campaign, options);
     queue.emplace(campaign, options, std::move(known));
   } catch (...) {

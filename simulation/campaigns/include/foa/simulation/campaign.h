@@ -26,7 +26,8 @@
 //     CellResult::error, in cells.csv, left out of the statistics; the
 //     other cells run. RunCampaign's own InputErrors (an --out holding
 //     another campaign's or, without `resume`, any campaign's cell files;
-//     an unknown strategy) come before any cell runs.
+//     an unknown strategy or metric, the campaign's or a demo base's) come
+//     before any cell runs.
 //  2. MPI: a process joins its job's world when `mpirun` (or another PMI
 //     launcher) started it and foa was built with MPI (kBuiltWithMpi),
 //     through the module libfoa_campaign_mpi.so, opened then only (from
