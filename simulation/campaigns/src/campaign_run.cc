@@ -384,7 +384,7 @@ CampaignResult RunCampaign(const CampaignFile& campaign, const CampaignOptions& 
     RunWorkers(options.num_threads, campaign, options.registries, local_next);
   } else {
     // Its own workers start at once, while this thread joins the MPI job
-    // (MPI_Init takes about 0.3 s) and then serves the other ranks; only
+    // (MPI_Init takes about 0.1 s) and then serves the other ranks; only
     // this thread calls MPI.
     std::exception_ptr failure;
     std::thread workers([&] {
