@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <limits>
 #include <string>
+#include <unordered_set>
 #include <vector>
 
 #include "foa/check.h"
@@ -118,11 +119,10 @@ std::vector<std::string> ReadValues(const YamlReader& node) {
   }
   const std::vector<YamlReader> elements = node.Elements();
   if (elements.empty()) node.Fail("an axis needs at least one value");
+  std::unordered_set<std::string> seen;
   for (const YamlReader& element : elements) {
     const std::string value = element.String();
-    for (const std::string& earlier : values) {
-      if (earlier == value) element.Fail("the value '" + value + "' is given twice");
-    }
+    if (!seen.insert(value).second) element.Fail("the value '" + value + "' is given twice");
     values.push_back(value);
   }
   return values;

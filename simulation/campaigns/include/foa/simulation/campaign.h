@@ -28,8 +28,9 @@
 //     another campaign's or, without `resume`, any campaign's cell files;
 //     an unknown strategy or metric, the campaign's or a demo base's) come
 //     before any cell runs.
-//  2. MPI: a process joins its job's world when `mpirun` (or another PMI
-//     launcher) started it and foa was built with MPI (kBuiltWithMpi),
+//  2. MPI: a process joins its job's world when Open MPI's `mpirun` (or a
+//     launcher that sets PMI_RANK and PMI_SIZE; not `srun --mpi=pmix`, which
+//     sets neither) started it and foa was built with MPI (kBuiltWithMpi),
 //     through the module libfoa_campaign_mpi.so, opened then only (from
 //     the build tree, the install's lib folder, or $FOA_MPI_MODULE).
 //     RunCampaign initializes MPI and finalizes it, so a process runs one
