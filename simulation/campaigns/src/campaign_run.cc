@@ -46,15 +46,18 @@ std::vector<double> ExperimentFigures(const StrategyOutcome& s) {
           static_cast<double>(s.fallbacks)};
 }
 
+// `registries` with the built-ins where they name none.
+CampaignRegistries Resolved(const CampaignRegistries& registries) {
+  return {registries.metrics != nullptr ? registries.metrics : &plugins::Builtins().metrics,
+          registries.assigners != nullptr ? registries.assigners : &plugins::Builtins().assigners};
+}
+
 // The cell's run, filling `result` (which throws for the cell's failure).
 void RunCell(const CampaignFile& campaign, long long cell, const CampaignRegistries& registries,
              CellResult& result) {
   const std::string text = campaign.CellScenarioText(cell);
   const std::string source = "cell " + std::to_string(cell);
-  const MetricRegistry* metrics =
-      registries.metrics != nullptr ? registries.metrics : &plugins::Builtins().metrics;
-  const AssignerRegistry* assigners =
-      registries.assigners != nullptr ? registries.assigners : &plugins::Builtins().assigners;
+  const auto [metrics, assigners] = Resolved(registries);
   if (campaign.base == CampaignBase::kDemo) {
     DemoScenario scenario = ParseDemoScenario(text, source);
     if (!campaign.strategies.empty()) {
@@ -201,13 +204,10 @@ std::vector<std::optional<CellResult>> ReadKnownCells(const CampaignFile& campai
 // strategies (assigners, or an experiment's own `static`), and for a demo
 // base its scenario's metric and, without `strategies:`, its strategies.
 void CheckNames(const CampaignFile& campaign, const CampaignRegistries& registries) {
-  const AssignerRegistry& assigners =
-      registries.assigners != nullptr ? *registries.assigners : plugins::Builtins().assigners;
-  const MetricRegistry& metrics =
-      registries.metrics != nullptr ? *registries.metrics : plugins::Builtins().metrics;
-  const auto check = [&assigners](const std::string& source, const std::string& location,
-                                  const std::string& name) {
-    if (!assigners.Contains(name)) {
+  const auto [metrics, assigners] = Resolved(registries);
+  const auto check = [assigners](const std::string& source, const std::string& location,
+                                 const std::string& name) {
+    if (!assigners->Contains(name)) {
       throw InputError(source, location, "unknown strategy '" + name + "' (see `foa assigners`)");
     }
   };
@@ -220,7 +220,7 @@ void CheckNames(const CampaignFile& campaign, const CampaignRegistries& registri
   const std::string source =
       campaign.scenario_path.empty() ? "built-in scenario" : campaign.scenario_path;
   const DemoScenario base = ParseDemoScenario(campaign.scenario_text, source);
-  if (!metrics.Contains(base.metric)) {
+  if (!metrics->Contains(base.metric)) {
     throw InputError(source, "/metric", "unknown metric '" + base.metric + "' (see `foa metrics`)");
   }
   if (!campaign.strategies.empty()) return;
