@@ -198,11 +198,21 @@ double ParticleFilter<Motion>::Exponentiate(const std::vector<double>& log_weigh
 }
 
 template <MotionModel Motion>
+void ParticleFilter<Motion>::NormalisedWeights(std::span<double> weights) const {
+  if (equal_weights_) {
+    // exp(0) = 1 exactly and n ones sum to n exactly: the quotient below.
+    std::fill(weights.begin(), weights.end(), 1.0 / options_.num_particles);
+    return;
+  }
+  double sum = 0.0;
+  Exponentiate(log_weights_, 0.0, weights, &sum);  // the log-weights' maximum is 0
+  for (double& value : weights) value /= sum;
+}
+
+template <MotionModel Motion>
 std::vector<double> ParticleFilter<Motion>::weights() const {
   std::vector<double> w(options_.num_particles);
-  double sum = 0.0;
-  Exponentiate(log_weights_, 0.0, w, &sum);  // the log-weights' maximum is 0
-  for (double& value : w) value /= sum;
+  NormalisedWeights(w);
   return w;
 }
 
@@ -211,22 +221,14 @@ void ParticleFilter<Motion>::Moments(std::span<const double> w, State* mean,
                                      StateMatrix* covariance) const {
   const int n = options_.num_particles;
   State m = State::Zero();
-  for (int k = 0; k < kStateSize; ++k) {
-    const std::vector<double>& x = state_[k];
-    double sum = 0.0;
-    for (int i = 0; i < n; ++i) sum += w[i] * x[i];
-    m[k] = sum;
-  }
+  for (int k = 0; k < kStateSize; ++k) m[k] = internal::WeightedSum(w.data(), state_[k].data(), n);
   if (mean != nullptr) *mean = m;
   if (covariance == nullptr) return;
   StateMatrix c = StateMatrix::Zero();
   for (int r = 0; r < kStateSize; ++r) {
     for (int k = r; k < kStateSize; ++k) {
-      const std::vector<double>& a = state_[r];
-      const std::vector<double>& b = state_[k];
-      double sum = 0.0;
-      for (int i = 0; i < n; ++i) sum += w[i] * (a[i] - m[r]) * (b[i] - m[k]);
-      c(r, k) = c(k, r) = sum;
+      c(r, k) = c(k, r) =
+          internal::WeightedCentralSum(w.data(), state_[r].data(), m[r], state_[k].data(), m[k], n);
     }
   }
   *covariance = c;
@@ -260,9 +262,7 @@ void ParticleFilter<Motion>::WriteBelief(TargetBelief& out) const {
   const int n = options_.num_particles;
   out.weights.resize(n);
   const std::span<double> w(out.weights.data(), static_cast<std::size_t>(n));
-  double sum = 0.0;
-  Exponentiate(log_weights_, 0.0, w, &sum);  // the log-weights' maximum is 0
-  out.weights /= sum;
+  NormalisedWeights(w);
   State m;
   StateMatrix c;
   Moments(w, &m, &c);
@@ -280,6 +280,7 @@ void ParticleFilter<Motion>::Respread() {
   Transform(StateMatrix::Zero(), m,
             options_.recovery_inflation * internal::SquareRoot(internal::Symmetrized(c)));
   std::fill(log_weights_.begin(), log_weights_.end(), 0.0);
+  equal_weights_ = true;
 }
 
 template <MotionModel Motion>
@@ -322,11 +323,13 @@ UpdateReport ParticleFilter<Motion>::Update(std::span<const Measurement> measure
     });
     std::swap(state_, resampled_);
     std::fill(log_weights_.begin(), log_weights_.end(), 0.0);
+    equal_weights_ = true;
     report.resampled = true;
   } else {
     // Keep the posterior log-weights, shifted so that their maximum is 0.
     std::transform(posterior_.begin(), posterior_.end(), log_weights_.begin(),
                    [max_log_weight](double value) { return value - max_log_weight; });
+    equal_weights_ = false;
   }
   return report;
 }

@@ -219,6 +219,37 @@ TEST(WeighBlockTest, EveryMeasurementKindAndEveryGateGiveTheSameBitsOnEveryLevel
   });
 }
 
+// ---------------------------------------------------------------- Moments
+
+TEST(MomentSumsTest, MatchOneSumAtATimeAndGiveTheSameBitsOnEveryLevel) {
+  // Positions about 1,000 m with a 1 m spread, as a city's particles; 1,003
+  // of them, so a tail after the vectors, and counts below one group.
+  std::mt19937_64 rng(8);
+  std::vector<double> w(1003), x(1003), y(1003);
+  for (int i = 0; i < 1003; ++i) {
+    w[i] = Uniform01(rng) / 500.0;
+    x[i] = 1000.0 + Uniform01(rng) - 0.5;
+    y[i] = -250.0 + 2.0 * (Uniform01(rng) - 0.5);
+  }
+  ExpectEveryLevelMatchesScalar([&] {
+    std::vector<double> result;
+    for (int count : {1003, 7, 1}) {
+      double mean_x = 0.0, mean_y = 0.0;
+      for (int i = 0; i < count; ++i) mean_x += w[i] * x[i], mean_y += w[i] * y[i];
+      double xy = 0.0;
+      for (int i = 0; i < count; ++i) xy += w[i] * (x[i] - mean_x) * (y[i] - mean_y);
+      const double sum_x = WeightedSum(w.data(), x.data(), count);
+      const double central_xy =
+          WeightedCentralSum(w.data(), x.data(), mean_x, y.data(), mean_y, count);
+      // Eight partial sums instead of one: a few ulp apart.
+      EXPECT_NEAR(sum_x, mean_x, 1e-14 * std::abs(mean_x)) << count;
+      EXPECT_NEAR(central_xy, xy, 1e-12 * std::abs(xy) + 1e-300) << count;
+      result.insert(result.end(), {sum_x, WeightedSum(w.data(), y.data(), count), central_xy});
+    }
+    return result;
+  });
+}
+
 // ---------------------------------------------------------------- The filter
 
 TEST(ParticleFilterSimdTest, EveryLevelTracksWithTheSameParticles) {
@@ -252,6 +283,10 @@ TEST(ParticleFilterSimdTest, EveryLevelTracksWithTheSameParticles) {
     }
     const std::vector<double> weights = filter.weights();
     result.insert(result.end(), weights.begin(), weights.end());
+    const CV::State mean = filter.mean();
+    const CV::StateMatrix covariance = filter.covariance();
+    result.insert(result.end(), mean.data(), mean.data() + mean.size());
+    result.insert(result.end(), covariance.data(), covariance.data() + covariance.size());
     return result;
   });
 }

@@ -303,6 +303,43 @@ void FillNormals(MersenneTwister64& rng, NormalSampler& normal, double* out, int
   }
 }
 
+// sum_i term(d, i) over i in [0, count), element i in partial sum i %
+// kPartialSums, then the partial sums in index order.
+template <typename Term>
+double PartialSum(int count, const Term& term) {
+  const D d;
+  constexpr int kLanes = static_cast<int>(hn::MaxLanes(d));
+  constexpr int kVectors = kPartialSums / kLanes;
+  std::array<double, kPartialSums> partial{};
+  int i = 0;
+  if (count >= kPartialSums) {
+    std::array<hn::Vec<D>, kVectors> sum;
+    sum.fill(hn::Zero(d));
+    for (; i + kPartialSums <= count; i += kPartialSums) {
+      for (int v = 0; v < kVectors; ++v) sum[v] = hn::Add(sum[v], term(d, i + v * kLanes));
+    }
+    for (int v = 0; v < kVectors; ++v) hn::StoreU(sum[v], d, partial.data() + v * kLanes);
+  }
+  for (int k = 0; i < count; ++i, ++k) partial[k] += hn::GetLane(term(D1(), i));
+  double total = 0.0;
+  for (double value : partial) total += value;
+  return total;
+}
+
+double WeightedSum(const double* w, const double* a, int count) {
+  return PartialSum(
+      count, [&](auto d, int i) { return hn::Mul(hn::LoadU(d, w + i), hn::LoadU(d, a + i)); });
+}
+
+double WeightedCentralSum(const double* w, const double* a, double a_mean, const double* b,
+                          double b_mean, int count) {
+  return PartialSum(count, [&](auto d, int i) {
+    const auto da = hn::Sub(hn::LoadU(d, a + i), hn::Set(d, a_mean));
+    const auto db = hn::Sub(hn::LoadU(d, b + i), hn::Set(d, b_mean));
+    return hn::Mul(hn::Mul(hn::LoadU(d, w + i), da), db);
+  });
+}
+
 void AnglesBetween(double ux, double uy, const double* dx, const double* dy, int count,
                    double* out) {
   auto at = [&](auto d, int i) {
@@ -328,6 +365,8 @@ HWY_EXPORT(WeighBlock);
 HWY_EXPORT(ExponentiateBlock);
 HWY_EXPORT(LinearCombination);
 HWY_EXPORT(FillNormals);
+HWY_EXPORT(WeightedSum);
+HWY_EXPORT(WeightedCentralSum);
 HWY_EXPORT(AnglesBetween);
 
 std::vector<LikelihoodTerm> LikelihoodTerms(std::span<const Measurement> measurements,
@@ -377,6 +416,15 @@ void LinearCombination(double offset, std::span<const double> coefficients,
 
 void FillNormals(MersenneTwister64& rng, NormalSampler& normal, double* out, int count) {
   HWY_DYNAMIC_DISPATCH(FillNormals)(rng, normal, out, count);
+}
+
+double WeightedSum(const double* w, const double* a, int count) {
+  return HWY_DYNAMIC_DISPATCH(WeightedSum)(w, a, count);
+}
+
+double WeightedCentralSum(const double* w, const double* a, double a_mean, const double* b,
+                          double b_mean, int count) {
+  return HWY_DYNAMIC_DISPATCH(WeightedCentralSum)(w, a, a_mean, b, b_mean, count);
 }
 
 void AnglesBetween(double ux, double uy, const double* dx, const double* dy, int count,

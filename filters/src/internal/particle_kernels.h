@@ -73,6 +73,13 @@ void LinearCombination(double offset, std::span<const double> coefficients,
 // order as calling it count times.
 void FillNormals(MersenneTwister64& rng, NormalSampler& normal, double* out, int count);
 
+// The weighted sums of the particles' moments over i in [0, count), in the
+// eight partial sums: sum_i w[i] a[i], and sum_i (w[i] (a[i] - a_mean))
+// (b[i] - b_mean).
+double WeightedSum(const double* w, const double* a, int count);
+double WeightedCentralSum(const double* w, const double* a, double a_mean, const double* b,
+                          double b_mean, int count);
+
 // |atan2(u x d, u . d)| for each i, d = (dx[i], dy[i]): the magnitude of a
 // bearing's wrapped residual for u along the measured direction, within
 // 5e-12 rad of std::atan2, without calling it (the kernel of the bearing

@@ -499,22 +499,23 @@ DemoResult RunDemo(const DemoScenario& scenario, const DemoOptions& options) {
   }
   const int lanes = std::min(options.num_threads, num_worlds);
   const int builder_threads = std::max(1, options.num_threads / lanes);
-  std::vector<std::unique_ptr<World>> worlds;
-  for (int s = 0; s < num_worlds; ++s) {
+  const auto make_world = [&](int s) {
     AttentionPlanner::Options planning;
     planning.metric = metric;
     planning.assigner = scenario.strategies[s];
     planning.builder.threshold = scenario.threshold;
     planning.builder.num_threads = builder_threads;
-    worlds.push_back(std::make_unique<World>(scenario, truth, noise, result.seed, planning, metrics,
-                                             assigners, StrategySource(scenario, s),
-                                             "/strategies/" + std::to_string(s),
-                                             ReplaySlot{replay ? &*replay : nullptr, s}));
-  }
+    return std::make_unique<World>(scenario, truth, noise, result.seed, planning, metrics,
+                                   assigners, StrategySource(scenario, s),
+                                   "/strategies/" + std::to_string(s),
+                                   ReplaySlot{replay ? &*replay : nullptr, s});
+  };
 
-  // Lane l runs worlds l, l + lanes, ...; lane 0 on this thread. Every lane
-  // counts its steps, so the progress moves as long as any world runs. A
-  // failure stops every lane at its next step.
+  // Lane l builds and runs worlds l, l + lanes, ...; lane 0 on this thread.
+  // A world is built by its lane, so the lanes fill their filters' memory
+  // side by side. Every lane counts its steps, so the progress moves as
+  // long as any world runs. A failure stops every lane at its next step.
+  std::vector<std::unique_ptr<World>> worlds(num_worlds);
   std::vector<std::vector<DemoStepRecord>> records(num_worlds);
   for (std::vector<DemoStepRecord>& list : records) list.reserve(result.steps);
   ProgressMeter progress(options.progress, static_cast<long long>(result.steps) * num_worlds);
@@ -523,7 +524,8 @@ DemoResult RunDemo(const DemoScenario& scenario, const DemoOptions& options) {
   std::mutex failure_mutex;
   const auto run_lane = [&](int lane) {
     try {
-      for (int s = lane; s < num_worlds; s += lanes) {
+      for (int s = lane; s < num_worlds && !stop; s += lanes) {
+        worlds[s] = make_world(s);
         const bool last_world = s == num_worlds - 1;
         for (int step = 1; step <= result.steps && !stop; ++step) {
           records[s].push_back(worlds[s]->Step(step, last_world && step == result.steps));

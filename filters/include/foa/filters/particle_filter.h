@@ -157,6 +157,10 @@ class ParticleFilter final : public Filter {
   // returns the effective sample size.
   double Exponentiate(const std::vector<double>& log_weights, double max_log_weight,
                       std::span<double> weights, double* sum) const;
+  // The normalised weights into `weights` (num_particles of them):
+  // exp(log_weights_) / their sum, or 1 / n each, the same bits, without
+  // the exponentiation when every log-weight is 0.
+  void NormalisedWeights(std::span<double> weights) const;
   // Mean and covariance of the state under the normalised `weights` (either
   // output may be null).
   void Moments(std::span<const double> weights, State* mean, StateMatrix* covariance) const;
@@ -169,6 +173,7 @@ class ParticleFilter final : public Filter {
   std::array<std::vector<double>, kStateSize> state_;
   std::array<std::vector<double>, kStateSize> resampled_;  // resampling target
   std::vector<double> log_weights_;                        // unnormalised, maximum exactly 0
+  bool equal_weights_ = true;                              // every log_weights_ is 0
   std::vector<double> posterior_;                          // log-weights after weighting (scratch)
   std::vector<double> weights_;                            // exp(posterior - max) (scratch)
   std::vector<int> ancestors_;                             // resampling output (scratch)
