@@ -36,6 +36,26 @@ double CombineBlockSums(const std::vector<double>& block_sum,
 
 }  // namespace
 
+template <MotionModel Motion>
+struct ParticleFilter<Motion>::Workspace {
+  std::array<std::vector<double>, kStateSize> moved;  // Transform's and resampling's output
+  std::vector<double> posterior;                      // log-weights after weighting
+  std::vector<double> weights;                        // exp(posterior - max), or normalised
+  std::vector<int> ancestors;                         // resampling's output
+};
+
+template <MotionModel Motion>
+typename ParticleFilter<Motion>::Workspace& ParticleFilter<Motion>::ThreadWorkspace() const {
+  thread_local Workspace workspace;
+  const std::size_t n = static_cast<std::size_t>(options_.num_particles);
+  // Sizes only: every array is written before it is read.
+  for (std::vector<double>& component : workspace.moved) component.resize(n);
+  workspace.posterior.resize(n);
+  workspace.weights.resize(n);
+  workspace.ancestors.resize(n);
+  return workspace;
+}
+
 bool ParticleFilterOptions::IsValid(std::string* why) const {
   auto fail = [why](const char* message) {
     if (why != nullptr) *why = message;
@@ -65,14 +85,8 @@ ParticleFilter<Motion>::ParticleFilter(Motion motion, const State& mean,
       << "the initial covariance is not finite symmetric PSD:\n"
       << covariance;
   const int n = options_.num_particles;
-  for (int k = 0; k < kStateSize; ++k) {
-    state_[k].assign(n, 0.0);
-    resampled_[k].assign(n, 0.0);
-  }
+  for (std::vector<double>& component : state_) component.assign(n, 0.0);
   log_weights_.assign(n, 0.0);
-  posterior_.assign(n, 0.0);
-  weights_.assign(n, 0.0);
-  ancestors_.assign(n, 0);
   const int blocks = (n + kBlockSize - 1) / kBlockSize;
   block_rngs_.reserve(blocks);
   for (int block = 0; block < blocks; ++block) {
@@ -99,6 +113,7 @@ void ParticleFilter<Motion>::ForEachBlock(const Task& task) const {
 template <MotionModel Motion>
 void ParticleFilter<Motion>::Transform(const StateMatrix& F, const State& offset,
                                        const StateMatrix& S) {
+  std::array<std::vector<double>, kStateSize>& moved = ThreadWorkspace().moved;
   ForEachBlock([&](int block) {
     const int begin = block * kBlockSize;
     const int count = std::min(options_.num_particles, begin + kBlockSize) - begin;
@@ -126,10 +141,10 @@ void ParticleFilter<Motion>::Transform(const StateMatrix& F, const State& offset
         }
       }
       internal::LinearCombination(offset[r], std::span(coefficients.data(), terms), sources.data(),
-                                  count, resampled_[r].data() + begin);
+                                  count, moved[r].data() + begin);
     }
   });
-  std::swap(state_, resampled_);
+  std::swap(state_, moved);
 }
 
 template <MotionModel Motion>
@@ -146,7 +161,7 @@ void ParticleFilter<Motion>::Predict(double dt, const ControlInput& control) {
 
 template <MotionModel Motion>
 double ParticleFilter<Motion>::Weigh(std::span<const Measurement> measurements,
-                                     double* effective_sample_size) {
+                                     Workspace& workspace, double* effective_sample_size) {
   // Log-weights have maximum 0 and log-likelihoods are <= 0, so the
   // posterior log-weights are <= 0 and, unless the measurements surprise
   // every particle, their maximum is modest: then exp(posterior) can be taken
@@ -164,7 +179,7 @@ double ParticleFilter<Motion>::Weigh(std::span<const Measurement> measurements,
     const int count = std::min(options_.num_particles, begin + kBlockSize) - begin;
     const internal::BlockSums sums = internal::WeighBlock(
         terms, state_[0].data() + begin, state_[1].data() + begin, log_weights_.data() + begin,
-        count, posterior_.data() + begin, weights_.data() + begin);
+        count, workspace.posterior.data() + begin, workspace.weights.data() + begin);
     block_max[block] = sums.max;
     block_sum[block] = sums.sum;
     block_sum_of_squares[block] = sums.sum_of_squares;
@@ -175,7 +190,7 @@ double ParticleFilter<Motion>::Weigh(std::span<const Measurement> measurements,
   if (max >= kDirectExponentFloor) {
     *effective_sample_size = CombineBlockSums(block_sum, block_sum_of_squares, &sum);
   } else {
-    *effective_sample_size = Exponentiate(posterior_, max, weights_, &sum);
+    *effective_sample_size = Exponentiate(workspace.posterior, max, workspace.weights, &sum);
   }
   return max;
 }
@@ -236,15 +251,19 @@ void ParticleFilter<Motion>::Moments(std::span<const double> w, State* mean,
 
 template <MotionModel Motion>
 typename ParticleFilter<Motion>::State ParticleFilter<Motion>::mean() const {
+  std::vector<double>& w = ThreadWorkspace().weights;
+  NormalisedWeights(w);
   State m;
-  Moments(weights(), &m, nullptr);
+  Moments(w, &m, nullptr);
   return m;
 }
 
 template <MotionModel Motion>
 typename ParticleFilter<Motion>::StateMatrix ParticleFilter<Motion>::covariance() const {
+  std::vector<double>& w = ThreadWorkspace().weights;
+  NormalisedWeights(w);
   StateMatrix c;
-  Moments(weights(), nullptr, &c);
+  Moments(w, nullptr, &c);
   return c;
 }
 
@@ -274,9 +293,11 @@ void ParticleFilter<Motion>::WriteBelief(TargetBelief& out) const {
 
 template <MotionModel Motion>
 void ParticleFilter<Motion>::Respread() {
+  std::vector<double>& w = ThreadWorkspace().weights;
+  NormalisedWeights(w);
   State m;
   StateMatrix c;
-  Moments(weights(), &m, &c);
+  Moments(w, &m, &c);
   Transform(StateMatrix::Zero(), m,
             options_.recovery_inflation * internal::SquareRoot(internal::Symmetrized(c)));
   std::fill(log_weights_.begin(), log_weights_.end(), 0.0);
@@ -290,8 +311,9 @@ UpdateReport ParticleFilter<Motion>::Update(std::span<const Measurement> measure
       internal::SelectMeasurements(measurements, "ParticleFilter", internal::AcceptAll, &report);
   if (kept.empty()) return report;
 
+  Workspace& workspace = ThreadWorkspace();
   double ess = 0.0;
-  double max_log_weight = Weigh(kept, &ess);
+  double max_log_weight = Weigh(kept, workspace, &ess);
   if (!(max_log_weight > kImpossible)) {
     report.weight_collapse = true;
     ++num_collapses_;
@@ -300,7 +322,7 @@ UpdateReport ParticleFilter<Motion>::Update(std::span<const Measurement> measure
         "the last estimate ({} collapses so far)",
         options_.num_particles, num_collapses_);
     Respread();
-    max_log_weight = Weigh(kept, &ess);
+    max_log_weight = Weigh(kept, workspace, &ess);
     if (!(max_log_weight > kImpossible)) {
       // Still nothing possible: keep the wider cloud, equally weighted, for
       // the next step to search from.
@@ -311,23 +333,23 @@ UpdateReport ParticleFilter<Motion>::Update(std::span<const Measurement> measure
   report.effective_sample_size = ess;
   const double threshold = options_.resample_threshold;
   if (threshold >= 1.0 || ess < threshold * options_.num_particles) {
-    Resample(options_.resampling, weights_, resampling_rng_, ancestors_);
+    Resample(options_.resampling, workspace.weights, resampling_rng_, workspace.ancestors);
     ForEachBlock([&](int block) {
       const int begin = block * kBlockSize;
       const int end = std::min(options_.num_particles, begin + kBlockSize);
       for (int k = 0; k < kStateSize; ++k) {
         const double* from = state_[k].data();
-        double* to = resampled_[k].data();
-        for (int i = begin; i < end; ++i) to[i] = from[ancestors_[i]];
+        double* to = workspace.moved[k].data();
+        for (int i = begin; i < end; ++i) to[i] = from[workspace.ancestors[i]];
       }
     });
-    std::swap(state_, resampled_);
+    std::swap(state_, workspace.moved);
     std::fill(log_weights_.begin(), log_weights_.end(), 0.0);
     equal_weights_ = true;
     report.resampled = true;
   } else {
     // Keep the posterior log-weights, shifted so that their maximum is 0.
-    std::transform(posterior_.begin(), posterior_.end(), log_weights_.begin(),
+    std::transform(workspace.posterior.begin(), workspace.posterior.end(), log_weights_.begin(),
                    [max_log_weight](double value) { return value - max_log_weight; });
     equal_weights_ = false;
   }

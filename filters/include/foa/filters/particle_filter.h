@@ -44,6 +44,14 @@
 // draws are a large part of a step and would not parallelise.) The
 // resampling, an O(N) merge, runs on the calling thread.
 //
+// Memory: a filter holds its particles and their log-weights, (n + 1) N
+// doubles for an n-dimensional state. The arrays only a step needs (the
+// moved particles, the posterior log-weights and weights, the resampling's
+// ancestors) belong to the calling thread and are shared by every filter
+// it steps (warning 4): a bank of thousands of small filters fills and
+// reads less than half the memory, and the scratch stays in the thread's
+// cache.
+//
 //   foa::filters::ParticleFilterOptions options;
 //   options.num_particles = 5000;
 //   options.seed = 7;
@@ -59,6 +67,8 @@
 //  2. The collapse recovery widens the cloud's own spread: a cloud of one
 //     repeated particle (no process noise) cannot recover.
 //  3. Compiled for RandomWalk and ConstantVelocity.
+//  4. Each thread that steps a filter keeps scratch arrays for the largest
+//     N it has stepped, about (n + 3) N doubles, until it ends.
 #pragma once
 
 #include <array>
@@ -148,11 +158,15 @@ class ParticleFilter final : public Filter {
   void ForEachBlock(const Task& task) const;
   // Every particle x <- F x + offset + S n, n ~ N(0, I) from its block's stream.
   void Transform(const StateMatrix& F, const State& offset, const StateMatrix& S);
-  // log_weights_ plus the measurements' log-likelihoods into posterior_ (NaN
-  // made -inf) and the matching weights, up to a common factor, into
-  // weights_; returns the maximum posterior log-weight, -inf when the weights
-  // collapsed, and otherwise the effective sample size in *ess.
-  double Weigh(std::span<const Measurement> measurements, double* ess);
+  // The calling thread's scratch arrays (warning 4), sized for this filter.
+  struct Workspace;
+  Workspace& ThreadWorkspace() const;
+  // log_weights_ plus the measurements' log-likelihoods into
+  // workspace.posterior (NaN made -inf) and the matching weights, up to a
+  // common factor, into workspace.weights; returns the maximum posterior
+  // log-weight, -inf when the weights collapsed, and otherwise the
+  // effective sample size in *ess.
+  double Weigh(std::span<const Measurement> measurements, Workspace& workspace, double* ess);
   // weights[i] = exp(log_weights[i] - max_log_weight), their sum into *sum;
   // returns the effective sample size.
   double Exponentiate(const std::vector<double>& log_weights, double max_log_weight,
@@ -171,13 +185,9 @@ class ParticleFilter final : public Filter {
   Motion motion_;
   ParticleFilterOptions options_;
   std::array<std::vector<double>, kStateSize> state_;
-  std::array<std::vector<double>, kStateSize> resampled_;  // resampling target
-  std::vector<double> log_weights_;                        // unnormalised, maximum exactly 0
-  bool equal_weights_ = true;                              // every log_weights_ is 0
-  std::vector<double> posterior_;                          // log-weights after weighting (scratch)
-  std::vector<double> weights_;                            // exp(posterior - max) (scratch)
-  std::vector<int> ancestors_;                             // resampling output (scratch)
-  std::vector<internal::MersenneTwister64> block_rngs_;    // one stream per block
+  std::vector<double> log_weights_;                      // unnormalised, maximum exactly 0
+  bool equal_weights_ = true;                            // every log_weights_ is 0
+  std::vector<internal::MersenneTwister64> block_rngs_;  // one stream per block
   std::mt19937_64 resampling_rng_;
   std::unique_ptr<internal::ThreadPool> pool_;  // null for one thread
   int num_collapses_ = 0;
