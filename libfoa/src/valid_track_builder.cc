@@ -134,6 +134,12 @@ CandidateSet ValidTrackBuilder::Build(const Scene& scene, std::span<const Target
     batch.pair_begin.push_back(batch.pair_begin.back() + pairs);
   };
 
+  // Targets in the index's cell order, so that each thread's next target
+  // mostly asks about the cells its last one did; each still writes its
+  // own slot.
+  std::vector<Vec2> means(num_targets);
+  for (int k = 0; k < num_targets; ++k) means[k] = beliefs[k].mean;
+  const std::vector<int> order = index.GridOrder(means);
   std::atomic<int> next_target{0};
   std::exception_ptr failure;
   std::mutex failure_mutex;
@@ -143,8 +149,8 @@ CandidateSet ValidTrackBuilder::Build(const Scene& scene, std::span<const Target
     internal::VisibilityIndex::Scratch scratch;
     long long nanoseconds = 0;  // this thread's time in the metric
     try {
-      for (int target = next_target++; target < num_targets; target = next_target++) {
-        add_target(target, batch, visible, scratch, &nanoseconds);
+      for (int next = next_target++; next < num_targets; next = next_target++) {
+        add_target(order[next], batch, visible, scratch, &nanoseconds);
       }
       evaluate(batch, &nanoseconds);
       metric_nanoseconds += nanoseconds;

@@ -242,51 +242,101 @@ RandomInstance MakeSpreadInstance(std::uint64_t seed, double range_scale) {
   return instance;
 }
 
+// The oracle: every sensor scanned with Scene::Sees. Checks the builder's
+// candidates (found through its spatial index) against it for 1 and 2
+// threads; returns the oracle's candidates and adds to *occluded the
+// (sensor, target) pairs in view but hidden.
+std::vector<CandidateTrack> ExpectTheScansCandidates(const RandomInstance& instance,
+                                                     const std::string& label, int* occluded) {
+  const MidpointMetric metric;
+  const Scene& scene = instance.scene;
+  std::string why;
+  EXPECT_TRUE(scene.IsValid(&why)) << why;
+  std::vector<CandidateTrack> expected;
+  for (int k = 0; k < static_cast<int>(instance.beliefs.size()); ++k) {
+    const TargetBelief& belief = instance.beliefs[k];
+    std::vector<int> seen;
+    for (int s = 0; s < scene.num_sensors(); ++s) {
+      if (scene.Sees(s, belief.mean)) {
+        seen.push_back(s);
+      } else if (scene.InView(s, belief.mean)) {
+        ++*occluded;
+      }
+    }
+    for (std::size_t i = 0; i < seen.size(); ++i) {
+      for (std::size_t j = i + 1; j < seen.size(); ++j) {
+        const double error =
+            metric.PairError(scene.sensors[seen[i]], scene.sensors[seen[j]], belief);
+        if (std::isfinite(error)) expected.push_back({seen[i], seen[j], k, error});
+      }
+    }
+  }
+  for (int num_threads : {1, 2}) {
+    ExpectSameTracks(Build(scene, instance.beliefs, metric, instance.threshold, num_threads),
+                     expected, label + ", " + std::to_string(num_threads) + " threads");
+  }
+  return expected;
+}
+
 TEST(ValidTrackBuilderTest, TheSpatialIndexGivesTheScansCandidates) {
   // The builder finds each target's sensors through a grid of sensors and
   // one of occluders; the oracle scans every sensor with Scene::Sees. Same
   // candidates, in the same order, at every scale of range (1e-4: cells far
   // smaller than the scene, which the index caps).
-  const MidpointMetric metric;
   for (double range_scale : {1.0, 0.1, 1e-4}) {
-    int occluded = 0;  // (sensor, target) in view but hidden
-    int kept = 0;
+    int occluded = 0;
+    std::size_t kept = 0;
     for (std::uint64_t seed = 1; seed <= 6; ++seed) {
-      const RandomInstance instance = MakeSpreadInstance(seed, range_scale);
-      const Scene& scene = instance.scene;
-      std::string why;
-      ASSERT_TRUE(scene.IsValid(&why)) << why;
-      std::vector<CandidateTrack> expected;
-      for (int k = 0; k < static_cast<int>(instance.beliefs.size()); ++k) {
-        const TargetBelief& belief = instance.beliefs[k];
-        std::vector<int> seen;
-        for (int s = 0; s < scene.num_sensors(); ++s) {
-          if (scene.Sees(s, belief.mean)) {
-            seen.push_back(s);
-          } else if (scene.InView(s, belief.mean)) {
-            ++occluded;
-          }
-        }
-        for (std::size_t i = 0; i < seen.size(); ++i) {
-          for (std::size_t j = i + 1; j < seen.size(); ++j) {
-            const double error =
-                metric.PairError(scene.sensors[seen[i]], scene.sensors[seen[j]], belief);
-            if (std::isfinite(error)) expected.push_back({seen[i], seen[j], k, error});
-          }
-        }
-      }
-      kept += static_cast<int>(expected.size());
-      for (int num_threads : {1, 2}) {
-        ExpectSameTracks(
-            Build(scene, instance.beliefs, metric, instance.threshold, num_threads), expected,
-            "range scale " + std::to_string(range_scale) + ", seed " + std::to_string(seed) + ", " +
-                std::to_string(num_threads) + " threads");
-      }
+      kept += ExpectTheScansCandidates(
+                  MakeSpreadInstance(seed, range_scale),
+                  "range scale " + std::to_string(range_scale) + ", seed " + std::to_string(seed),
+                  &occluded)
+                  .size();
     }
     // Pairs were kept, and occluders hid sensors that had the target in view.
-    EXPECT_GT(kept, 100) << "range scale " << range_scale;
+    EXPECT_GT(kept, 100u) << "range scale " << range_scale;
     EXPECT_GT(occluded, 50) << "range scale " << range_scale;
   }
+}
+
+TEST(ValidTrackBuilderTest, TargetsOnTheEdgesOfTheFieldsOfViewAreDecidedAsTheScanDoes) {
+  // The index tests a camera's field of view by a cosine, and leaves points
+  // within rounding of the edge to Scene::InView. Targets on each edge ray of
+  // every camera, and 1e-15, 1e-13, 1e-11 and 1e-6 rad inside and outside
+  // it, some at exactly the range: the scan's candidates exactly, with both
+  // sides of the edge represented.
+  std::mt19937_64 rng(12);
+  RandomInstance instance;
+  for (int i = 0; i < 40; ++i) {
+    Sensor camera = Sensor::Bearing(Vec2(20 * Uniform01(rng), 20 * Uniform01(rng)));
+    camera.heading = 8 * Uniform01(rng) - 4;
+    camera.field_of_view = i % 10 == 0 ? kPi : 0.2 + 6 * Uniform01(rng);  // some over pi
+    camera.max_range = 3 + 5 * Uniform01(rng);
+    instance.scene.sensors.push_back(camera);
+  }
+  for (const Sensor& camera : instance.scene.sensors) {
+    for (double side : {-1.0, 1.0}) {
+      for (double nudge : {0.0, 1e-15, -1e-15, 1e-13, -1e-13, 1e-11, -1e-11, 1e-6, -1e-6}) {
+        const double angle = camera.heading + side * (0.5 * camera.field_of_view + nudge);
+        const double distance = nudge == 0.0 ? camera.max_range : 0.9 * camera.max_range;
+        instance.beliefs.push_back(
+            At(camera.position + distance * Vec2(std::cos(angle), std::sin(angle))));
+      }
+    }
+  }
+  instance.threshold = kInf;
+  int occluded = 0;
+  ExpectTheScansCandidates(instance, "edges", &occluded);
+  // Both outcomes occur on the nudged points: some are in view of their
+  // camera and some are not.
+  int in_view = 0, out_of_view = 0;
+  for (int s = 0; s < instance.scene.num_sensors(); ++s) {
+    for (int k = 18 * s; k < 18 * (s + 1); ++k) {
+      (instance.scene.InView(s, instance.beliefs[k].mean) ? in_view : out_of_view) += 1;
+    }
+  }
+  EXPECT_GT(in_view, 200);
+  EXPECT_GT(out_of_view, 200);
 }
 
 // The metric sees exactly the sensors that see the target, ascending, with

@@ -89,7 +89,7 @@ void VisibilityIndex::ForEachInBox(const Grid& grid, const Box& box, Visit visit
   for (int y = y0; y <= y1; ++y) {
     for (int x = x0; x <= x1; ++x) {
       const std::size_t c = static_cast<std::size_t>(y) * grid.cols + x;
-      for (int k = grid.start[c]; k < grid.start[c + 1]; ++k) visit(grid.items[k]);
+      for (int k = grid.start[c]; k < grid.start[c + 1]; ++k) visit(k);
     }
   }
 }
@@ -119,6 +119,16 @@ VisibilityIndex::VisibilityIndex(const Scene& scene) : scene_(scene) {
   indexed_ = !limited.empty() && range_ > 0 && std::isfinite(range_) && (hi - lo).allFinite();
   if (!indexed_) return;
   sensors_ = MakeGrid(sensor_boxes, limited, range_);
+  cones_.reserve(sensors_.items.size());
+  for (int s : sensors_.items) {
+    const Sensor& sensor = scene.sensors[s];
+    Cone cone{.position = sensor.position,
+              .max_range = sensor.max_range,
+              .axis = Vec2(std::cos(sensor.heading), std::sin(sensor.heading))};
+    cone.limited = sensor.kind == SensorKind::kBearing && sensor.field_of_view < kTwoPi;
+    if (cone.limited) cone.cos_half_fov = std::cos(0.5 * sensor.field_of_view);
+    cones_.push_back(cone);
+  }
 
   occluder_boxes_.resize(scene.occluders.size());
   for (std::size_t o = 0; o < scene.occluders.size(); ++o) {
@@ -167,7 +177,8 @@ bool VisibilityIndex::Blocked(const Vec2& eye, const Vec2& point, Scratch* scrat
   Box sight{eye.cwiseMin(point), eye.cwiseMax(point)};
   Widen(&sight.lo, &sight.hi);
   bool blocked = false;
-  ForEachInBox(occluders_, sight, [&](int o) {
+  ForEachInBox(occluders_, sight, [&](int k) {
+    const int o = occluders_.items[k];
     if (blocked || scratch->occluder_stamp[o] == scratch->query) return;
     scratch->occluder_stamp[o] = scratch->query;
     const Box& box = occluder_boxes_[o];
@@ -189,12 +200,55 @@ void VisibilityIndex::SensorsSeeing(const Vec2& point, std::vector<int>* sensors
   }
   Box reach{point - Vec2::Constant(range_), point + Vec2::Constant(range_)};
   Widen(&reach.lo, &reach.hi);  // a sensor at exactly R is in reach whatever the rounding
-  ForEachInBox(sensors_, reach, [&](int s) { sensors->push_back(s); });
-  sensors->insert(sensors->end(), unlimited_.begin(), unlimited_.end());
-  std::sort(sensors->begin(), sensors->end());
-  std::erase_if(*sensors, [&](int s) {
-    return !scene_.InView(s, point) || Blocked(scene_.sensors[s].position, point, scratch);
+  ForEachInBox(sensors_, reach, [&](int k) {
+    if (InView(k, point)) sensors->push_back(sensors_.items[k]);
   });
+  for (int s : unlimited_) {
+    if (scene_.InView(s, point)) sensors->push_back(s);
+  }
+  std::sort(sensors->begin(), sensors->end());
+  std::erase_if(*sensors,
+                [&](int s) { return Blocked(scene_.sensors[s].position, point, scratch); });
+}
+
+bool VisibilityIndex::InView(int k, const Vec2& point) const {
+  // Scene::InView's tests in its order: the range, then the angle off the
+  // heading, |off axis| <= fov / 2, as cos(off axis) >= cos(fov / 2) (cos
+  // falls on [0, pi]). The cosine here and Scene::InView's arctangent are
+  // each within about 1e-15 of the truth, so outside the margin both agree
+  // with it; inside, Scene::InView decides.
+  constexpr double kMargin = 1e-12;
+  const Cone& cone = cones_[k];
+  const Vec2 offset = point - cone.position;
+  const double distance = offset.norm();
+  if (distance > cone.max_range) return false;
+  if (!cone.limited || distance == 0) return true;
+  const double cosine = offset.dot(cone.axis) / distance;
+  if (cosine > cone.cos_half_fov + kMargin) return true;
+  if (cosine < cone.cos_half_fov - kMargin) return false;
+  return scene_.InView(sensors_.items[k], point);
+}
+
+std::vector<int> VisibilityIndex::GridOrder(std::span<const Vec2> points) const {
+  const int count = static_cast<int>(points.size());
+  std::vector<int> order(count);
+  if (!indexed_) {
+    for (int i = 0; i < count; ++i) order[i] = i;
+    return order;
+  }
+  // A counting sort by cell.
+  const Grid& grid = sensors_;
+  std::vector<int> cell_of(count);
+  std::vector<int> start(static_cast<std::size_t>(grid.cols) * grid.rows + 1, 0);
+  for (int i = 0; i < count; ++i) {
+    const int x = CellOf(points[i].x(), grid.origin.x(), grid.cell, grid.cols);
+    const int y = CellOf(points[i].y(), grid.origin.y(), grid.cell, grid.rows);
+    cell_of[i] = y * grid.cols + x;
+    ++start[cell_of[i] + 1];
+  }
+  for (std::size_t c = 1; c < start.size(); ++c) start[c] += start[c - 1];
+  for (int i = 0; i < count; ++i) order[start[cell_of[i]]++] = i;
+  return order;
 }
 
 }  // namespace foa::internal

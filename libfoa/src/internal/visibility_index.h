@@ -13,7 +13,16 @@
 //  * the occluders, by bounding box: a line of sight can only be blocked by
 //    an occluder whose box meets the sight's box, so only those are tested.
 // Each query then applies Scene::InView and BlocksSight exactly as
-// Scene::Sees does, so the answer is Sees's, sensor by sensor.
+// Scene::Sees does, so the answer is Sees's, sensor by sensor. The field of
+// view is tested without an arctangent: each gridded sensor's cone (its
+// position, range, heading as a unit vector and the cosine of half its
+// field of view) is kept in cell order beside its id, and a point whose
+// off-axis cosine lies within 1e-12 of the cone's edge, where rounding
+// could decide, goes to Scene::InView itself.
+//
+// Targets near each other ask about the same cells: GridOrder lists points
+// cell by cell, the order in which a caller's queries keep those cells'
+// cones in cache.
 //
 //   const foa::internal::VisibilityIndex index(scene);
 //   foa::internal::VisibilityIndex::Scratch scratch;
@@ -34,6 +43,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "foa/geometry.h"
@@ -55,6 +65,10 @@ class VisibilityIndex {
   // The ids s with scene.Sees(s, point), ascending, into *sensors.
   void SensorsSeeing(const Vec2& point, std::vector<int>* sensors, Scratch* scratch) const;
 
+  // 0 .. points.size() - 1 ordered by the sensor cell of each point, row by
+  // row (stable within a cell); in their own order when nothing is indexed.
+  std::vector<int> GridOrder(std::span<const Vec2> points) const;
+
  private:
   // An axis-aligned box, [lo, hi] on both axes.
   struct Box {
@@ -72,10 +86,21 @@ class VisibilityIndex {
     std::vector<int> items;
   };
 
+  // A gridded sensor's reach and field of view, for InView.
+  struct Cone {
+    Vec2 position;
+    double max_range = 0.0;
+    bool limited = false;  // a camera whose field of view is less than 2 pi
+    Vec2 axis;             // unit vector along the heading
+    double cos_half_fov = -1.0;
+  };
+
   static Grid MakeGrid(const std::vector<Box>& boxes, const std::vector<int>& ids, double cell);
-  // Calls visit(item) for every item of every cell the box meets.
+  // Calls visit(k) for every entry k of grid.items in the cells the box meets.
   template <typename Visit>
   static void ForEachInBox(const Grid& grid, const Box& box, Visit visit);
+  // Scene::InView(grid.items[k], point) for the sensor entry k.
+  bool InView(int k, const Vec2& point) const;
   bool Blocked(const Vec2& eye, const Vec2& point, Scratch* scratch) const;
 
   const Scene& scene_;
@@ -83,6 +108,7 @@ class VisibilityIndex {
   double range_ = 0.0;               // R, the largest finite sensor range
   std::vector<int> unlimited_;       // sensors of infinite range, ascending
   Grid sensors_;                     // the sensors of finite range
+  std::vector<Cone> cones_;          // cones_[k]: that of sensors_.items[k]
   std::vector<Box> occluder_boxes_;  // widened (warning 2)
   Grid occluders_;                   // those of few cells
   std::vector<int> everywhere_;      // the others: tested on every sight
