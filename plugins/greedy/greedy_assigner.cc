@@ -34,12 +34,25 @@ void ExtendGreedilyByError(const CandidateSet& candidates, PackingOwners& owners
       }
     }
   };
+  // Only a candidate free now can be taken. Into an empty packing all are;
+  // a packing that is nearly maximal, a local search's at every pass, leaves
+  // few, and then they alone are ordered.
+  std::vector<std::int32_t> ids;
+  if (packing->empty()) {
+    ids.resize(candidates.size());
+    std::iota(ids.begin(), ids.end(), 0);
+  } else {
+    for (int id = 0; id < candidates.size(); ++id) {
+      if (owners.IsFree(id)) ids.push_back(id);
+    }
+  }
   // Below this many candidates one sort is cheaper than zeroing and scanning
   // the 2^15 buckets (about 0.05 ms); the order, so the packing, is the same.
-  constexpr int kDirectSortSize = 4096;
-  if (candidates.size() < kDirectSortSize) {
-    std::vector<Survivor> all(candidates.size());
-    for (int id = 0; id < candidates.size(); ++id) all[id] = {candidates[id].error, id};
+  constexpr std::size_t kDirectSortSize = 4096;
+  if (ids.size() < kDirectSortSize) {
+    std::vector<Survivor> all;
+    all.reserve(ids.size());
+    for (std::int32_t id : ids) all.push_back({candidates[id].error, id});
     std::sort(all.begin(), all.end(), by_error_then_id);
     take_in_order(all);
     return;
@@ -57,12 +70,12 @@ void ExtendGreedilyByError(const CandidateSet& candidates, PackingOwners& owners
     std::int32_t sensor_a, sensor_b, target, id;
   };
   std::vector<std::uint32_t> begin(kBuckets + 1, 0);
-  for (const CandidateTrack& track : candidates.tracks()) ++begin[bucket_of(track.error) + 1];
+  for (std::int32_t id : ids) ++begin[bucket_of(candidates[id].error) + 1];
   std::partial_sum(begin.begin(), begin.end(), begin.begin());
-  std::vector<Entry> entries(candidates.size());
+  std::vector<Entry> entries(ids.size());
   {
     std::vector<std::uint32_t> next(begin.begin(), begin.end() - 1);
-    for (int id = 0; id < candidates.size(); ++id) {
+    for (std::int32_t id : ids) {
       const CandidateTrack& t = candidates[id];
       entries[next[bucket_of(t.error)]++] = {t.sensor_a, t.sensor_b, t.target, id};
     }

@@ -101,13 +101,15 @@ class PackingOwners {
 void ExtendGreedily(std::span<const int> order, PackingOwners& owners, std::vector<int>* packing);
 
 // ExtendGreedily() over the candidates in ascending (error, id) order, with
-// the same result, faster: the candidates are bucketed by error (a sixteenth
-// of a binade per bucket), and a bucket's candidates that already conflict
-// with the packing when its turn comes are dropped before the exact
-// (error, id) sort of the rest. Reads the candidates twice in order and
-// writes one copy; O(N) plus the sorts of the surviving candidates. Below
-// 4,096 candidates one plain (error, id) sort replaces the 2^15 buckets,
-// whose fixed cost (about 0.05 ms) would dominate: O(N log N) on small N.
+// the same result, faster: only the candidates free at the start can be
+// taken, so a non-empty packing's are found first (one scan) and the rest
+// left out. Those are bucketed by error (a sixteenth of a binade per
+// bucket), and a bucket's candidates that already conflict with the packing
+// when its turn comes are dropped before the exact (error, id) sort of the
+// rest. O(N) plus the sorts of the surviving candidates. Below 4,096 free candidates one
+// plain (error, id) sort replaces the 2^15 buckets, whose fixed cost (about
+// 0.05 ms) would dominate: O(N + F log F) for F free, the cost of making a
+// nearly maximal packing maximal again.
 void ExtendGreedilyByError(const CandidateSet& candidates, PackingOwners& owners,
                            std::vector<int>* packing);
 

@@ -44,7 +44,13 @@
 //     candidate twice), so b has a disjoint partner iff that is below the
 //     bucket size; then one scan finds the partner and s is swapped out.
 // Members made stale by an earlier swap of the same pass (an element now
-// held by another track) are dropped when their bucket is examined. Every
+// held by another track) are dropped when their bucket is examined. After
+// the first pass only the buckets of packed tracks that meet a candidate
+// whose elements changed owner are filled again (through the candidates of
+// each changed sensor and target) and examined: the others hold the bucket
+// that had no disjoint pair before, so the swaps, and the answer, are those
+// of filling every bucket, and a pass after the first costs one scan for
+// free candidates (step 1) and O(what changed) more. Every
 // pass but the last swaps at least once and each swap adds a track, so there
 // are at most (tracks gained) + 1 passes: O(N min(T, S / 2)) worst case for S
 // sensors and T targets, a few passes in practice. Memory O(N + S + T).
