@@ -42,7 +42,11 @@ CandidateSet ValidTrackBuilder::Build(const Scene& scene, std::span<const Target
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
   const int num_targets = static_cast<int>(beliefs.size());
-  std::vector<std::vector<CandidateTrack>> per_target(num_targets);
+  // Each thread appends its targets' kept tracks to its own list; target k's
+  // are run_length[k] tracks from run_start[k] in list run_list[k].
+  std::vector<int> run_list(num_targets, 0);
+  std::vector<std::int64_t> run_start(num_targets, 0);
+  std::vector<std::int64_t> run_length(num_targets, 0);
   const double keep_up_to = std::min(options_.threshold, kMaxTrackError);
   std::atomic<long long> kept{0};
   std::atomic<long long> pairs_rated{0};
@@ -56,9 +60,10 @@ CandidateSet ValidTrackBuilder::Build(const Scene& scene, std::span<const Target
   // those in reach, tested only against the occluders in their way) and
   // gathers them into a batch, which it hands the metric in one
   // EvaluateBatch call when the batch holds `chunk` targets or one more
-  // target's pairs would take it past max_pairs_per_target (so its scratch
-  // is never more than one target's may be). Each target writes only its own
-  // slot, so the result does not depend on the thread count or the batching.
+  // target's pairs would take it past kBatchPairs (so that its scratch stays
+  // in cache) or max_pairs_per_target (so that it is never more than one
+  // target's may be). Each target writes only its own run, so the result
+  // does not depend on the thread count or the batching.
   const internal::VisibilityIndex index(scene);
   const int num_threads = std::max(1, std::min(options_.num_threads, num_targets));
   // One chunk for one thread; several a thread otherwise, so that a thread
@@ -66,6 +71,7 @@ CandidateSet ValidTrackBuilder::Build(const Scene& scene, std::span<const Target
   constexpr int kChunksPerThread = 4;
   const int num_chunks = num_threads == 1 ? 1 : kChunksPerThread * num_threads;
   const int chunk = std::max(1, (num_targets + num_chunks - 1) / num_chunks);
+  constexpr long long kBatchPairs = 1 << 18;
   struct Batch {
     std::vector<int> targets;
     std::vector<int> sensors;
@@ -73,8 +79,10 @@ CandidateSet ValidTrackBuilder::Build(const Scene& scene, std::span<const Target
     std::vector<std::int64_t> pair_begin = {0};
     std::vector<double> errors;
   };
-  // Rates a batch's pairs, keeps those within the threshold, empties it.
-  auto evaluate = [&](Batch& batch, long long* nanoseconds) {
+  // Rates a batch's pairs, keeps those within the threshold in `kept` (list
+  // `list`), empties the batch.
+  auto evaluate = [&](Batch& batch, int list, std::vector<CandidateTrack>& kept_tracks,
+                      long long* nanoseconds) {
     if (batch.targets.empty()) return;
     batch.errors.assign(static_cast<std::size_t>(batch.pair_begin.back()), 0.0);
     const auto metric_start = Clock::now();
@@ -91,17 +99,20 @@ CandidateSet ValidTrackBuilder::Build(const Scene& scene, std::span<const Target
       const std::span<const int> visible(batch.sensors.data() + batch.sensor_begin[t],
                                          batch.sensors.data() + batch.sensor_begin[t + 1]);
       const double* errors = batch.errors.data() + batch.pair_begin[t];
-      std::vector<CandidateTrack>& out = per_target[target];
+      const std::size_t first = kept_tracks.size();
       for (std::size_t i = 0; i < visible.size(); ++i) {
         for (std::size_t j = i + 1; j < visible.size(); ++j) {
           const double error = *errors++;
           FOA_CHECK(!std::isnan(error) && error >= 0)
               << "the metric rated sensors (" << visible[i] << ", " << visible[j] << ") on target "
               << target << " at " << error << "; a metric returns a value >= 0 or +inf";
-          if (error <= keep_up_to) out.push_back({visible[i], visible[j], target, error});
+          if (error <= keep_up_to) kept_tracks.push_back({visible[i], visible[j], target, error});
         }
       }
-      if ((kept += static_cast<long long>(out.size())) > options_.max_candidates) {
+      run_list[target] = list;
+      run_start[target] = static_cast<std::int64_t>(first);
+      run_length[target] = static_cast<std::int64_t>(kept_tracks.size() - first);
+      if ((kept += run_length[target]) > options_.max_candidates) {
         throw too_big(target,
                       "more than " + std::to_string(options_.max_candidates) +
                           " candidates in all (ValidTrackBuilder::Options::max_candidates)");
@@ -113,7 +124,8 @@ CandidateSet ValidTrackBuilder::Build(const Scene& scene, std::span<const Target
     batch.pair_begin.resize(1);
   };
   // Adds one target to the batch, evaluating the batch first when it is full.
-  auto add_target = [&](int target, Batch& batch, std::vector<int>& visible,
+  auto add_target = [&](int target, Batch& batch, int list,
+                        std::vector<CandidateTrack>& kept_tracks, std::vector<int>& visible,
                         internal::VisibilityIndex::Scratch& scratch, long long* nanoseconds) {
     index.SensorsSeeing(beliefs[target].mean, &visible, &scratch);
     const long long pairs = NumPairs(visible.size());
@@ -125,8 +137,9 @@ CandidateSet ValidTrackBuilder::Build(const Scene& scene, std::span<const Target
     }
     if (pairs == 0) return;
     if (static_cast<int>(batch.targets.size()) == chunk ||
+        batch.pair_begin.back() + pairs > std::max(kBatchPairs, pairs) ||
         batch.pair_begin.back() + pairs > options_.max_pairs_per_target) {
-      evaluate(batch, nanoseconds);
+      evaluate(batch, list, kept_tracks, nanoseconds);
     }
     batch.targets.push_back(target);
     batch.sensors.insert(batch.sensors.end(), visible.begin(), visible.end());
@@ -143,16 +156,17 @@ CandidateSet ValidTrackBuilder::Build(const Scene& scene, std::span<const Target
   std::atomic<int> next_target{0};
   std::exception_ptr failure;
   std::mutex failure_mutex;
-  auto worker = [&] {
+  std::vector<std::vector<CandidateTrack>> lists(num_threads);
+  auto worker = [&](int list) {
     Batch batch;
     std::vector<int> visible;
     internal::VisibilityIndex::Scratch scratch;
     long long nanoseconds = 0;  // this thread's time in the metric
     try {
       for (int next = next_target++; next < num_targets; next = next_target++) {
-        add_target(order[next], batch, visible, scratch, &nanoseconds);
+        add_target(order[next], batch, list, lists[list], visible, scratch, &nanoseconds);
       }
-      evaluate(batch, &nanoseconds);
+      evaluate(batch, list, lists[list], &nanoseconds);
       metric_nanoseconds += nanoseconds;
     } catch (...) {
       std::lock_guard<std::mutex> lock(failure_mutex);
@@ -161,20 +175,21 @@ CandidateSet ValidTrackBuilder::Build(const Scene& scene, std::span<const Target
     }
   };
   if (num_threads == 1) {
-    worker();
+    worker(0);
   } else {
     std::vector<std::jthread> threads;
-    for (int t = 0; t < num_threads; ++t) threads.emplace_back(worker);
+    for (int t = 0; t < num_threads; ++t) threads.emplace_back(worker, t);
   }
   if (failure) std::rethrow_exception(failure);
 
-  std::size_t total = 0;
-  for (const auto& tracks : per_target) total += tracks.size();
+  // The runs in target order.
   std::vector<CandidateTrack> tracks;
-  tracks.reserve(total);
-  for (const auto& target_tracks : per_target) {
-    tracks.insert(tracks.end(), target_tracks.begin(), target_tracks.end());
+  tracks.reserve(static_cast<std::size_t>(kept.load()));
+  for (int k = 0; k < num_targets; ++k) {
+    const CandidateTrack* run = lists[run_list[k]].data() + run_start[k];
+    tracks.insert(tracks.end(), run, run + run_length[k]);
   }
+  lists.clear();
   CandidateSet candidates(scene.num_sensors(), num_targets, std::move(tracks));
   if (summary != nullptr) {
     summary->pairs_rated = pairs_rated;

@@ -10,8 +10,10 @@
 // metric's cost. The metric is called once per chunk of targets
 // (ErrorMetric::EvaluateBatch, whose default calls EvaluatePairs per
 // target): one chunk with one thread, four a thread with more, a chunk
-// ending early when its pairs would pass max_pairs_per_target. A target
-// seen by fewer than two sensors has no pairs and is not in any chunk.
+// ending early when its pairs would pass 2^18 (so that its scratch stays in
+// cache; a target with more pairs is a chunk alone) or
+// max_pairs_per_target. A target seen by fewer than two sensors has no
+// pairs and is not in any chunk.
 //
 //   foa::ValidTrackBuilder::Options options;
 //   options.threshold = 2.0;
