@@ -24,7 +24,7 @@
 // n-dimensional state and m measurements, plus O(N) for resampling; one
 // bearing costs a few dozen flops per particle (no atan2 call: a branch-free
 // polynomial arctangent). The constant-velocity workload of `foa bench pf`
-// (bench/runs/particle_filter_benchmark.h) runs at about 3.5e7
+// (bench/runs/particle_filter_benchmark.h) runs at about 4.4e7
 // particle-updates per processor second on one core of an AMD EPYC virtual
 // machine (GCC 12, Release, the AVX-512 kernels; docs/PERFORMANCE.md).
 //
