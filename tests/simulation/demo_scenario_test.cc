@@ -507,8 +507,9 @@ TEST(DemoScenarioScatterTest, JitterZeroPutsCamerasAtCellCentres) {
 
 // A disc of radius 10 about the origin: its bounding box is 20 x 20, and 4
 // cameras make 2 x 2 cells of 10 m (ratio 1, against 4 for 1 x 4 or 4 x 1
-// and 1.5 for 3 x 2), centred at -10 + 5 = -5 and -10 + 15 = 5.
-TEST(DemoScenarioScatterTest, DiscRegionUsesItsBoundingBox) {
+// and 1.5 for 3 x 2), centred at -10 + 5 = -5 and -10 + 15 = 5: all four
+// 7.07 m from the centre, in the disc, so the grid is not grown.
+TEST(DemoScenarioScatterTest, DiscRegionLaysItsGridOverItsBoundingBox) {
   const DemoScenario scenario = Parse(
       "region: {center: [0, 0], radius: 10}\n"
       "scatter_cameras: {count: 4, jitter: 0}\n"
@@ -541,6 +542,41 @@ TEST(DemoScenarioScatterTest, CamerasStayInsideARegionTooFlatForTheCellRatio) {
   }
   EXPECT_LT(scenario.scene.sensors[0].position.x(), 1e9 / 6);
   EXPECT_GT(scenario.scene.sensors[5].position.x(), 5e9 / 6);
+}
+
+// A disc of radius 10 and 25 cameras. The 5 x 5 grid over its square (4 m
+// cells) has 21 centres inside: its corners (+-8, +-8) are 11.3 m out. The
+// grid grows by (25 - 21) * 4 / 3 = 5 cells to 30, laid 5 columns x 6 rows
+// (4 x 10/3 m): rows y = +-25/3 keep x in {-4, 0, 4} (16 + 69.4 <= 100),
+// the others all 5, so 26 centres are inside and the first 25 are taken:
+// camera 0 at (-4, -25/3), camera 24 at (0, 25/3). With jitter every camera
+// stays inside too, over many seeds.
+TEST(DemoScenarioScatterTest, CamerasOfADiscRegionAreInsideTheDisc) {
+  for (const char* jitter : {"0", "0.5"}) {
+    for (int seed = 1; seed <= 20; ++seed) {
+      const DemoScenario scenario = Parse(
+          "seed: " + std::to_string(seed) +
+          "\nregion: {center: [0, 0], radius: 10}\n"
+          "scatter_cameras: {count: 25, jitter: " +
+          jitter +
+          "}\n"
+          "targets: [{position: [1, 1]}]\n");
+      ASSERT_EQ(scenario.scene.sensors.size(), 25u);
+      for (const Sensor& camera : scenario.scene.sensors) {
+        EXPECT_LE(camera.position.norm(), 10.0) << camera.position.transpose() << ", jitter "
+                                                << jitter << ", seed " << seed;
+      }
+    }
+  }
+  const DemoScenario laid = Parse(
+      "region: {center: [0, 0], radius: 10}\n"
+      "scatter_cameras: {count: 25, jitter: 0}\n"
+      "targets: [{position: [1, 1]}]\n");
+  const std::vector<Vec2> positions = Positions(laid.scene.sensors);
+  EXPECT_NEAR(positions[0].x(), -4.0, 1e-12);
+  EXPECT_NEAR(positions[0].y(), -25.0 / 3, 1e-12);
+  EXPECT_NEAR(positions[24].x(), 0.0, 1e-12);
+  EXPECT_NEAR(positions[24].y(), 25.0 / 3, 1e-12);
 }
 
 // A 100 x 100 box and 20 cameras: 4 columns x 5 rows (25 x 20 cells) and 5 x 4

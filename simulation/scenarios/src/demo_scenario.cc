@@ -208,11 +208,13 @@ Grid ChooseGrid(int count, double width, double height) {
   return best;
 }
 
-// scatter_cameras: `count` bearing cameras, the first `count` cells of the grid
-// over the region's bounding box in row-major order from the lower-left cell
-// (left to right, then bottom to top), each at its cell's centre plus a
-// uniform offset of up to `jitter` cells per axis, heading uniform in
-// [0, 2 pi).
+// scatter_cameras: `count` bearing cameras in the first `count` cells of a
+// grid over the region's bounding box whose centres lie in the region, in
+// row-major order from the lower-left cell (left to right, then bottom to
+// top), each at its cell's centre plus a uniform offset of up to `jitter`
+// cells per axis (the centre itself where the offset would leave the
+// region), heading uniform in [0, 2 pi). A box's grid has `count` cells; a
+// disc's the fewest whose centres in the disc number `count`.
 void ScatterCameras(const YamlReader& node, const Region& region, const CommonRandomNumbers& draws,
                     std::vector<Sensor>* sensors) {
   node.RejectUnknownKeys({"count", "fov_deg", "range", "sigma_deg", "jitter"});
@@ -223,20 +225,49 @@ void ScatterCameras(const YamlReader& node, const Region& region, const CommonRa
   ReadBearingOptics(node, &prototype);
 
   const Vec2 size = region.max - region.min;  // the bounding box, for a disc too
-  const Grid grid = ChooseGrid(count, size.x(), size.y());
-  const Vec2 cell(size.x() / grid.cols, size.y() / grid.rows);
+  // The cells' centres (clamped: a cell's far edge may round past the box's
+  // by an ulp) in the region, from a grid of `cells` cells.
+  Grid grid;
+  Vec2 cell = Vec2::Zero();
+  std::vector<int> inside;  // row-major cell numbers
+  auto lay = [&](int cells) {
+    grid = ChooseGrid(cells, size.x(), size.y());
+    cell = Vec2(size.x() / grid.cols, size.y() / grid.rows);
+    inside.clear();
+    for (int k = 0; k < grid.rows * grid.cols && static_cast<int>(inside.size()) < count; ++k) {
+      const Vec2 centre = region.min + Vec2((k % grid.cols + 0.5) * cell.x(),
+                                            (k / grid.cols + 0.5) * cell.y());
+      if (region.Contains(centre.cwiseMax(region.min).cwiseMin(region.max))) inside.push_back(k);
+    }
+  };
+  lay(count);
+  // A disc holds about pi / 4 of its square's cells: grow the grid until
+  // `count` centres fall inside (each step adds at least one cell). Only a
+  // disc too small for its coordinates' precision can hold fewer.
+  const long long max_cells = 4LL * count + 64;
+  for (long long cells = count; static_cast<int>(inside.size()) < count;) {
+    cells += std::max(1, (count - static_cast<int>(inside.size())) * 4 / 3);
+    if (cells > max_cells) {
+      node.Child("count").Fail("the region holds too few distinct points for " +
+                               std::to_string(count) + " cameras at this precision");
+    }
+    lay(static_cast<int>(cells));
+  }
   for (int k = 0; k < count; ++k) {
-    const int row = k / grid.cols;
-    const int col = k % grid.cols;
+    const int row = inside[k] / grid.cols;
+    const int col = inside[k] % grid.cols;
     // Uniform(...) is in (0, 1), so each offset is in (-jitter, jitter) cells.
     const double dx = 2.0 * draws.Uniform(k, kScatterCameraStream, 0, kChannelX) - 1.0;
     const double dy = 2.0 * draws.Uniform(k, kScatterCameraStream, 0, kChannelY) - 1.0;
+    auto at = [&](double offset_x, double offset_y) -> Vec2 {
+      return Vec2(region.min.x() + (col + 0.5 + offset_x) * cell.x(),
+                  region.min.y() + (row + 0.5 + offset_y) * cell.y())
+          .cwiseMax(region.min)
+          .cwiseMin(region.max);
+    };
     Sensor camera = prototype;
-    // Clamped: a cell's far edge may round past the box's by an ulp.
-    camera.position = Vec2(region.min.x() + (col + 0.5 + jitter * dx) * cell.x(),
-                           region.min.y() + (row + 0.5 + jitter * dy) * cell.y())
-                          .cwiseMax(region.min)
-                          .cwiseMin(region.max);
+    camera.position = at(jitter * dx, jitter * dy);
+    if (!region.Contains(camera.position)) camera.position = at(0, 0);
     camera.heading = kTwoPi * draws.Uniform(k, kScatterCameraStream, 0, kChannelHeading);
     sensors->push_back(camera);
   }
