@@ -114,15 +114,10 @@ nlohmann::ordered_json BenchScale(const BenchOptions& options, const foa::Metric
 }
 
 // `foa bench demo`: RunDemo() without pictures; steps per second count one
-// step of every strategy's world together, as the demo's goal does.
-// `log_level_given`: whether --log-level was on the command line.
-nlohmann::ordered_json BenchDemo(const BenchOptions& options, bool log_level_given,
+// step of every strategy's world together, as the demo's goal does. Like
+// `foa demo` it logs errors only unless --log-level was given (main.cc).
+nlohmann::ordered_json BenchDemo(const BenchOptions& options,
                                  std::optional<std::int64_t> max_input_bytes) {
-  // As `foa demo` does (demo_command.cc): a bench prints its JSON line and
-  // nothing else, and the filters' weight-collapse recoveries would each
-  // print a warning on stderr; so unless --log-level asked for them, the
-  // library logs errors only.
-  if (!log_level_given) foa::logger()->set_level(spdlog::level::err);
   const foa::simulation::DemoScenario scenario =
       options.scenario.empty()
           ? foa::simulation::DefaultDemoScenario()
@@ -273,8 +268,7 @@ std::function<std::string(std::optional<std::int64_t>)> AddBenchCommands(
     } else if (assign->parsed()) {
       out = BenchAssign(*options, assigners);
     } else if (demo->parsed()) {
-      const CLI::Option* log_level = app->get_option_no_throw("--log-level");
-      out = BenchDemo(*options, log_level != nullptr && log_level->count() > 0, max_input_bytes);
+      out = BenchDemo(*options, max_input_bytes);
     } else if (pf->parsed()) {
       const foa::bench::ParticleFilterBenchmarkResult result =
           foa::bench::RunParticleFilterBenchmark(options->particles, options->steps,

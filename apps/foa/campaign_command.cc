@@ -75,12 +75,6 @@ std::function<std::string(std::optional<std::int64_t>)> AddCampaignCommand(
     if (const std::string note = foa::simulation::MpiNote(); !note.empty() && root) {
       std::cerr << note << "\n";
     }
-    // The filters' warnings (particles re-spread) are counted in the
-    // figures; unless --log-level was given they stay off the terminal.
-    const CLI::Option* log_level = app->get_option_no_throw("--log-level");
-    if (log_level == nullptr || log_level->count() == 0) {
-      foa::logger()->set_level(spdlog::level::err);
-    }
     foa::simulation::CampaignOptions options;
     options.out_directory = flags->out;
     options.num_threads = flags->threads;

@@ -140,13 +140,6 @@ std::function<std::string(std::optional<std::int64_t>)> AddDemoCommand(
             ? foa::simulation::LoadDemoScenario(
                   flags->scenario, max_input_bytes.value_or(foa::io::kDefaultMaxScenarioBytes))
             : foa::simulation::DefaultDemoScenario();
-    // A filter whose particles all miss a measurement re-spreads them with a
-    // warning; the table counts these, so unless --log-level was given the
-    // warnings do not break into the progress bar.
-    const CLI::Option* log_level = app->get_option_no_throw("--log-level");
-    if (log_level == nullptr || log_level->count() == 0) {
-      foa::logger()->set_level(spdlog::level::err);
-    }
     foa::simulation::DemoResult result;
     {
       ProgressBar bar("demo");

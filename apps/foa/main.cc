@@ -52,11 +52,13 @@ int Run(int argc, char** argv) {
       "(FILE: /json/pointer: what is wrong) and no output file written; 1 on an internal\n"
       "error. File formats: docs/formats.md. Commands and flags: docs/cli.md.");
   std::string log_level = "warn";
-  app.add_option("--log-level", log_level,
-                 "Log level of the library on stderr: trace, debug, info, warn, error, critical "
-                 "or off (default warn)")
-      ->type_name("LEVEL")
-      ->check(LogLevelName());
+  const CLI::Option* log_level_option =
+      app.add_option("--log-level", log_level,
+                     "Log level of the library on stderr: trace, debug, info, warn, error, "
+                     "critical or off (default warn; error for demo, experiment, campaign and "
+                     "bench demo)")
+          ->type_name("LEVEL")
+          ->check(LogLevelName());
   std::int64_t max_input_bytes_value = 0;
   CLI::Option* max_input_bytes_option =
       app.add_option("--max-input-bytes", max_input_bytes_value,
@@ -184,7 +186,15 @@ int Run(int argc, char** argv) {
     return kExitBadInput;
   }
 
-  const spdlog::level::level_enum level = spdlog::level::from_str(log_level);
+  // The simulations count their filters' warnings (particles re-spread, a
+  // singular update) in their figures: unless --log-level was given they
+  // log errors only, so that warnings neither break into the progress bar
+  // nor fill the terminal of a run that succeeds.
+  const bool simulation = demo->parsed() || experiment->parsed() || campaign->parsed() ||
+                          (bench->parsed() && bench->got_subcommand("demo"));
+  const spdlog::level::level_enum level = log_level_option->count() == 0 && simulation
+                                              ? spdlog::level::err
+                                              : spdlog::level::from_str(log_level);
   foa::logger()->set_level(level);
   // Ceres, the experiments' triangulation, logs through glog straight to
   // stderr in glog's format: that a refinement failed, which foa counts as

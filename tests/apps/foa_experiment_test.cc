@@ -80,6 +80,28 @@ TEST_F(FoaTest, CeresSpeaksOnlyAtLogLevelDebug) {
   EXPECT_NE(verbose.err, "");
 }
 
+// Noise so large that the robots' filters meet numerically singular
+// updates, each with a warning: the experiment counts on, exits 0 and keeps
+// stderr empty unless --log-level asks for warnings.
+TEST_F(FoaTest, ExperimentWarningsStayOffTheTerminalUnlessAsked) {
+  const std::string scenario =
+      Write("wild.yaml",
+            "steps: 50\n"
+            "dt: 1e-9\n"
+            "sensors: {count: 32, radius: 1e9, sigma: 1e-300}\n"
+            "robots: {count: 16, region_radius: 999999999, speed: 1e9, acceleration_noise: 1e9,"
+            " max_speed: 1e9}\n"
+            "odometry_sigma: 1e9\n"
+            "initial_sigma: 1e9\n");
+  const Outcome quiet = Run({"experiment", "circle", "--scenario", scenario, "--json"});
+  EXPECT_EQ(quiet.exit_code, 0) << quiet.err;
+  EXPECT_EQ(quiet.err, "");
+  const Outcome warned =
+      Run({"--log-level", "warn", "experiment", "circle", "--scenario", scenario, "--json"});
+  EXPECT_EQ(warned.exit_code, 0) << warned.err;
+  EXPECT_NE(warned.err.find("singular"), std::string::npos) << warned.err;
+}
+
 TEST_F(FoaTest, ExperimentTablePrintsThePapersFigures) {
   const Outcome run = Run({"experiment", "line", "--steps", "100"});
   ASSERT_EQ(run.exit_code, 0) << run.err;
