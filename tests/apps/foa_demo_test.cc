@@ -155,6 +155,21 @@ TEST_F(FoaDemoTest, ABadScenarioNamesLineAndFieldAndWritesNothing) {
   EXPECT_EQ(std::distance(fs::directory_iterator(kept), fs::directory_iterator()), 1);
 }
 
+// 5,000 cameras all seeing one target make 12.5 million pairs, past the
+// builder's limit of 10^7: found in the run, it is still the scenario
+// file's error, one line naming the file, the target and the step.
+TEST_F(FoaDemoTest, ATargetSeenByTooManyCamerasIsTheScenariosError) {
+  const std::string scenario = Write("crowd.yaml",
+                                     "steps: 2\n"
+                                     "region: {min: [0, 0], max: [10, 10]}\n"
+                                     "scatter_cameras: {count: 5000}\n"
+                                     "targets: [{position: [5, 5]}]\n");
+  const std::string out = PathOf("never");
+  ExpectBadInput({"demo", "--scenario", scenario, "--out", out}, scenario, "/targets/0",
+                 "step 1: seen by 5000 sensors");
+  EXPECT_FALSE(fs::exists(out));
+}
+
 // A box of +-1e308 is infinitely wide: scattered cameras came out at
 // infinity, and the error, found in the run, named neither line nor field.
 // Refused where it is written now, and nothing is written.

@@ -246,7 +246,7 @@ class World {
     // 2-3. The plan: the valid tracks (pairs that see the estimate, error
     //      <= delta_0), greedy on them, then the strategy from greedy's
     //      tracks (Table 4 starts from Table 3).
-    const AttentionPlanner::Summary plan = planner_.Plan(scene, beliefs);
+    const AttentionPlanner::Summary plan = Plan(step, scene, beliefs);
     const AssignmentResult& assignment = plan.assignment;
     if (assignment.status == SolveStatus::kPreconditionFailed) {
       throw InputError(strategy_source_, strategy_location_, assignment.message);
@@ -317,6 +317,20 @@ class World {
   }
 
  private:
+  // The planner's step. A scene past the builder's limits (a target seen by
+  // so many sensors that its pairs would not fit) is the scenario file's
+  // error: it is reported against that file.
+  AttentionPlanner::Summary Plan(int step, const Scene& scene,
+                                 const std::vector<TargetBelief>& beliefs) {
+    try {
+      return planner_.Plan(scene, beliefs);
+    } catch (const InputError& error) {
+      if (error.source() != "scene") throw;
+      throw InputError(scenario_.source, error.location(),
+                       "step " + std::to_string(step) + ": " + error.message());
+    }
+  }
+
   // The step for the replay: the planner's candidates, the posteriors (the
   // estimates, and each filter's particles, copied one at a time) and which
   // targets fused a measurement.
