@@ -4,7 +4,8 @@ Each step the particle filters predict, foa's planner picks a camera pair per
 target (valid tracks under delta_0, greedy's warm start, 2-local), the
 pairs measure their bearings where truth lets them see, and the filters
 fuse them. The scene is that of scenarios/demo.yaml; the picture shows it
-with the tasked pairs at four steps.
+with the tasked pairs at four steps, and below, as the paper's Fig. 14,
+the valid tracks of every step: 2-local's and those of its greedy start.
 
     PYTHONPATH=build/python python3 examples/python/track.py --out track.png
 """
@@ -41,7 +42,7 @@ for position in truth:
     bank.add(foa.TargetBelief(position + rng.normal(0, 2, 2), 4 * np.eye(2)))
 planner = foa.AttentionPlanner(metric="particle-expected", threshold=0.3, assigner="2-local")
 
-history, shown = [], {}
+history, shown, valid_tracks = [], {}, []
 for step in range(1, arguments.steps + 1):
     truth = np.clip(truth + rng.normal(0, 0.5, truth.shape), 0, 100)
     bank.predict(1.0)
@@ -58,19 +59,23 @@ for step in range(1, arguments.steps + 1):
     estimates = np.array([belief.mean for belief in bank.beliefs()])
     error = np.sqrt(np.mean(np.sum((estimates - truth) ** 2, axis=1)))
     history.append((truth.copy(), estimates))
+    valid_tracks.append((plan.num_tracks, plan.warm_start_tracks))
     if step in (1, arguments.steps // 3, 2 * arguments.steps // 3, arguments.steps):
         shown[step] = (truth.copy(), estimates, plan.tracks.copy())
     print(f"step {step:3d}: {plan.num_tracks} of {len(bank)} tracked, "
-          f"{plan.num_candidates} valid tracks, rms error {error:.2f} m")
+          f"{plan.num_candidates} candidates, rms error {error:.2f} m")
 
-# The picture: the scene, the paths, the pairs tasked at four steps.
+# The picture: the scene, the paths, the pairs tasked at four steps; below,
+# the valid tracks per step.
 import matplotlib  # noqa: E402
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.patches import Circle, Polygon, Wedge  # noqa: E402
 
-figure, axes = plt.subplots(1, len(shown), figsize=(4 * len(shown), 4.2))
+figure = plt.figure(figsize=(4 * len(shown), 6.4))
+grid = figure.add_gridspec(2, len(shown), height_ratios=[4.2, 2.2])
+axes = [figure.add_subplot(grid[0, column]) for column in range(len(shown))]
 paths = np.array([truth_then for truth_then, _ in history])
 for axis, (step, (truth_now, estimates, tracks)) in zip(axes, shown.items()):
     for camera in cameras:
@@ -93,6 +98,15 @@ for axis, (step, (truth_now, estimates, tracks)) in zip(axes, shown.items()):
     axis.set_aspect("equal")
     axis.set_xticks([])
     axis.set_yticks([])
+counts = figure.add_subplot(grid[1, :])
+steps = np.arange(1, len(valid_tracks) + 1)
+counts.plot(steps, [tracked for tracked, _ in valid_tracks], color="tab:orange",
+            label="2-local")
+counts.plot(steps, [start for _, start in valid_tracks], color="tab:blue", label="greedy start")
+counts.set_xlabel("step")
+counts.set_ylabel("valid tracks")
+counts.set_ylim(0, len(bank) + 0.5)
+counts.legend(loc="lower right")
 figure.tight_layout()
 figure.savefig(arguments.out, dpi=70)
 print(f"picture: {arguments.out}")

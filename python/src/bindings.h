@@ -62,8 +62,10 @@ py::array TrackArray(std::span<const CandidateTrack> tracks, py::handle owner = 
 py::dict Stats(const AssignmentResult& result, int num_candidates);
 
 // An assigner's parameters from keyword arguments, a keyword's underscores
-// read as the name's dashes (swap_size=4 is "swap-size").
-Parameters ToParameters(const py::kwargs& params);
+// read as the name's dashes (swap_size=4 is "swap-size"). A value that is not
+// an int or a float is an InputError (ValueError) of `source`, naming the
+// keyword.
+Parameters ToParameters(const py::kwargs& params, const std::string& source);
 
 // A belief from Python: a foa.TargetBelief, or a mean [x, y] (no covariance).
 TargetBelief ToBelief(py::handle belief);

@@ -36,7 +36,7 @@ PyPlanner MakePlanner(const std::string& metric, const std::string& assigner,
   AttentionPlanner::Options options;
   options.metric = metric;
   options.assigner = assigner;
-  options.assigner_parameters = ToParameters(params);
+  options.assigner_parameters = ToParameters(params, "planner");
   const std::optional<Objective> parsed = ParseObjective(objective);
   if (!parsed) {
     Fail("objective", "unknown objective '" + objective + "' (known: max-tracks, min-error)");

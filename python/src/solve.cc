@@ -136,7 +136,7 @@ Assignment Solve(const py::object& instance, const std::string& assigner_name,
   }
   const ModuleRegistries& registries = Registries();
   const std::unique_ptr<Assigner> assigner = registries.assigners.Create(
-      assigner_name, ToParameters(params), kSource, "assigner", "params");
+      assigner_name, ToParameters(params, kSource), kSource, "assigner", "params");
   const std::optional<Objective> objective = ParseObjective(objective_name);
   if (!objective) {
     Fail("objective", "unknown objective '" + objective_name + "' (known: max-tracks, min-error)");
@@ -213,11 +213,18 @@ Assignment Solve(const py::object& instance, const std::string& assigner_name,
 
 }  // namespace
 
-Parameters ToParameters(const py::kwargs& params) {
+Parameters ToParameters(const py::kwargs& params, const std::string& source) {
   Parameters parameters;
   for (const auto& [key, value] : params) {
-    std::string name = key.cast<std::string>();
+    const std::string keyword = key.cast<std::string>();
+    std::string name = keyword;
     std::replace(name.begin(), name.end(), '_', '-');
+    // A parameter is a number: an int or a float, not a bool or a string.
+    if (py::isinstance<py::bool_>(value) ||
+        !(py::isinstance<py::int_>(value) || py::isinstance<py::float_>(value))) {
+      throw InputError(source, keyword,
+                       "must be a number, got " + py::repr(value).cast<std::string>());
+    }
     parameters.emplace(std::move(name), value.cast<double>());
   }
   return parameters;

@@ -3,6 +3,7 @@
 # compare against.
 set(foa_python_tests
   test_arrays.py
+  test_example.py
   test_filters_planner.py
   test_gil.py
   test_memory.py

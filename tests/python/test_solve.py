@@ -104,6 +104,13 @@ def test_bad_options_raise_value_error():
         foa.solve(instance, "greedy", epsilon=0.5)
     with pytest.raises(ValueError, match="needs a scene instance"):
         foa.solve(instance, "line-2approx", "min-error")
+    # A parameter's value is a number, not a string or a bool.
+    with pytest.raises(ValueError, match=r"^foa.solve: swap_size: must be a number, got '4'$"):
+        foa.solve(instance, "3-local", swap_size="4")
+    with pytest.raises(ValueError, match=r"^foa.solve: swap_size: must be a number, got True$"):
+        foa.solve(instance, "3-local", swap_size=True)
+    with pytest.raises(ValueError, match=r"^planner: gap: must be a number, got None$"):
+        foa.AttentionPlanner(metric="posterior-det", assigner="lagrangian", gap=None)
 
 
 def test_registries_match_foa_assigners_and_metrics():
