@@ -5,8 +5,8 @@
 // written. The ratio of the first two is the overhead; the speed-up across
 // processes is scripts/bench-campaign.sh's. One run each: this machine's
 // noise needs repetitions, interleaved (docs/PERFORMANCE.md):
-//   build/bin/foa_campaign_bench --benchmark_repetitions=5 \
-//       --benchmark_enable_random_interleaving=true
+//   build/bin/foa_campaign_bench --benchmark_repetitions=5
+//       --benchmark_enable_random_interleaving=true     (one command line)
 #include <benchmark/benchmark.h>
 
 #include <filesystem>

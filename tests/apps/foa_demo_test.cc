@@ -70,6 +70,18 @@ TEST_F(FoaDemoTest, JsonFollowsTheContractAndTheFolderHoldsTheRun) {
   EXPECT_NE(page.find("id=\"foa-replay-data\">Rk9BU"), std::string::npos);  // base64 of "FOAR"
 }
 
+// The default demo (its 200 steps, three strategies, 50 particles a target
+// in the page) writes a replay.html under the 5 MB it is allowed
+// (docs/PERFORMANCE.md, "The replay": 1.3 MB when measured).
+TEST_F(FoaDemoTest, TheDefaultDemosReplayStaysUnderFiveMegabytes) {
+  const std::string out = PathOf("default");
+  const Outcome run = Run({"demo", "--json", "--out", out});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const std::uintmax_t bytes = fs::file_size(out + "/replay.html");
+  EXPECT_GT(bytes, 100'000u);
+  EXPECT_LT(bytes, 5'000'000u);
+}
+
 TEST_F(FoaDemoTest, NoReplayLeavesItOutAndReplayParticlesShapeIt) {
   const std::string out = PathOf("plain");
   ASSERT_EQ(Run({"demo", "--steps", "2", "--no-replay", "--out", out}).exit_code, 0);

@@ -68,14 +68,18 @@ function distinctColours(image, [x0, y0, x1, y1] = [0, 0, image.width, image.hei
   return seen.size;
 }
 
-// How many pixels differ between two images of one size.
-function differingPixels(first, second) {
+// How many pixels of the region [x0, x1) x [y0, y1) differ between two
+// images of one size.
+function differingPixels(first, second, [x0, y0, x1, y1] = [0, 0, first.width, first.height]) {
   if (first.width !== second.width || first.height !== second.height) throw new Error('sizes differ');
   let count = 0;
-  for (let i = 0; i < first.pixels.length; i += 4) {
-    if (first.pixels[i] !== second.pixels[i] || first.pixels[i + 1] !== second.pixels[i + 1] ||
-        first.pixels[i + 2] !== second.pixels[i + 2]) {
-      ++count;
+  for (let y = y0; y < y1; ++y) {
+    for (let x = x0; x < x1; ++x) {
+      const i = 4 * (y * first.width + x);
+      if (first.pixels[i] !== second.pixels[i] || first.pixels[i + 1] !== second.pixels[i + 1] ||
+          first.pixels[i + 2] !== second.pixels[i + 2]) {
+        ++count;
+      }
     }
   }
   return count;

@@ -62,13 +62,30 @@ test('the page shows the run of steps.csv at the step of its URL', async () => {
   assertQuiet(page, demo);
 });
 
+// The first scene pane's box in screenshot pixels, [x0, y0, x1, y1).
+async function sceneBox(page) {
+  return JSON.parse(await page.evaluate(
+      'JSON.stringify((r => [r.left, r.top, r.right, r.bottom].map(Math.round))(' +
+      'document.querySelector("#panes canvas").getBoundingClientRect()))'));
+}
+
 test('moving to another step draws that step\'s pairs, and the picture changes', async () => {
   const page = await openAt(demo, '#step=' + STEP);
   const first = decodePng(await page.screenshot());
-  // Not blank: the background, the sensors, the targets' colours, the plot.
-  assert.ok(distinctColours(first) > 50, 'colours: ' + distinctColours(first));
+  const scene = await sceneBox(page);
+  assert.ok(scene[2] - scene[0] > 200 && scene[3] - scene[1] > 200, 'scene pane ' + scene);
+  // The scene itself is not blank: its background, sensors, occluders and
+  // the targets' colours.
+  assert.ok(distinctColours(first, scene) > 20, 'colours in the scene: ' + distinctColours(first, scene));
   const {replay} = demo;
   const last = replay.stepNumber(replay.steps - 1);
+  // Another step, nothing else changed: the scene pane is drawn anew.
+  await page.setHash('#step=' + last);
+  assert.equal(Number((await page.dataset()).step), last);
+  const moved = decodePng(await page.screenshot());
+  assert.deepEqual(await sceneBox(page), scene);
+  assert.ok(differingPixels(first, moved, scene) > 200,
+            'scene pixels changed: ' + differingPixels(first, moved, scene));
   await page.setHash('#step=' + last + '&mode=overlay&a=' + replay.strategies[2] + '&b=' + replay.strategies[0]);
   const data = await page.dataset();
   assert.equal(Number(data.step), last);

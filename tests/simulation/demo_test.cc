@@ -550,8 +550,8 @@ TEST(Demo, OutputsHoldTheDataAndThePictures) {
   EXPECT_NE(DemoTable(result).find("2-local over greedy"), std::string::npos);
 }
 
-// Recording the replay builds each step's candidates a second time; the
-// run's figures do not change.
+// Recording the replay reads each step's plan and posteriors; the run's
+// figures do not change.
 TEST(Demo, TheReplayDoesNotChangeTheRun) {
   DemoOptions options;
   const DemoResult without = RunDemo(SmallScenario(), options);

@@ -122,9 +122,8 @@ struct DemoOptions {
   // times, possibly from a worker thread, one call at a time; see progress.h.
   ProgressCallback progress;
   // Record the run for replay.html (replay_recorder.h): every world's steps,
-  // their candidates built a second time (the planner keeps its own), so
-  // the run takes longer by about the builder's and the metric's time.
-  // nullopt: no replay.
+  // their candidates (the planner's), estimates and particle subsamples,
+  // encoded at the end. nullopt: no replay.
   std::optional<ReplayOptions> replay;
 
   bool IsValid(std::string* why) const;
