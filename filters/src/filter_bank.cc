@@ -75,6 +75,12 @@ std::vector<UpdateReport> FilterBank::Update(
   return reports;
 }
 
+UpdateReport FilterBank::Update(TargetId id, std::span<const Measurement> measurements) {
+  const int position = PositionOf(id);
+  FOA_CHECK(position >= 0) << "no target " << id << " in the bank";
+  return filters_[position]->Update(measurements);
+}
+
 std::vector<TargetBelief> FilterBank::Beliefs() const {
   std::vector<TargetBelief> beliefs;
   WriteBeliefs(beliefs);

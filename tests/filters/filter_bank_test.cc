@@ -184,6 +184,34 @@ TEST(FilterBankTest, TargetsComeAndGoWithStableIds) {
   EXPECT_THROW(bank.Remove(b), InvariantError);
 }
 
+TEST(FilterBankTest, OneTargetUpdatesAloneByItsId) {
+  // The same bearing fused by id, by the bank's Update with only that
+  // target's list filled, and by a bank's filter directly: the same belief;
+  // the other targets are untouched.
+  const Measurement bearing =
+      Measurement::FromSensor(Sensor::Bearing({0, 0}), std::atan2(10.0, 12.0));
+  FilterBank by_id(FilterOptions{}, 2), by_list(FilterOptions{}, 2);
+  for (FilterBank* bank : {&by_id, &by_list}) {
+    for (int k = 0; k < 3; ++k) bank->Add(Prior(10.0 * k, 10));
+  }
+  const FilterBank::TargetId middle = by_id.ids()[1];
+  by_id.Remove(by_id.ids()[0]);  // the middle target is now at position 0
+  by_list.Remove(by_list.ids()[0]);
+  const UpdateReport report = by_id.Update(middle, std::vector<Measurement>{bearing});
+  EXPECT_EQ(report.num_fused, 1);
+  std::vector<std::vector<Measurement>> lists(2);
+  lists[0] = {bearing};
+  by_list.Update(lists);
+  const std::vector<TargetBelief> a = by_id.Beliefs(), b = by_list.Beliefs();
+  for (int k = 0; k < 2; ++k) {
+    EXPECT_EQ(a[k].mean, b[k].mean) << k;
+    EXPECT_EQ(*a[k].covariance, *b[k].covariance) << k;
+  }
+  EXPECT_EQ(*a[1].covariance, *Prior(20, 10).covariance);  // not measured
+  EXPECT_THROW(by_id.Update(by_id.ids()[1] + 100, std::vector<Measurement>{bearing}),
+               InvariantError);
+}
+
 TEST(FilterBankTest, AFilterThatFailsReportsToTheCaller) {
   FilterBank bank(FilterOptions{}, 2);
   for (int k = 0; k < 4; ++k) bank.Add(Prior(10.0 * k, 20));

@@ -72,7 +72,11 @@ class FilterBank {
   // Every filter fuses its measurements, measurements[k] for position k
   // (size() entries; an empty one for a target nothing measured).
   std::vector<UpdateReport> Update(std::span<const std::vector<Measurement>> measurements);
-  // The filter at `position`, e.g. to update one target alone.
+  // Target `id` alone fuses `measurements`, on the calling thread (FOA_CHECK
+  // that it is here): for a tracker whose measurements come one target at a
+  // time.
+  UpdateReport Update(TargetId id, std::span<const Measurement> measurements);
+  // The filter at `position`.
   Filter& filter(int position) { return *filters_[position]; }
 
   // Every filter's belief, by position: the planner's input.
