@@ -49,3 +49,5 @@ foa_add_fuzz_harness(NAME demo_scenario LIBS foa::simulation_scenarios
   SEEDS scenarios/demo*.yaml tests/data/scenarios/*.yaml)
 foa_add_fuzz_harness(NAME experiment_scenario LIBS foa::simulation_scenarios
   SEEDS scenarios/line.yaml scenarios/circle.yaml)
+foa_add_fuzz_harness(NAME campaign_file LIBS foa::simulation_scenarios
+  SEEDS scenarios/campaign*.yaml bench/campaign*.yaml)

@@ -13,7 +13,7 @@ cd "$(dirname "$0")/.."
 seconds=${1:-60}
 shift $(($# > 0 ? 1 : 0))
 harnesses=("$@")
-[ ${#harnesses[@]} -gt 0 ] || harnesses=(instance_json assignment_json demo_scenario experiment_scenario)
+[ ${#harnesses[@]} -gt 0 ] || harnesses=(instance_json assignment_json demo_scenario experiment_scenario campaign_file)
 
 bash scripts/install-deps.sh --fuzz
 launcher=()
