@@ -174,6 +174,7 @@ std::vector<Subject> Subjects(const std::string& assignment) {
       {assignment,
        {"solve", "scenarios/solve_example.json", "--initial", "{}", "--switch-cost", "0.5", "--out",
         "{out}"}},
+      {"tests/data/campaign_small.yaml", {"campaign", "{}", "--out", "{out}"}},
   };
 }
 
