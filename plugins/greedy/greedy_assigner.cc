@@ -36,23 +36,29 @@ void ExtendGreedilyByError(const CandidateSet& candidates, PackingOwners& owners
   };
   // Only a candidate free now can be taken. Into an empty packing all are;
   // a packing that is nearly maximal, a local search's at every pass, leaves
-  // few, and then they alone are ordered.
-  std::vector<std::int32_t> ids;
-  if (packing->empty()) {
-    ids.resize(candidates.size());
-    std::iota(ids.begin(), ids.end(), 0);
-  } else {
+  // few, and then they alone are ordered. for_each_id visits those ids.
+  const bool all_free = packing->empty();
+  std::vector<std::int32_t> free_ids;
+  if (!all_free) {
     for (int id = 0; id < candidates.size(); ++id) {
-      if (owners.IsFree(id)) ids.push_back(id);
+      if (owners.IsFree(id)) free_ids.push_back(id);
     }
   }
+  const std::size_t count = all_free ? candidates.size() : free_ids.size();
+  auto for_each_id = [&](auto visit) {
+    if (all_free) {
+      for (int id = 0; id < candidates.size(); ++id) visit(id);
+    } else {
+      for (std::int32_t id : free_ids) visit(id);
+    }
+  };
   // Below this many candidates one sort is cheaper than zeroing and scanning
   // the 2^15 buckets (about 0.05 ms); the order, so the packing, is the same.
   constexpr std::size_t kDirectSortSize = 4096;
-  if (ids.size() < kDirectSortSize) {
+  if (count < kDirectSortSize) {
     std::vector<Survivor> all;
-    all.reserve(ids.size());
-    for (std::int32_t id : ids) all.push_back({candidates[id].error, id});
+    all.reserve(count);
+    for_each_id([&](int id) { all.push_back({candidates[id].error, id}); });
     std::sort(all.begin(), all.end(), by_error_then_id);
     take_in_order(all);
     return;
@@ -70,15 +76,15 @@ void ExtendGreedilyByError(const CandidateSet& candidates, PackingOwners& owners
     std::int32_t sensor_a, sensor_b, target, id;
   };
   std::vector<std::uint32_t> begin(kBuckets + 1, 0);
-  for (std::int32_t id : ids) ++begin[bucket_of(candidates[id].error) + 1];
+  for_each_id([&](int id) { ++begin[bucket_of(candidates[id].error) + 1]; });
   std::partial_sum(begin.begin(), begin.end(), begin.begin());
-  std::vector<Entry> entries(ids.size());
+  std::vector<Entry> entries(count);
   {
     std::vector<std::uint32_t> next(begin.begin(), begin.end() - 1);
-    for (std::int32_t id : ids) {
+    for_each_id([&](int id) {
       const CandidateTrack& t = candidates[id];
       entries[next[bucket_of(t.error)]++] = {t.sensor_a, t.sensor_b, t.target, id};
-    }
+    });
   }
   const int target_base = candidates.num_sensors();
   auto is_free = [&owners, target_base](const Entry& entry) {
