@@ -518,15 +518,16 @@ TEST(Demo, RunsTooLargeForMemoryAreInputErrors) {
   error = ErrorOf(scenario);
   EXPECT_EQ(error.rfind("small.yaml: /steps: needs about ", 0), 0u) << error;
 
-  // 2 worlds x 20 targets x 10^7 particles x 84 B (a random walk's particle:
-  // 2 x 2 state doubles, 3 weight doubles, 3 belief doubles, a 4-byte
-  // ancestor) = 3.36e10 B; 25 steps add some 16 kB. 3.36e10 / 2^30 = 31.3 GiB.
+  // 2 worlds x 20 targets x 10^7 particles x 48 B (a random walk's particle:
+  // 2 state doubles, a log-weight, 3 belief doubles; a step's scratch is
+  // each thread's) = 1.92e10 B; 25 steps add some 16 kB. 1.92e10 / 2^30 =
+  // 17.9 GiB.
   scenario = SmallScenario();
   scenario.particles_per_target = 10'000'000;
   const TargetStart first = scenario.targets[0];
   scenario.targets.resize(20, first);
   EXPECT_EQ(ErrorOf(scenario),
-            "small.yaml: /filter/particles: needs about 31.3 GiB of memory, more than the 8 GiB "
+            "small.yaml: /filter/particles: needs about 17.9 GiB of memory, more than the 8 GiB "
             "limit");
 }
 
