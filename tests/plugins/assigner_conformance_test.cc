@@ -167,11 +167,19 @@ TEST_P(AssignerConformance, SceneInstances) {
       continue;
     }
     ++accepted;
+    // And from greedy's answer on the same scene, as the planner starts
+    // every assigner: the kit's checks, reassignments counted against it.
+    const std::vector<int> greedy = Builtins().Create("greedy")->Solve(problem).track_ids;
     for (Objective objective : kObjectives) {
       problem.objective = objective;
+      problem.initial.clear();
+      testing::ExpectAssignerConformance(*assigner_, problem);
+      testing::ExpectRepeatable(*assigner_, problem);
+      problem.initial = greedy;
       testing::ExpectAssignerConformance(*assigner_, problem);
       testing::ExpectRepeatable(*assigner_, problem);
     }
+    problem.initial.clear();
   }
   EXPECT_GT(accepted, 0) << "the assigner refused every scene";
 }
