@@ -45,7 +45,9 @@
 // foa::PosteriorCovarianceMetric, so any functional of P can be wrapped:
 // `foa::plugins::ParticleExpectedMetric<MyFunctional> metric;`.
 //
-// Cost: O(m P) for m sensors and P particles, then O(m^2) pairs of O(1).
+// Cost: O(m P) for m sensors and P particles, then O(m^2) pairs of O(1). The
+// pass over the particles runs on SIMD lanes (plugins/metrics/
+// line_of_sight_sums.h), with the same bits on every processor.
 //
 // Warnings:
 //  1. A belief without particles, or whose weights sum to zero, is rated at
