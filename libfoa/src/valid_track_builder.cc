@@ -79,8 +79,8 @@ CandidateSet ValidTrackBuilder::Build(const Scene& scene, std::span<const Target
     std::vector<std::int64_t> pair_begin = {0};
     std::vector<double> errors;
   };
-  // Rates a batch's pairs, keeps those within the threshold in `kept` (list
-  // `list`), empties the batch.
+  // Rates a batch's pairs, appends those within the threshold to
+  // `kept_tracks` (list number `list`), empties the batch.
   auto evaluate = [&](Batch& batch, int list, std::vector<CandidateTrack>& kept_tracks,
                       long long* nanoseconds) {
     if (batch.targets.empty()) return;
@@ -148,8 +148,8 @@ CandidateSet ValidTrackBuilder::Build(const Scene& scene, std::span<const Target
   };
 
   // Targets in the index's cell order, so that each thread's next target
-  // mostly asks about the cells its last one did; each still writes its
-  // own slot.
+  // mostly asks about the cells its last one did; each still records its
+  // own run.
   std::vector<Vec2> means(num_targets);
   for (int k = 0; k < num_targets; ++k) means[k] = beliefs[k].mean;
   const std::vector<int> order = index.GridOrder(means);
