@@ -245,42 +245,47 @@ SceneInstance ReadScene(const JsonReader& reader, const Json& root, SceneLists&&
 
 namespace {
 
-// CheckTracks' checks of each track alone, for the `count` tracks
-// track_at(0), track_at(1), ...: the tracks as candidates.
-template <typename TrackAt>
-std::vector<CandidateTrack> CheckFields(std::size_t count, const TrackAt& track_at, int num_sensors,
-                                        int num_targets, const std::string& source,
-                                        const TrackLocator& locate) {
-  std::vector<CandidateTrack> candidates;
-  candidates.reserve(count);
-  for (std::size_t i = 0; i < count; ++i) {
-    const RawTrack track = track_at(i);
-    auto fail = [&](int field, const std::string& message) {
-      throw InputError(source, locate(i, field), message);
-    };
-    auto check = [&](double index, int count, int field, const char* what) {
-      if (!(index >= 0 && index < count)) {
-        fail(field, std::string(what) + " index " + internal::FormatInteger(index) +
-                        " out of range " + Range(count));
+// CheckTracks' checks of each track alone, for `tracks`, the tracks
+// first, first + 1, ... of the input: appends them to *candidates. Each
+// track takes one test of all its fields; only a track that fails it goes
+// through the checks one by one, for the first field's message.
+void CheckFields(std::span<const RawTrack> tracks, std::size_t first, int num_sensors,
+                 int num_targets, const std::string& source, const TrackLocator& locate,
+                 std::vector<CandidateTrack>* candidates) {
+  const double sensors = num_sensors;
+  const double targets = num_targets;
+  for (std::size_t j = 0; j < tracks.size(); ++j) {
+    const RawTrack& track = tracks[j];
+    const bool in_range = track.sensor_a >= 0 && track.sensor_a < sensors && track.sensor_b >= 0 &&
+                          track.sensor_b < sensors && track.target >= 0 && track.target < targets &&
+                          track.error >= 0 && track.error <= kMaxTrackError;
+    // The indices as int32 (exact for those in range), which must differ.
+    const auto a = in_range ? static_cast<std::int32_t>(track.sensor_a) : 0;
+    const auto b = in_range ? static_cast<std::int32_t>(track.sensor_b) : 0;
+    if (!in_range || a == b) {
+      const std::size_t i = first + j;
+      auto fail = [&](int field, const std::string& message) {
+        throw InputError(source, locate(i, field), message);
+      };
+      auto check = [&](double index, int count, int field, const char* what) {
+        if (!(index >= 0 && index < count)) {
+          fail(field, std::string(what) + " index " + internal::FormatInteger(index) +
+                          " out of range " + Range(count));
+        }
+      };
+      check(track.sensor_a, num_sensors, 0, "sensor");
+      check(track.sensor_b, num_sensors, 1, "sensor");
+      check(track.target, num_targets, 2, "target");
+      if (!(track.error >= 0)) fail(3, "error must be >= 0, got " + FormatError(track.error));
+      if (track.error > kMaxTrackError) {
+        fail(3, "error must be <= 1e300 (larger is infinite: leave the track out), got " +
+                    FormatError(track.error));
       }
-    };
-    check(track.sensor_a, num_sensors, 0, "sensor");
-    check(track.sensor_b, num_sensors, 1, "sensor");
-    check(track.target, num_targets, 2, "target");
-    if (!(track.error >= 0)) fail(3, "error must be >= 0, got " + FormatError(track.error));
-    if (track.error > kMaxTrackError) {
-      fail(3, "error must be <= 1e300 (larger is infinite: leave the track out), got " +
-                  FormatError(track.error));
-    }
-    const auto a = static_cast<std::int32_t>(track.sensor_a);
-    const auto b = static_cast<std::int32_t>(track.sensor_b);
-    if (a == b) {
       fail(-1, "both sensors are " + std::to_string(a) + "; a track needs two different sensors");
     }
-    candidates.push_back(
+    candidates->push_back(
         {std::min(a, b), std::max(a, b), static_cast<std::int32_t>(track.target), track.error});
   }
-  return candidates;
 }
 
 // Fails on `repeat` of `candidates`, naming the later copy and the earlier
@@ -301,9 +306,9 @@ std::vector<CandidateTrack> CheckFields(std::size_t count, const TrackAt& track_
 std::vector<CandidateTrack> CheckTracks(std::span<const RawTrack> tracks, int num_sensors,
                                         int num_targets, const std::string& source,
                                         const TrackLocator& locate) {
-  std::vector<CandidateTrack> candidates = CheckFields(
-      tracks.size(), [tracks](std::size_t i) { return tracks[i]; }, num_sensors, num_targets,
-      source, locate);
+  std::vector<CandidateTrack> candidates;
+  candidates.reserve(tracks.size());
+  CheckFields(tracks, 0, num_sensors, num_targets, source, locate, &candidates);
   if (const auto repeat = FindRepeatedCandidate(num_sensors, num_targets, candidates)) {
     FailRepeat(candidates, *repeat, source, locate);
   }
@@ -315,18 +320,15 @@ CandidateSet CheckedCandidateSet(std::size_t count, const TrackSource& read, int
                                  const TrackLocator& locate) {
   constexpr std::size_t kChunk = 4096;  // 128 KiB of raw tracks
   std::vector<RawTrack> chunk(std::min(count, kChunk));
-  std::size_t chunk_first = count;  // nothing read yet
-  auto track_at = [&](std::size_t i) {
-    if (i < chunk_first || i - chunk_first >= chunk.size()) {
-      chunk_first = i;
-      read(i, std::span(chunk).first(std::min(kChunk, count - i)));
-    }
-    return chunk[i - chunk_first];
-  };
+  std::vector<CandidateTrack> tracks;
+  tracks.reserve(count);
+  for (std::size_t first = 0; first < count; first += kChunk) {
+    const std::span<RawTrack> part = std::span(chunk).first(std::min(kChunk, count - first));
+    read(first, part);
+    CheckFields(part, first, num_sensors, num_targets, source, locate, &tracks);
+  }
   std::optional<RepeatedCandidate> repeat;
-  CandidateSet candidates(num_sensors, num_targets,
-                          CheckFields(count, track_at, num_sensors, num_targets, source, locate),
-                          &repeat);
+  CandidateSet candidates(num_sensors, num_targets, std::move(tracks), &repeat);
   if (repeat) FailRepeat(candidates.tracks(), *repeat, source, locate);
   return candidates;
 }
