@@ -14,6 +14,7 @@
 #include "foa/input_error.h"
 #include "foa/plugins/builtins.h"
 #include "foa/testing/random_instances.h"
+#include "geometric_instances.h"
 
 namespace foa {
 namespace {
@@ -123,6 +124,40 @@ TEST(AttentionPlannerTest, NoAssignerEndsBelowItsWarmStart) {
         EXPECT_GE(plan.assignment.num_tracks, plan.warm_start_tracks);
       }
     }
+  }
+}
+
+TEST(AttentionPlannerTest, NoSceneAssignerEndsBelowItsWarmStartOnItsGeometry) {
+  // The assigners made for one geometry, each planned on scenes of the
+  // paper's two (6 equidistant cameras on a line and 5 targets, rated by
+  // Z / b; 8 range sensors on a circle and 6 targets, by range GDOP), with
+  // more targets than the sensors can pair: on the scenes it accepts, the
+  // count is never below greedy's warm start; each accepts some.
+  std::vector<std::pair<plugins::testing::GeometricInstance, std::string>> scenes;
+  for (std::uint64_t seed = 20; seed < 26; ++seed) {
+    scenes.emplace_back(plugins::testing::RandomEquidistantInstance(6, 5, seed), "stereo-z-over-b");
+    std::mt19937_64 rng(seed);
+    scenes.emplace_back(
+        plugins::testing::SensorsOnCircle(
+            8, plugins::testing::RandomPointsInDisc(6, 1.8, Vec2::Zero(), rng), /*radius=*/2.0),
+        "range-gdop");
+  }
+  for (const std::string& name : Builtins().assigners.names()) {
+    if (!Builtins().assigners.Create(name)->traits().needs_scene) continue;
+    int accepted = 0;
+    for (const auto& [instance, metric] : scenes) {
+      AttentionPlanner::Options options = OptionsFor(name, Objective::kMinError);
+      options.metric = metric;
+      options.builder.threshold = kInfiniteError;
+      AttentionPlanner planner(options, Builtins().metrics, Builtins().assigners);
+      const AttentionPlanner::Summary plan = planner.Plan(instance.scene, instance.beliefs);
+      if (plan.assignment.status == SolveStatus::kPreconditionFailed) continue;  // not its geometry
+      ++accepted;
+      SCOPED_TRACE(name + " with " + metric);
+      ASSERT_EQ(plan.assignment.status, SolveStatus::kSolved) << plan.assignment.message;
+      EXPECT_GE(plan.assignment.num_tracks, plan.warm_start_tracks);
+    }
+    EXPECT_GT(accepted, 0) << name << " refused every scene";
   }
 }
 
