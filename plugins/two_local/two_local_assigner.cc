@@ -22,7 +22,8 @@ class LocalSearch {
         pair_finder_(candidates),
         slot_of_(candidates.size(), -1),
         element_stamp_(owners_.num_elements(), 0),
-        slot_stamp_(candidates.size() + 1, 0) {
+        slot_stamp_(candidates.size() + 1, 0),
+        candidate_stamp_(candidates.size(), 0) {
     for (int id : packing_) owners_.Take(id);
   }
 
@@ -36,7 +37,11 @@ class LocalSearch {
 
   // One pass (steps 1-3 of the header); returns the number of swaps made.
   int Pass() {
-    MakeMaximal();
+    if (first_pass_) {
+      MakeMaximal();
+    } else {
+      MakeMaximalAfterChanges();
+    }
     const int num_slots = static_cast<int>(packing_.size());
     for (int slot = 0; slot < num_slots; ++slot) slot_of_[packing_[slot]] = slot;
     if (first_pass_) {
@@ -72,6 +77,31 @@ class LocalSearch {
     double error;
     int id;
   };
+
+  // MakeMaximal() after a pass: a candidate can only be free now if it
+  // holds an element that changed owner since the last fill (every other one
+  // met a packed track then and still does), so only those are looked at,
+  // and taken least error first as ExtendGreedilyByError() would.
+  void MakeMaximalAfterChanges() {
+    ++stamp_;
+    free_.clear();
+    for (int e : changed_) {
+      for (int c : Holding(e)) {
+        if (candidate_stamp_[c] == stamp_) continue;
+        candidate_stamp_[c] = stamp_;
+        if (owners_.IsFree(c)) free_.push_back({candidates_[c].error, c});
+      }
+    }
+    std::sort(free_.begin(), free_.end(), [](const Member& x, const Member& y) {
+      return x.error < y.error || (x.error == y.error && x.id < y.id);
+    });
+    for (const Member& candidate : free_) {
+      if (!owners_.IsFree(candidate.id)) continue;
+      owners_.Take(candidate.id);
+      packing_.push_back(candidate.id);
+      Changed(candidate.id);
+    }
+  }
 
   // The elements of `id` changed owner since the buckets were filled.
   void Changed(int id) {
@@ -206,6 +236,8 @@ class LocalSearch {
   std::uint64_t stamp_ = 0;
   std::vector<std::uint64_t> element_stamp_;
   std::vector<std::uint64_t> slot_stamp_;
+  std::vector<std::uint64_t> candidate_stamp_;
+  std::vector<Member> free_;  // MakeMaximalAfterChanges' free candidates
 };
 
 }  // namespace

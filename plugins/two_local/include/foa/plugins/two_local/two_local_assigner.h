@@ -49,8 +49,9 @@
 // whose elements changed owner are filled again (through the candidates of
 // each changed sensor and target) and examined: the others hold the bucket
 // that had no disjoint pair before, so the swaps, and the answer, are those
-// of filling every bucket, and a pass after the first costs one scan for
-// free candidates (step 1) and O(what changed) more. Every
+// of filling every bucket. Step 1 after the first pass looks only at the
+// candidates of the changed elements (no other can have become free), so a
+// pass after the first costs O(what changed). Every
 // pass but the last swaps at least once and each swap adds a track, so there
 // are at most (tracks gained) + 1 passes: O(N min(T, S / 2)) worst case for S
 // sensors and T targets, a few passes in practice. Memory O(N + S + T).
