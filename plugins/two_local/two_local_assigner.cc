@@ -77,6 +77,9 @@ class LocalSearch {
     double error;
     int id;
   };
+  static bool ByErrorThenId(const Member& x, const Member& y) {
+    return x.error < y.error || (x.error == y.error && x.id < y.id);
+  }
 
   // MakeMaximal() after a pass: a candidate can only be free now if it
   // holds an element that changed owner since the last fill (every other one
@@ -92,9 +95,7 @@ class LocalSearch {
         if (owners_.IsFree(c)) free_.push_back({candidates_[c].error, c});
       }
     }
-    std::sort(free_.begin(), free_.end(), [](const Member& x, const Member& y) {
-      return x.error < y.error || (x.error == y.error && x.id < y.id);
-    });
+    std::sort(free_.begin(), free_.end(), ByErrorThenId);
     for (const Member& candidate : free_) {
       if (!owners_.IsFree(candidate.id)) continue;
       owners_.Take(candidate.id);
@@ -138,12 +139,9 @@ class LocalSearch {
   }
 
   void SortBuckets() {
-    auto by_error_then_id = [](const Member& x, const Member& y) {
-      return x.error < y.error || (x.error == y.error && x.id < y.id);
-    };
     for (std::size_t k = 0; k < visit_.size(); ++k) {
       std::sort(members_.begin() + bucket_begin_[k], members_.begin() + bucket_begin_[k + 1],
-                by_error_then_id);
+                ByErrorThenId);
     }
   }
 
