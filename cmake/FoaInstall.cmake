@@ -1,6 +1,6 @@
 # Installs the libraries, their headers and a CMake package of four
 # components, each of which finds only its own dependencies:
-#   find_package(foa REQUIRED COMPONENTS core)            # Eigen, spdlog, nlohmann-json
+#   find_package(foa REQUIRED COMPONENTS core)            # Eigen, spdlog, nlohmann-json, oneTBB
 #   find_package(foa REQUIRED COMPONENTS core filters plugins)   # + Ceres, Highway, CBC
 #   find_package(foa REQUIRED)                            # all four, + yaml-cpp, cairo
 #   target_link_libraries(app PRIVATE foa::core foa::filters foa::plugins)

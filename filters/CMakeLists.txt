@@ -11,7 +11,6 @@ add_library(foa_filters
   src/internal/particle_kernels.cc
   src/internal/random.cc
   src/internal/stacked_measurements.cc
-  src/internal/thread_pool.cc
   src/kalman_filter.cc
   src/measurement.cc
   src/motion_model.cc

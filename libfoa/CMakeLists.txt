@@ -14,6 +14,7 @@ add_library(foa_core
   src/logger.cc
   src/measurement_information.cc
   src/occluder.cc
+  src/parallel.cc
   src/scene.cc
   src/sensor.cc
   src/target_belief.cc
@@ -25,7 +26,8 @@ target_include_directories(foa_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(foa_core PUBLIC Eigen3::Eigen spdlog::spdlog Threads::Threads)
+target_link_libraries(foa_core PUBLIC Eigen3::Eigen spdlog::spdlog Threads::Threads
+                               PRIVATE TBB::tbb)
 foa_set_warnings(foa_core)
 
 # foa::io — the JSON instance and assignment formats (docs/formats.md) and

@@ -6,7 +6,7 @@
 #include <utility>
 
 #include "foa/check.h"
-#include "internal/thread_pool.h"
+#include "foa/parallel.h"
 
 namespace foa::filters {
 namespace {
@@ -22,9 +22,10 @@ std::uint64_t Mix(std::uint64_t x) {
 }  // namespace
 
 FilterBank::FilterBank(FilterOptions options, int num_threads)
-    : options_(std::move(options)), pool_(std::make_unique<internal::ThreadPool>(num_threads)) {
+    : options_(std::move(options)), num_threads_(num_threads) {
   std::string why;
   FOA_CHECK(options_.IsValid(&why)) << why;
+  FOA_CHECK(num_threads >= 1) << "num_threads = " << num_threads;
 }
 
 FilterBank::~FilterBank() = default;
@@ -95,7 +96,7 @@ void FilterBank::WriteBeliefs(std::vector<TargetBelief>& beliefs) const {
 void FilterBank::ForEachTarget(const std::function<void(int)>& task) const {
   std::exception_ptr failure;
   std::mutex failure_mutex;
-  pool_->ParallelFor(size(), [&](int k) {
+  ParallelFor(size(), num_threads_, [&](int k) {
     try {
       task(k);
     } catch (...) {

@@ -9,11 +9,11 @@
 
 #include "foa/check.h"
 #include "foa/logger.h"
+#include "foa/parallel.h"
 #include "internal/linear_algebra.h"
 #include "internal/measurement_selection.h"
 #include "internal/particle_kernels.h"
 #include "internal/random.h"
-#include "internal/thread_pool.h"
 
 namespace foa::filters {
 namespace {
@@ -92,8 +92,6 @@ ParticleFilter<Motion>::ParticleFilter(Motion motion, const State& mean,
   for (int block = 0; block < blocks; ++block) {
     block_rngs_.emplace_back(internal::StreamSeed(options_.seed, block + 1));
   }
-  const int threads = std::min(options_.num_threads, blocks);
-  if (threads > 1) pool_ = std::make_unique<internal::ThreadPool>(threads);
   Transform(StateMatrix::Zero(), mean, internal::SquareRoot(covariance));
 }
 
@@ -103,11 +101,7 @@ ParticleFilter<Motion>::~ParticleFilter() = default;
 template <MotionModel Motion>
 template <typename Task>
 void ParticleFilter<Motion>::ForEachBlock(const Task& task) const {
-  if (pool_) {
-    pool_->ParallelFor(num_blocks(), task);
-  } else {
-    for (int block = 0; block < num_blocks(); ++block) task(block);
-  }
+  ParallelFor(num_blocks(), options_.num_threads, task);
 }
 
 template <MotionModel Motion>

@@ -8,11 +8,11 @@
 #include <mutex>
 #include <numeric>
 #include <sstream>
-#include <thread>
 #include <type_traits>
 
 #include "foa/candidate_components.h"
 #include "foa/check.h"
+#include "foa/parallel.h"
 
 namespace foa {
 
@@ -298,37 +298,27 @@ std::vector<int> Assigner::SolveByComponents(const AssignmentProblem& problem,
   std::vector<std::vector<int>> part_ids(parts.size());
   std::vector<std::exception_ptr> failures(parts.size());
   std::mutex claim;
-  std::size_t next = 0;
   long long unstarted = candidates.size();
-  auto work = [&] {
-    for (;;) {
-      int p;
-      double share;
-      {
-        std::lock_guard<std::mutex> lock(claim);
-        if (next == order.size()) return;
-        p = order[next++];
-        const double remaining = problem.time_limit_seconds - SecondsSince(start);
-        share = remaining * parts[p].candidates.size() / static_cast<double>(unstarted);
-        unstarted -= parts[p].candidates.size();
-      }
-      try {
-        AssignmentProblem part{.candidates = parts[p].candidates,
-                               .objective = problem.objective,
-                               .initial = std::move(initial[p]),
-                               .time_limit_seconds = std::isnan(share) ? 0.0 : share,
-                               .bound = problem.bound};
-        part_ids[p] = SolveWhole(part, &part_results[p]);
-      } catch (...) {
-        failures[p] = std::current_exception();
-      }
+  ParallelFor(static_cast<int>(order.size()), problem.num_threads, [&](int i) {
+    const int p = order[i];
+    double share;
+    {
+      std::lock_guard<std::mutex> lock(claim);
+      const double remaining = problem.time_limit_seconds - SecondsSince(start);
+      share = remaining * parts[p].candidates.size() / static_cast<double>(unstarted);
+      unstarted -= parts[p].candidates.size();
     }
-  };
-  const int num_threads = std::min<int>(problem.num_threads, static_cast<int>(parts.size()));
-  std::vector<std::thread> threads;
-  for (int t = 1; t < num_threads; ++t) threads.emplace_back(work);
-  work();
-  for (std::thread& thread : threads) thread.join();
+    try {
+      AssignmentProblem part{.candidates = parts[p].candidates,
+                             .objective = problem.objective,
+                             .initial = std::move(initial[p]),
+                             .time_limit_seconds = std::isnan(share) ? 0.0 : share,
+                             .bound = problem.bound};
+      part_ids[p] = SolveWhole(part, &part_results[p]);
+    } catch (...) {
+      failures[p] = std::current_exception();
+    }
+  });
   for (const std::exception_ptr& failure : failures) {
     if (failure) std::rethrow_exception(failure);
   }

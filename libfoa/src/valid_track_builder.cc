@@ -7,11 +7,11 @@
 #include <cstdint>
 #include <exception>
 #include <mutex>
-#include <thread>
 #include <vector>
 
 #include "foa/check.h"
 #include "foa/input_error.h"
+#include "foa/parallel.h"
 #include "internal/visibility_index.h"
 
 namespace foa {
@@ -174,12 +174,7 @@ CandidateSet ValidTrackBuilder::Build(const Scene& scene, std::span<const Target
       next_target = num_targets;
     }
   };
-  if (num_threads == 1) {
-    worker(0);
-  } else {
-    std::vector<std::jthread> threads;
-    for (int t = 0; t < num_threads; ++t) threads.emplace_back(worker, t);
-  }
+  ParallelFor(num_threads, num_threads, worker);
   if (failure) std::rethrow_exception(failure);
 
   // The runs in target order.

@@ -7,3 +7,4 @@ foa_add_test(NAME scene_test SOURCES scene_test.cc LIBS foa::core)
 foa_add_test(NAME valid_track_builder_test SOURCES valid_track_builder_test.cc
              LIBS foa::core)
 foa_add_test(NAME assignment_bound_test SOURCES assignment_bound_test.cc LIBS foa::core)
+foa_add_test(NAME parallel_test SOURCES parallel_test.cc LIBS foa::core TBB::tbb)

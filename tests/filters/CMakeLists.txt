@@ -10,8 +10,8 @@ foa_add_test(NAME unscented_kalman_filter_test SOURCES unscented_kalman_filter_t
 foa_add_test(NAME particle_filter_test SOURCES particle_filter_test.cc LIBS foa::filters)
 foa_add_test(NAME filter_factory_test SOURCES filter_factory_test.cc LIBS foa::filters)
 foa_add_test(NAME filter_conformance_test SOURCES filter_conformance_test.cc LIBS foa::filters)
-# The particle filter's private pieces: its generator, SIMD kernels and threads.
-foreach(name random_test particle_kernels_test thread_pool_test)
+# The particle filter's private pieces: its generator and SIMD kernels.
+foreach(name random_test particle_kernels_test)
   foa_add_test(NAME ${name} SOURCES ${name}.cc LIBS foa::filters)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/filters/src)
 endforeach()

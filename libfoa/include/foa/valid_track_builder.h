@@ -52,7 +52,7 @@ class ValidTrackBuilder {
     // delta_0: the largest error of a valid track, >= 0; +inf keeps every
     // finite-error pair of sensors that both see the target.
     double threshold = std::numeric_limits<double>::infinity();
-    // Worker threads over targets, >= 1.
+    // Threads over targets, >= 1, on foa's shared pool (foa/parallel.h).
     int num_threads = 1;
     // The most sensor pairs one target may have, >= 1: m visible sensors
     // make m (m - 1) / 2 pairs, 8 bytes of scratch each. A metric call

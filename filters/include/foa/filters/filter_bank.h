@@ -37,15 +37,12 @@
 
 namespace foa::filters {
 
-namespace internal {
-class ThreadPool;
-}
-
 class FilterBank {
  public:
   using TargetId = long long;
 
-  // num_threads >= 1 threads step the filters, the caller's included.
+  // At most num_threads >= 1 threads step the filters, the caller's
+  // included, on foa's shared pool (foa/parallel.h).
   explicit FilterBank(FilterOptions options, int num_threads = 1);
   ~FilterBank();
   FilterBank(FilterBank&&) noexcept;
@@ -87,12 +84,12 @@ class FilterBank {
   void WriteBeliefs(std::vector<TargetBelief>& beliefs) const;
 
  private:
-  // task(k) for every position on the pool; the first exception a task
+  // task(k) for every position, in parallel; the first exception a task
   // throws is rethrown here, after all have run.
   void ForEachTarget(const std::function<void(int)>& task) const;
 
   FilterOptions options_;
-  std::unique_ptr<internal::ThreadPool> pool_;
+  int num_threads_;
   std::vector<std::unique_ptr<Filter>> filters_;
   std::vector<TargetId> ids_;
   TargetId next_id_ = 0;

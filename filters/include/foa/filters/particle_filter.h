@@ -35,7 +35,8 @@
 // kernels compiled for every x86-64 level and chosen at run time for the
 // processor (Highway), all of which give the same bits: no virtual call and
 // no branch per particle, and no -march flag needed. The blocks are spread
-// over `num_threads` threads, yet the results are bit-for-bit the same for
+// over at most `num_threads` threads of foa's shared pool (foa/parallel.h),
+// yet the results are bit-for-bit the same for
 // any thread count and any processor: each block draws its process noise
 // from its own random stream (the std::mt19937_64 sequence, seeded from
 // (seed, block)), so a particle's noise depends on its block and not on the
@@ -88,7 +89,6 @@ namespace foa::filters {
 
 namespace internal {
 class MersenneTwister64;
-class ThreadPool;
 }  // namespace internal
 
 struct ParticleFilterOptions {
@@ -153,7 +153,7 @@ class ParticleFilter final : public Filter {
 
  private:
   int num_blocks() const { return (options_.num_particles + kBlockSize - 1) / kBlockSize; }
-  // Runs task(block) for every block, on the pool when there is one.
+  // Runs task(block) for every block, on options_.num_threads threads.
   template <typename Task>
   void ForEachBlock(const Task& task) const;
   // Every particle x <- F x + offset + S n, n ~ N(0, I) from its block's stream.
@@ -189,7 +189,6 @@ class ParticleFilter final : public Filter {
   bool equal_weights_ = true;                            // every log_weights_ is 0
   std::vector<internal::MersenneTwister64> block_rngs_;  // one stream per block
   std::mt19937_64 resampling_rng_;
-  std::unique_ptr<internal::ThreadPool> pool_;  // null for one thread
   int num_collapses_ = 0;
 };
 
