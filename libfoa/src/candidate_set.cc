@@ -126,22 +126,8 @@ CandidateSet::CandidateSet(int num_sensors, int num_targets, std::vector<Candida
     : num_sensors_(num_sensors), num_targets_(num_targets), tracks_(std::move(tracks)) {
   FOA_CHECK(num_sensors >= 0 && num_targets >= 0) << "negative counts";
   FOA_CHECK(tracks_.size() < static_cast<std::size_t>(INT32_MAX)) << "too many candidates";
-  for (CandidateTrack& track : tracks_) {
-    track.error += 0.0;  // -0.0 becomes +0.0
-    FOA_CHECK(0 <= track.sensor_a && track.sensor_a < track.sensor_b &&
-              track.sensor_b < num_sensors)
-        << "sensors (" << track.sensor_a << ", " << track.sensor_b << ") of " << num_sensors;
-    FOA_CHECK(0 <= track.target && track.target < num_targets)
-        << "target " << track.target << " of " << num_targets;
-    FOA_CHECK(track.error >= 0 && track.error <= kMaxTrackError) << "error " << track.error;
-  }
-  const int n = size();
-  BuildIndex(
-      num_sensors, n,
-      [this](int id) {
-        return std::array<int, 2>{tracks_[id].sensor_a, tracks_[id].sensor_b};
-      },
-      &sensor_begin_, &sensor_ids_);
+  for (CandidateTrack& track : tracks_) CheckTrack(track);
+  BuildSensorIndex();
   BuildTargetIndex(num_targets, tracks_, &target_begin_, &target_ids_);
   std::optional<RepeatedCandidate> found =
       FindRepeat(num_sensors, tracks_, target_begin_, target_ids_);
@@ -150,6 +136,50 @@ CandidateSet::CandidateSet(int num_sensors, int num_targets, std::vector<Candida
     return;
   }
   FOA_CHECK(!found) << "a sensor pair is listed twice for target " << tracks_[found->later].target;
+}
+
+CandidateSet::CandidateSet(int num_sensors, std::span<const std::span<const CandidateTrack>> runs)
+    : num_sensors_(num_sensors), num_targets_(static_cast<int>(runs.size())) {
+  FOA_CHECK(num_sensors >= 0) << "negative counts";
+  std::size_t total = 0;
+  for (std::span<const CandidateTrack> run : runs) total += run.size();
+  FOA_CHECK(total < static_cast<std::size_t>(INT32_MAX)) << "too many candidates";
+  tracks_.reserve(total);  // appended, not zeroed first
+  target_begin_.resize(runs.size() + 1);
+  for (int k = 0; k < num_targets_; ++k) {
+    const CandidateTrack* previous = nullptr;
+    for (const CandidateTrack& track : runs[k]) {
+      CheckTrack(tracks_.emplace_back(track));
+      FOA_CHECK(track.target == k) << "target " << track.target << " in the run of target " << k;
+      FOA_CHECK(previous == nullptr || std::pair(previous->sensor_a, previous->sensor_b) <
+                                           std::pair(track.sensor_a, track.sensor_b))
+          << "target " << k << "'s sensors (" << track.sensor_a << ", " << track.sensor_b
+          << ") out of ascending order";
+      previous = &track;
+    }
+    target_begin_[k + 1] = static_cast<std::int64_t>(tracks_.size());
+  }
+  target_ids_.resize(total);
+  std::iota(target_ids_.begin(), target_ids_.end(), 0);
+  BuildSensorIndex();
+}
+
+void CandidateSet::CheckTrack(CandidateTrack& track) const {
+  track.error += 0.0;  // -0.0 becomes +0.0
+  FOA_CHECK(0 <= track.sensor_a && track.sensor_a < track.sensor_b && track.sensor_b < num_sensors_)
+      << "sensors (" << track.sensor_a << ", " << track.sensor_b << ") of " << num_sensors_;
+  FOA_CHECK(0 <= track.target && track.target < num_targets_)
+      << "target " << track.target << " of " << num_targets_;
+  FOA_CHECK(track.error >= 0 && track.error <= kMaxTrackError) << "error " << track.error;
+}
+
+void CandidateSet::BuildSensorIndex() {
+  BuildIndex(
+      num_sensors_, size(),
+      [this](int id) {
+        return std::array<int, 2>{tracks_[id].sensor_a, tracks_[id].sensor_b};
+      },
+      &sensor_begin_, &sensor_ids_);
 }
 
 std::span<const std::int32_t> CandidateSet::of_sensor(int sensor) const {

@@ -43,7 +43,8 @@ CandidateSet ValidTrackBuilder::Build(const Scene& scene, std::span<const Target
   const auto start = Clock::now();
   const int num_targets = static_cast<int>(beliefs.size());
   // Each thread appends its targets' kept tracks to its own list; target k's
-  // are run_length[k] tracks from run_start[k] in list run_list[k].
+  // are run_length[k] tracks from run_start[k] in list run_list[k] (none
+  // for a target in no batch).
   std::vector<int> run_list(num_targets, 0);
   std::vector<std::int64_t> run_start(num_targets, 0);
   std::vector<std::int64_t> run_length(num_targets, 0);
@@ -178,14 +179,11 @@ CandidateSet ValidTrackBuilder::Build(const Scene& scene, std::span<const Target
   if (failure) std::rethrow_exception(failure);
 
   // The runs in target order.
-  std::vector<CandidateTrack> tracks;
-  tracks.reserve(static_cast<std::size_t>(kept.load()));
+  std::vector<std::span<const CandidateTrack>> runs(num_targets);
   for (int k = 0; k < num_targets; ++k) {
-    const CandidateTrack* run = lists[run_list[k]].data() + run_start[k];
-    tracks.insert(tracks.end(), run, run + run_length[k]);
+    runs[k] = {lists[run_list[k]].data() + run_start[k], static_cast<std::size_t>(run_length[k])};
   }
-  lists.clear();
-  CandidateSet candidates(scene.num_sensors(), num_targets, std::move(tracks));
+  CandidateSet candidates(scene.num_sensors(), runs);
   if (summary != nullptr) {
     summary->pairs_rated = pairs_rated;
     summary->candidates = candidates.size();

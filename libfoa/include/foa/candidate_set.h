@@ -19,6 +19,9 @@
 //     per sensor and per target.
 //  3. Construction is linear: O(candidates + sensors + targets), repeats
 //     included (FindRepeatedCandidate).
+//  4. From runs (each target's tracks in ascending (a, b) order, as
+//     ValidTrackBuilder makes them) the order rules repeats out and gives
+//     the target index: one pass fewer and no repeat search.
 #pragma once
 
 #include <cstdint>
@@ -47,6 +50,12 @@ class CandidateSet {
   // the candidates instead of FindRepeatedCandidate's before construction.
   CandidateSet(int num_sensors, int num_targets, std::vector<CandidateTrack> tracks,
                std::optional<RepeatedCandidate>* repeat);
+  // From each target's tracks: runs[k] holds target k's, in strictly
+  // ascending (a, b) order, so that the tracks come out ordered by target
+  // and then (a, b) and the order alone proves that no (a, b, target)
+  // repeats (warning 4). runs.size() targets. Checks as above (warning 1),
+  // and the order (FOA_CHECK).
+  CandidateSet(int num_sensors, std::span<const std::span<const CandidateTrack>> runs);
 
   int num_sensors() const { return num_sensors_; }
   int num_targets() const { return num_targets_; }
@@ -66,6 +75,11 @@ class CandidateSet {
   int Find(int sensor_a, int sensor_b, int target) const;
 
  private:
+  // FOA_CHECKs one track against the counts, making an error of -0.0 +0.0.
+  void CheckTrack(CandidateTrack& track) const;
+  // sensor_begin_ and sensor_ids_ from tracks_.
+  void BuildSensorIndex();
+
   int num_sensors_ = 0;
   int num_targets_ = 0;
   std::vector<CandidateTrack> tracks_;
