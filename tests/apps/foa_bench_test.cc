@@ -101,10 +101,17 @@ TEST_F(FoaTest, BenchDemoPrintsOneJsonLine) {
   ASSERT_GT(seconds, 0.0);
   EXPECT_GT(json["steps_per_second"].get<double>(), 0.0);
   EXPECT_NEAR(json["steps_per_second"].get<double>(), 3 / seconds, 1e-9 * 3 / seconds);
+  double parts = 0.0;
   for (const char* part : {"filter", "metric", "build", "assign"}) {
     ASSERT_TRUE(json["seconds_by_part"][part].is_number()) << part;
     EXPECT_GE(json["seconds_by_part"][part].get<double>(), 0.0) << part;
+    parts += json["seconds_by_part"][part].get<double>();
   }
+  // One thread times every part inside the loop, and the loop inside the
+  // run (the truth and the worlds' building are outside it).
+  const double loop = json["loop_seconds"];
+  EXPECT_GE(loop, parts);
+  EXPECT_LT(loop, seconds);
 }
 
 // 20 particles a target are too few to follow the targets, so some filters

@@ -407,10 +407,13 @@ DemoResult RunDemo(const DemoScenario& scenario, const DemoOptions& options) {
   std::atomic<bool> stop{false};
   std::exception_ptr failure;
   std::mutex failure_mutex;
+  std::vector<double> building_seconds(lanes, 0.0);  // each lane's, on its worlds
   const auto run_lane = [&](int lane) {
     try {
       for (int s = lane; s < num_worlds && !stop; s += lanes) {
+        const Clock::time_point building = Clock::now();
         worlds[s] = make_world(s);
+        building_seconds[lane] += SecondsSince(building);
         const bool last_world = s == num_worlds - 1;
         for (int step = 1; step <= result.steps && !stop; ++step) {
           records[s].push_back(worlds[s]->Step(step, last_world && step == result.steps));
@@ -423,12 +426,15 @@ DemoResult RunDemo(const DemoScenario& scenario, const DemoOptions& options) {
       stop = true;
     }
   };
+  const Clock::time_point lanes_start = Clock::now();
   {
     std::vector<std::jthread> others;
     for (int lane = 1; lane < lanes; ++lane) others.emplace_back(run_lane, lane);
     run_lane(0);
   }
   if (failure) std::rethrow_exception(failure);
+  result.loop_seconds = SecondsSince(lanes_start) -
+                        *std::max_element(building_seconds.begin(), building_seconds.end());
   progress.Finish();
 
   for (int s = 0; s < num_worlds; ++s) {

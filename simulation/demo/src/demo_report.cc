@@ -75,7 +75,8 @@ std::string DemoSummaryJson(const DemoResult& result) {
       {"strategies", strategies},
       {"improvement_percent", OptionalNumber(result.ImprovementPercent())},
       {"paired_improvement_percent", OptionalNumber(result.PairedImprovementPercent())},
-      {"wall_seconds", result.wall_seconds}};
+      {"wall_seconds", result.wall_seconds},
+      {"loop_seconds", result.loop_seconds}};
   return json.dump(2) + "\n";
 }
 

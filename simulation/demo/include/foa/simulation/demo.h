@@ -204,6 +204,10 @@ struct DemoResult {
   // for one; else empty.
   std::string replay;
   double wall_seconds = 0.0;  // the whole RunDemo call
+  // The tracking loop's wall time: the lanes' (docs/cli.md), less the
+  // longest any lane spent building its worlds. wall_seconds - loop_seconds
+  // is RunDemo's setup: the truth, the worlds, the records and the replay.
+  double loop_seconds = 0.0;
 
   // 100 (mean valid(2-local) - mean valid(greedy)) / mean valid(greedy),
   // across the two worlds; nullopt when either strategy is missing or
@@ -226,7 +230,8 @@ DemoResult RunDemo(const DemoScenario& scenario, const DemoOptions& options = {}
 // "assign_seconds_per_step",
 // "seconds": {"filter",
 // "metric", "build", "assign"}}}, "improvement_percent",
-// "paired_improvement_percent" (null when undefined), "wall_seconds"}. An
+// "paired_improvement_percent" (null when undefined), "wall_seconds",
+// "loop_seconds"}. An
 // infinite threshold (`threshold: .inf`) is written as null: JSON has no
 // infinity.
 std::string DemoSummaryJson(const DemoResult& result);
