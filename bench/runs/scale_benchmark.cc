@@ -32,10 +32,11 @@ ScaleRow TimePlans(AttentionPlanner& planner, const CityScene& city) {
   ScaleRow row;
   row.build_seconds = row.metric_seconds = row.assign_seconds = row.cpu_seconds =
       std::numeric_limits<double>::infinity();
+  AttentionPlanner::Summary plan;  // one for every step, as a tracker keeps it
   for (int repetition = 0; repetition < kBenchmarkRepetitions; ++repetition) {
     planner.Reset();
     const double cpu_start = ProcessCpuSeconds();
-    const AttentionPlanner::Summary plan = planner.Plan(city.scene, city.beliefs);
+    planner.Plan(city.scene, city.beliefs, &plan);
     row.cpu_seconds = std::min(row.cpu_seconds, ProcessCpuSeconds() - cpu_start);
     row.candidates = plan.num_candidates;
     row.tracks = plan.assignment.num_tracks;

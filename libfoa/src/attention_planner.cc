@@ -67,12 +67,22 @@ AttentionPlanner::AttentionPlanner(Options options, const MetricRegistry& metric
 AttentionPlanner::Summary AttentionPlanner::Plan(const Scene& scene,
                                                  std::span<const TargetBelief> beliefs) {
   Summary summary;
+  Plan(scene, beliefs, &summary);
+  return summary;
+}
+
+void AttentionPlanner::Plan(const Scene& scene, std::span<const TargetBelief> beliefs,
+                            Summary* plan) {
+  Summary& summary = *plan;
   ValidTrackBuilder::Summary built;
-  summary.candidates = builder_.Build(scene, beliefs, *metric_, &built);
+  builder_.Build(scene, beliefs, *metric_, &summary.candidates, &builder_workspace_, &built);
   const CandidateSet& candidates = summary.candidates;
   summary.num_candidates = candidates.size();
   summary.metric_seconds = built.metric_seconds;
   summary.build_seconds = built.seconds;
+  summary.assign_seconds = 0.0;
+  summary.assignment = {};
+  summary.tracks.clear();
 
   AssignmentProblem problem{.candidates = candidates,
                             .objective = options_.objective,
@@ -101,7 +111,6 @@ AttentionPlanner::Summary AttentionPlanner::Plan(const Scene& scene,
   }
   for (int id : summary.assignment.track_ids) summary.tracks.push_back(candidates[id]);
   previous_ = summary.tracks;
-  return summary;
 }
 
 }  // namespace foa

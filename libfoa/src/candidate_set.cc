@@ -138,14 +138,17 @@ CandidateSet::CandidateSet(int num_sensors, int num_targets, std::vector<Candida
   FOA_CHECK(!found) << "a sensor pair is listed twice for target " << tracks_[found->later].target;
 }
 
-CandidateSet::CandidateSet(int num_sensors, std::span<const std::span<const CandidateTrack>> runs)
-    : num_sensors_(num_sensors), num_targets_(static_cast<int>(runs.size())) {
+void CandidateSet::Rebuild(int num_sensors, std::span<const std::span<const CandidateTrack>> runs) {
   FOA_CHECK(num_sensors >= 0) << "negative counts";
+  num_sensors_ = num_sensors;
+  num_targets_ = static_cast<int>(runs.size());
   std::size_t total = 0;
   for (std::span<const CandidateTrack> run : runs) total += run.size();
   FOA_CHECK(total < static_cast<std::size_t>(INT32_MAX)) << "too many candidates";
-  tracks_.reserve(total);  // appended, not zeroed first
+  tracks_.clear();  // keeps its storage
+  tracks_.reserve(total);
   target_begin_.resize(runs.size() + 1);
+  target_begin_[0] = 0;
   for (int k = 0; k < num_targets_; ++k) {
     const CandidateTrack* previous = nullptr;
     for (const CandidateTrack& track : runs[k]) {

@@ -39,14 +39,27 @@ ValidTrackBuilder::ValidTrackBuilder(Options options) : options_(options) {
 
 CandidateSet ValidTrackBuilder::Build(const Scene& scene, std::span<const TargetBelief> beliefs,
                                       const ErrorMetric& metric, Summary* summary) const {
+  CandidateSet candidates;
+  Workspace workspace;
+  Build(scene, beliefs, metric, &candidates, &workspace, summary);
+  return candidates;
+}
+
+void ValidTrackBuilder::Build(const Scene& scene, std::span<const TargetBelief> beliefs,
+                              const ErrorMetric& metric, CandidateSet* candidates,
+                              Workspace* workspace, Summary* summary) const {
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
   const int num_targets = static_cast<int>(beliefs.size());
   // Each thread appends its targets' kept tracks to its own list; target k's
   // are run_length[k] tracks from run_start[k] in list run_list[k] (none
-  // for a target in no batch).
-  std::vector<int> run_list(num_targets, 0);
-  std::vector<std::int64_t> run_start(num_targets, 0);
+  // for a target in no batch), and runs[k] once no list grows any more.
+  std::vector<int>& run_list = workspace->run_list_;
+  std::vector<std::int64_t>& run_start = workspace->run_start_;
+  std::vector<std::span<const CandidateTrack>>& runs = workspace->runs_;
+  run_list.assign(num_targets, 0);
+  run_start.assign(num_targets, 0);
+  runs.assign(num_targets, {});
   std::vector<std::int64_t> run_length(num_targets, 0);
   const double keep_up_to = std::min(options_.threshold, kMaxTrackError);
   std::atomic<long long> kept{0};
@@ -157,7 +170,9 @@ CandidateSet ValidTrackBuilder::Build(const Scene& scene, std::span<const Target
   std::atomic<int> next_target{0};
   std::exception_ptr failure;
   std::mutex failure_mutex;
-  std::vector<std::vector<CandidateTrack>> lists(num_threads);
+  std::vector<std::vector<CandidateTrack>>& lists = workspace->lists_;
+  lists.resize(num_threads);
+  for (std::vector<CandidateTrack>& list : lists) list.clear();
   auto worker = [&](int list) {
     Batch batch;
     std::vector<int> visible;
@@ -179,18 +194,16 @@ CandidateSet ValidTrackBuilder::Build(const Scene& scene, std::span<const Target
   if (failure) std::rethrow_exception(failure);
 
   // The runs in target order.
-  std::vector<std::span<const CandidateTrack>> runs(num_targets);
   for (int k = 0; k < num_targets; ++k) {
     runs[k] = {lists[run_list[k]].data() + run_start[k], static_cast<std::size_t>(run_length[k])};
   }
-  CandidateSet candidates(scene.num_sensors(), runs);
+  candidates->Rebuild(scene.num_sensors(), runs);
   if (summary != nullptr) {
     summary->pairs_rated = pairs_rated;
-    summary->candidates = candidates.size();
+    summary->candidates = candidates->size();
     summary->metric_seconds = 1e-9 * static_cast<double>(metric_nanoseconds);
     summary->seconds = std::chrono::duration<double>(Clock::now() - start).count();
   }
-  return candidates;
 }
 
 }  // namespace foa

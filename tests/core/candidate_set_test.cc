@@ -77,8 +77,7 @@ TEST(CandidateSetTest, RejectsMalformedTracksAsBrokenInvariants) {
   EXPECT_THROW(CandidateSet(3, 1, {{0, 1, 0, 0.5}, {0, 1, 0, 0.7}}), InvariantError);  // twice
 }
 
-// Target k's tracks of `tracks`, sorted by (target, a, b): the runs of
-// the runs constructor.
+// Target k's tracks of `tracks`, sorted by (target, a, b): Rebuild's runs.
 std::vector<std::span<const CandidateTrack>> RunsOf(std::span<const CandidateTrack> tracks,
                                                     int num_targets) {
   std::vector<std::span<const CandidateTrack>> runs(num_targets);
@@ -89,60 +88,68 @@ std::vector<std::span<const CandidateTrack>> RunsOf(std::span<const CandidateTra
   return runs;
 }
 
-// From runs, the set is the one of the same tracks sorted by (target, a,
-// b), indices included, on random instances (empty ones and targets with
-// no candidates among them).
-TEST(CandidateSetTest, RunsGiveTheSetOfTheSortedTracks) {
-  int compared = 0;
+// One set rebuilt over random instances, larger ones first: each time the
+// constructor's set of the same sorted tracks, in the storage of the
+// largest before it.
+TEST(CandidateSetTest, RebuildGivesTheConstructorsSetInTheOldStorage) {
+  CandidateSet rebuilt;
+  const CandidateTrack* storage = nullptr;  // of the largest set so far
+  int largest = 0;
+  int reused = 0;
   for (int size : {40, 25, 12, 3, 0}) {
     for (std::uint64_t seed = 1; seed <= 4; ++seed) {
-      const int num_targets = size / 2 + 1;
-      const CandidateSet random = testing::RandomCandidates(size, num_targets, 0.4, seed);
-      std::vector<CandidateTrack> tracks(random.tracks().begin(), random.tracks().end());
+      std::vector<CandidateTrack> tracks;
+      const CandidateSet random = testing::RandomCandidates(size, size / 2 + 1, 0.4, seed);
+      tracks.assign(random.tracks().begin(), random.tracks().end());
       std::sort(tracks.begin(), tracks.end(), [](const CandidateTrack& x, const CandidateTrack& y) {
         return std::tuple(x.target, x.sensor_a, x.sensor_b) <
                std::tuple(y.target, y.sensor_a, y.sensor_b);
       });
-      const CandidateSet expected(size, num_targets, tracks);
-      const CandidateSet from_runs(size, RunsOf(tracks, num_targets));
-      ASSERT_EQ(from_runs.size(), expected.size());
-      ASSERT_EQ(from_runs.num_sensors(), size);
-      ASSERT_EQ(from_runs.num_targets(), num_targets);
+      const CandidateSet expected(size, size / 2 + 1, tracks);
+      rebuilt.Rebuild(size, RunsOf(tracks, size / 2 + 1));
+      ASSERT_EQ(rebuilt.size(), expected.size());
+      ASSERT_EQ(rebuilt.num_sensors(), size);
+      ASSERT_EQ(rebuilt.num_targets(), size / 2 + 1);
       for (int id = 0; id < expected.size(); ++id) {
-        EXPECT_EQ(from_runs[id].sensor_a, expected[id].sensor_a);
-        EXPECT_EQ(from_runs[id].sensor_b, expected[id].sensor_b);
-        EXPECT_EQ(from_runs[id].target, expected[id].target);
-        EXPECT_EQ(from_runs[id].error, expected[id].error);
+        EXPECT_EQ(rebuilt[id].sensor_a, expected[id].sensor_a);
+        EXPECT_EQ(rebuilt[id].sensor_b, expected[id].sensor_b);
+        EXPECT_EQ(rebuilt[id].target, expected[id].target);
+        EXPECT_EQ(rebuilt[id].error, expected[id].error);
       }
       auto same = [](std::span<const std::int32_t> x, std::span<const std::int32_t> y) {
         return std::equal(x.begin(), x.end(), y.begin(), y.end());
       };
-      for (int s = 0; s < size; ++s) {
-        EXPECT_TRUE(same(from_runs.of_sensor(s), expected.of_sensor(s)));
+      for (int s = 0; s < size; ++s) EXPECT_TRUE(same(rebuilt.of_sensor(s), expected.of_sensor(s)));
+      for (int k = 0; k <= size / 2; ++k) {
+        EXPECT_TRUE(same(rebuilt.of_target(k), expected.of_target(k)));
       }
-      for (int k = 0; k < num_targets; ++k) {
-        EXPECT_TRUE(same(from_runs.of_target(k), expected.of_target(k)));
+      if (rebuilt.size() > largest) {
+        largest = rebuilt.size();
+        storage = rebuilt.tracks().data();
+      } else if (!rebuilt.empty()) {
+        EXPECT_EQ(rebuilt.tracks().data(), storage) << size << " " << seed;
+        ++reused;
       }
-      compared += expected.size();
     }
   }
-  EXPECT_GT(compared, 500);
+  EXPECT_GT(reused, 10);
 }
 
 // The order of a run is what proves that nothing repeats, so a run out of
-// order, a repeat and a track in another target's run are broken
-// invariants, as are the constructor's own (a sensor out of range).
-TEST(CandidateSetTest, RunsOutOfOrderRepeatedOrOfAnotherTargetAreRejected) {
+// order, a repeat and a track in another target's run are broken invariants.
+TEST(CandidateSetTest, RebuildRejectsRunsOutOfOrderRepeatedOrOfAnotherTarget) {
+  CandidateSet set;
   const std::vector<CandidateTrack> descending = {{1, 2, 0, 0.5}, {0, 3, 0, 0.5}};
   const std::vector<CandidateTrack> repeated = {{0, 1, 0, 0.5}, {0, 1, 0, 0.7}};
   const std::vector<CandidateTrack> other = {{0, 1, 1, 0.5}};
   const std::vector<CandidateTrack> fine = {{0, 1, 0, 0.5}, {0, 3, 0, 0.5}, {1, 2, 0, 0.5}};
   using Runs = std::vector<std::span<const CandidateTrack>>;
-  EXPECT_THROW(CandidateSet(4, Runs{descending}), InvariantError);
-  EXPECT_THROW(CandidateSet(4, Runs{repeated}), InvariantError);
-  EXPECT_THROW(CandidateSet(4, Runs{other, {}}), InvariantError);
-  EXPECT_THROW(CandidateSet(2, Runs{fine}), InvariantError);  // sensor 3 of 2
-  EXPECT_EQ(CandidateSet(4, Runs{fine}).size(), 3);
+  EXPECT_THROW(set.Rebuild(4, Runs{descending}), InvariantError);
+  EXPECT_THROW(set.Rebuild(4, Runs{repeated}), InvariantError);
+  EXPECT_THROW(set.Rebuild(4, Runs{other, {}}), InvariantError);
+  EXPECT_THROW(set.Rebuild(2, Runs{fine}), InvariantError);  // sensor 3 of 2
+  set.Rebuild(4, Runs{fine});
+  EXPECT_EQ(set.size(), 3);
 }
 
 // Ids 1 and 3 are one (a, b, target), as are 0, 4 and 5; ids 0 and 2 share

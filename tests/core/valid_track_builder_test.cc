@@ -201,6 +201,38 @@ TEST(ValidTrackBuilderTest, MatchesBruteForceOnRandomScenesForAnyThreadCount) {
   EXPECT_GT(counts.too_large, 200);
 }
 
+// One candidate set and one workspace kept over 300 scenes of every size
+// (none, few and many targets; thread counts changing between builds), as
+// a tracker's planner keeps them: every build is the brute force's, with
+// nothing left over from a larger scene before it.
+TEST(ValidTrackBuilderTest, AKeptSetAndWorkspaceGiveEachScenesCandidates) {
+  const MidpointMetric metric;
+  CandidateSet candidates;
+  ValidTrackBuilder::Workspace workspace;
+  int largest = 0;
+  for (std::uint64_t seed = 1; seed <= 300; ++seed) {
+    const RandomInstance instance = MakeRandomInstance(seed);
+    OracleCounts counts;
+    const std::vector<CandidateTrack> expected =
+        Oracle(instance.scene, instance.beliefs, metric, instance.threshold, &counts);
+    ValidTrackBuilder::Options options;
+    options.threshold = instance.threshold;
+    options.num_threads = 1 + static_cast<int>(seed % 4);
+    ValidTrackBuilder::Summary summary;
+    ValidTrackBuilder(options).Build(instance.scene, instance.beliefs, metric, &candidates,
+                                     &workspace, &summary);
+    EXPECT_EQ(candidates.num_sensors(), instance.scene.num_sensors());
+    EXPECT_EQ(candidates.num_targets(), static_cast<int>(instance.beliefs.size()));
+    EXPECT_EQ(summary.candidates, candidates.size());
+    ExpectSameTracks(candidates, expected, "seed " + std::to_string(seed));
+    for (int k = 0; k < candidates.num_targets(); ++k) {
+      for (int id : candidates.of_target(k)) ASSERT_EQ(candidates[id].target, k);
+    }
+    largest = std::max(largest, candidates.size());
+  }
+  EXPECT_GT(largest, 50);  // some scene was far larger than its successors
+}
+
 // Many sensors of short range over a large square, so that the builder's
 // spatial index (internal/visibility_index.h) has many cells: some sensors
 // of unlimited range, occluders from small to larger than the scene, targets

@@ -170,6 +170,33 @@ TEST(AttentionPlannerTest, GreedyFromGreedyRunsOnce) {
   EXPECT_EQ(plan.assign_seconds, plan.assignment.seconds);
 }
 
+// A tracker that keeps one Summary (Plan into it, its storage reused) gets
+// at every step what a fresh Summary gets, with the previous step's warm
+// start, over steps whose scenes grow and shrink.
+TEST(AttentionPlannerTest, PlanningIntoAKeptSummaryPlansAsAFreshOne) {
+  AttentionPlanner::Options options = OptionsFor("2-local", Objective::kMaxTracks);
+  options.warm_start = AttentionPlanner::WarmStart::kPrevious;
+  AttentionPlanner fresh(options, Builtins().metrics, Builtins().assigners);
+  AttentionPlanner kept(options, Builtins().metrics, Builtins().assigners);
+  AttentionPlanner::Summary plan;
+  for (std::uint64_t step_number = 0; step_number < 8; ++step_number) {
+    const Step step = RandomStep(step_number % 2 == 0 ? 30 : 9, 12 - step_number, step_number);
+    const AttentionPlanner::Summary expected = fresh.Plan(step.scene, step.beliefs);
+    kept.Plan(step.scene, step.beliefs, &plan);
+    SCOPED_TRACE("step " + std::to_string(step_number));
+    ASSERT_EQ(plan.num_candidates, expected.num_candidates);
+    ASSERT_EQ(plan.candidates.size(), expected.candidates.size());
+    for (int id = 0; id < expected.candidates.size(); ++id) {
+      ASSERT_EQ(plan.candidates[id].error, expected.candidates[id].error);
+      ASSERT_EQ(plan.candidates[id].target, expected.candidates[id].target);
+    }
+    EXPECT_EQ(plan.warm_start_tracks, expected.warm_start_tracks);
+    EXPECT_EQ(plan.assignment.track_ids, expected.assignment.track_ids);
+    EXPECT_EQ(plan.tracks.size(), expected.tracks.size());
+    EXPECT_GT(expected.assignment.num_tracks, 0);
+  }
+}
+
 TEST(AttentionPlannerTest, ThePreviousStepWithASwitchCostKeepsItsPairs) {
   AttentionPlanner::Options options = OptionsFor("exact", Objective::kMinError);
   options.warm_start = AttentionPlanner::WarmStart::kPrevious;

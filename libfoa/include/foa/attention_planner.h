@@ -31,8 +31,9 @@
 //     a precondition the step fails (line-2approx on cameras off a line) is
 //     kPreconditionFailed with the assigner's message and no tracks; it
 //     passes the builder's InputErrors through (limits, Build()).
-//  2. Plan() is not const: with WarmStart::kPrevious the planner keeps the
-//     last assignment, target k being beliefs[k] at every step; call
+//  2. Plan() is not const: the planner keeps its builder's scratch between
+//     steps, and with WarmStart::kPrevious the last assignment, target k
+//     being beliefs[k] at every step; call
 //     Reset() when the target list changes. One planner serves one
 //     tracker; use one per thread.
 //  3. The answer has at least as many tracks as the warm start: every
@@ -106,6 +107,10 @@ class AttentionPlanner {
 
   // One step on the sensors of `scene` and one belief per target.
   Summary Plan(const Scene& scene, std::span<const TargetBelief> beliefs);
+  // The same into *plan, whose candidates' storage is reused: a loop that
+  // keeps one Summary takes no new memory for its candidates once they stop
+  // growing (ValidTrackBuilder, warning 5).
+  void Plan(const Scene& scene, std::span<const TargetBelief> beliefs, Summary* plan);
 
   // Forgets the previous assignment (a new track list, a restart).
   void Reset() { previous_.clear(); }
@@ -118,6 +123,7 @@ class AttentionPlanner {
   std::unique_ptr<Assigner> greedy_;    // the warm start; null with kPrevious
   std::unique_ptr<Assigner> assigner_;  // null when it is greedy from greedy
   ValidTrackBuilder builder_;
+  ValidTrackBuilder::Workspace builder_workspace_;  // the threads' lists, kept between steps
   std::vector<CandidateTrack> previous_;  // the last assignment, for kPrevious
 };
 

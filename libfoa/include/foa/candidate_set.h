@@ -19,9 +19,12 @@
 //     per sensor and per target.
 //  3. Construction is linear: O(candidates + sensors + targets), repeats
 //     included (FindRepeatedCandidate).
-//  4. From runs (each target's tracks in ascending (a, b) order, as
-//     ValidTrackBuilder makes them) the order rules repeats out and gives
-//     the target index: one pass fewer and no repeat search.
+//  4. Rebuild() makes a set anew in the storage of an old one, from runs
+//     (each target's tracks in ascending (a, b) order, as ValidTrackBuilder
+//     makes them): the order rules repeats out and gives the target index,
+//     so it is one pass fewer and has no repeat search; and a caller that
+//     keeps one set over a loop's steps (AttentionPlanner) takes no new
+//     memory once the candidates stop growing.
 #pragma once
 
 #include <cstdint>
@@ -50,12 +53,13 @@ class CandidateSet {
   // the candidates instead of FindRepeatedCandidate's before construction.
   CandidateSet(int num_sensors, int num_targets, std::vector<CandidateTrack> tracks,
                std::optional<RepeatedCandidate>* repeat);
-  // From each target's tracks: runs[k] holds target k's, in strictly
-  // ascending (a, b) order, so that the tracks come out ordered by target
-  // and then (a, b) and the order alone proves that no (a, b, target)
-  // repeats (warning 4). runs.size() targets. Checks as above (warning 1),
-  // and the order (FOA_CHECK).
-  CandidateSet(int num_sensors, std::span<const std::span<const CandidateTrack>> runs);
+
+  // Makes this set anew, in place, from each target's tracks: runs[k] holds
+  // target k's, in strictly ascending (a, b) order, so that the tracks come
+  // out ordered by target and then (a, b), and the order alone proves that
+  // no (a, b, target) repeats. num_targets() becomes runs.size(). Checks as
+  // the constructor does (warning 1), and the order (FOA_CHECK).
+  void Rebuild(int num_sensors, std::span<const std::span<const CandidateTrack>> runs);
 
   int num_sensors() const { return num_sensors_; }
   int num_targets() const { return num_targets_; }

@@ -33,11 +33,22 @@
 //     sensors make more than max_pairs_per_target pairs, or more than
 //     max_candidates kept in all, throws foa::InputError (source "scene",
 //     location "/targets/<k>") before the memory is taken.
+//  5. A caller that builds every step (AttentionPlanner does) keeps one
+//     CandidateSet and one Workspace and calls the second Build: the threads'
+//     lists and the set's arrays are then reused, and a step takes no new
+//     memory once the candidates stop growing. Between steps the caller then
+//     holds both, about 60 bytes a candidate (at 10^5 cameras, 1.9 million
+//     candidates, 115 MB), the peak of a step anyway. Taken afresh each
+//     step, the same memory is faulted in again whenever the allocator has
+//     returned it to the system: at 10^5 cameras with two threads that made
+//     one step in three 2.5 times as slow (docs/PERFORMANCE.md).
 #pragma once
 
+#include <cstdint>
 #include <limits>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "foa/candidate_set.h"
 #include "foa/error_metric.h"
@@ -74,6 +85,17 @@ class ValidTrackBuilder {
     double seconds = 0.0;  // wall time of Build()
   };
 
+  // What the second Build keeps between calls: each thread's list of kept
+  // tracks and the per-target runs into them. Opaque; one per caller.
+  class Workspace {
+   private:
+    friend class ValidTrackBuilder;
+    std::vector<std::vector<CandidateTrack>> lists_;
+    std::vector<int> run_list_;
+    std::vector<std::int64_t> run_start_;
+    std::vector<std::span<const CandidateTrack>> runs_;
+  };
+
   ValidTrackBuilder() = default;
   explicit ValidTrackBuilder(Options options);
 
@@ -82,6 +104,10 @@ class ValidTrackBuilder {
   // The candidates; `summary`, when not null, receives the figures.
   CandidateSet Build(const Scene& scene, std::span<const TargetBelief> beliefs,
                      const ErrorMetric& metric, Summary* summary = nullptr) const;
+  // The same into *candidates, in its storage (CandidateSet::Rebuild), with
+  // the scratch of *workspace (warning 5).
+  void Build(const Scene& scene, std::span<const TargetBelief> beliefs, const ErrorMetric& metric,
+             CandidateSet* candidates, Workspace* workspace, Summary* summary = nullptr) const;
 
  private:
   Options options_;

@@ -117,7 +117,8 @@ class World {
     // 2-3. The plan: the valid tracks (pairs that see the estimate, error
     //      <= delta_0), greedy on them, then the strategy from greedy's
     //      tracks (Table 4 starts from Table 3).
-    const AttentionPlanner::Summary plan = Plan(step, scene, beliefs);
+    Plan(step, scene, beliefs);
+    const AttentionPlanner::Summary& plan = plan_;
     const AssignmentResult& assignment = plan.assignment;
     if (assignment.status == SolveStatus::kPreconditionFailed) {
       throw InputError(strategy_source_, strategy_location_, assignment.message);
@@ -188,13 +189,12 @@ class World {
   }
 
  private:
-  // The planner's step. A scene past the builder's limits (a target seen by
-  // so many sensors that its pairs would not fit) is the scenario file's
-  // error: it is reported against that file.
-  AttentionPlanner::Summary Plan(int step, const Scene& scene,
-                                 const std::vector<TargetBelief>& beliefs) {
+  // The planner's step, into plan_. A scene past the builder's limits (a
+  // target seen by so many sensors that its pairs would not fit) is the
+  // scenario file's error: it is reported against that file.
+  void Plan(int step, const Scene& scene, const std::vector<TargetBelief>& beliefs) {
     try {
-      return planner_.Plan(scene, beliefs);
+      planner_.Plan(scene, beliefs, &plan_);
     } catch (const InputError& error) {
       if (error.source() != "scene") throw;
       throw InputError(scenario_.source, error.location(),
@@ -232,6 +232,7 @@ class World {
   filters::FilterBank bank_;
   std::vector<std::vector<filters::Measurement>> measurements_;
   std::vector<TargetBelief> beliefs_;            // the step's, kept so their storage is reused
+  AttentionPlanner::Summary plan_;               // the step's plan, likewise
   std::vector<CandidateTrack> previous_tracks_;  // the last step's assignment
   double squared_error_ = 0.0;
   DemoSnapshot snapshot_;
