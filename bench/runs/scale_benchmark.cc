@@ -40,7 +40,9 @@ ScaleRow TimePlans(AttentionPlanner& planner, const CityScene& city) {
     row.cpu_seconds = std::min(row.cpu_seconds, ProcessCpuSeconds() - cpu_start);
     row.candidates = plan.num_candidates;
     row.tracks = plan.assignment.num_tracks;
-    row.build_seconds = std::min(row.build_seconds, plan.build_seconds - plan.metric_seconds);
+    // The metric's seconds are summed over the builder's threads (warning 4).
+    const double metric_wall = plan.metric_seconds / planner.options().builder.num_threads;
+    row.build_seconds = std::min(row.build_seconds, plan.build_seconds - metric_wall);
     row.metric_seconds = std::min(row.metric_seconds, plan.metric_seconds);
     row.assign_seconds = std::min(row.assign_seconds, plan.assign_seconds);
   }

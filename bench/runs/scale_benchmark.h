@@ -28,6 +28,9 @@
 //  3. With one thread on a machine other work keeps busy, `cpu_seconds` is
 //     the fairer figure of the decision's cost; with more threads it sums
 //     them.
+//  4. `metric_seconds` sums the builder's threads; the builder's time takes
+//     out that sum over the thread count, an estimate of the metric's wall
+//     time (as the demo's records do).
 #pragma once
 
 #include <cstdint>
