@@ -41,7 +41,8 @@
 //     candidates, 115 MB), the peak of a step anyway. Taken afresh each
 //     step, the same memory is faulted in again whenever the allocator has
 //     returned it to the system: at 10^5 cameras with two threads that made
-//     one step in three 2.5 times as slow (docs/PERFORMANCE.md).
+//     the builder 2.5 to 3 times as slow in 9 of 32 runs
+//     (docs/PERFORMANCE.md).
 #pragma once
 
 #include <cstdint>
