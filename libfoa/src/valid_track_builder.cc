@@ -59,7 +59,7 @@ void ValidTrackBuilder::Build(const Scene& scene, std::span<const TargetBelief> 
   std::vector<std::span<const CandidateTrack>>& runs = workspace->runs_;
   run_list.assign(num_targets, 0);
   run_start.assign(num_targets, 0);
-  runs.assign(num_targets, {});
+  runs.resize(num_targets);  // every entry is set once the lists stop growing
   std::vector<std::int64_t> run_length(num_targets, 0);
   const double keep_up_to = std::min(options_.threshold, kMaxTrackError);
   std::atomic<long long> kept{0};
