@@ -14,7 +14,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev libtbb-dev
   nlohmann-json3-dev libcli11-dev
   coinor-libcbc-dev liblemon-dev
-  libyaml-cpp-dev libcairo2-dev libboost-dev
+  libyaml-cpp-dev libcairo2-dev libpng-dev libboost-dev
   libopenmpi-dev openmpi-bin
   python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib
 )

@@ -27,6 +27,7 @@
 # of each other; nothing but demo and experiments knows foa::plugins.
 find_package(yaml-cpp REQUIRED)
 pkg_check_modules(FOA_CAIRO REQUIRED IMPORTED_TARGET GLOBAL cairo)
+find_package(PNG REQUIRED)  # libpng: the charts' PNG encoder
 
 # foa_add_simulation_library(<name> <sources>...): foa_simulation_<name>, alias
 # foa::simulation_<name>, from the folder <name>.

@@ -146,7 +146,8 @@ std::function<std::string(std::optional<std::int64_t>)> AddDemoCommand(
       options.progress = bar.Callback();
       result = foa::simulation::RunDemo(scenario, options);
     }
-    const foa::simulation::OutputFolder folder = foa::simulation::DemoOutputs(result);
+    const foa::simulation::OutputFolder folder =
+        foa::simulation::DemoOutputs(result, options.num_threads);
     folder.Write(flags->out);
     if (flags->json) return folder.contents("summary.json");
     return foa::simulation::DemoTable(result) + "\nwrote " + flags->out +

@@ -8,6 +8,7 @@ target_include_directories(world_test PRIVATE ${FOA_SIMULATION_DIR}/scenarios/sr
 # The chart kit alone: it links neither the world nor the scenes.
 foa_add_test(NAME charts_test SOURCES charts_test.cc
              LIBS foa::simulation_charts foa::core PkgConfig::FOA_CAIRO)
+target_include_directories(charts_test PRIVATE ${FOA_SIMULATION_DIR}/charts/src)
 foa_add_test(NAME scene_snapshot_test SOURCES scene_snapshot_test.cc
              LIBS foa::simulation_scene_drawing PkgConfig::FOA_CAIRO)
 foa_add_test(NAME demo_scenario_test SOURCES demo_scenario_test.cc LIBS foa::simulation_demo)

@@ -7,8 +7,13 @@
 #include <cairo.h>
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
+#include <memory>
+#include <random>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -18,6 +23,7 @@
 #include "foa/check.h"
 #include "foa/simulation/canvas.h"
 #include "foa/simulation/chart_style.h"
+#include "internal/png_encoder.h"
 
 namespace foa::simulation {
 namespace {
@@ -475,6 +481,51 @@ TEST(HistogramsTest, EdgeCasesAndPreconditions) {
 TEST(ImageFormatTest, Extensions) {
   EXPECT_STREQ(ImageFormatExtension(ImageFormat::kPng), "png");
   EXPECT_STREQ(ImageFormatExtension(ImageFormat::kSvg), "svg");
+}
+
+// ---- The PNG encoder (internal/png_encoder.h) ----
+
+struct SurfaceDeleter {
+  void operator()(cairo_surface_t* surface) const { cairo_surface_destroy(surface); }
+};
+using Surface = std::unique_ptr<cairo_surface_t, SurfaceDeleter>;
+
+TEST(PngEncoderTest, DecodesToEveryPixelOfTheSurface) {
+  // Random colours in every pixel of an odd-sized image (its rows padded to
+  // the stride), decoded by cairo's own reader: the same red, green and
+  // blue everywhere.
+  constexpr int kWidth = 101, kHeight = 37;
+  Surface surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, kWidth, kHeight));
+  ASSERT_EQ(cairo_surface_status(surface.get()), CAIRO_STATUS_SUCCESS);
+  std::mt19937 rng(7);
+  unsigned char* data = cairo_image_surface_get_data(surface.get());
+  const int stride = cairo_image_surface_get_stride(surface.get());
+  for (int y = 0; y < kHeight; ++y) {
+    for (int x = 0; x < kWidth; ++x) {
+      const std::uint32_t pixel = rng();  // the top byte is unused by RGB24
+      std::memcpy(data + y * stride + 4 * x, &pixel, sizeof pixel);
+    }
+  }
+  cairo_surface_mark_dirty(surface.get());
+  const DecodedPng decoded(internal::EncodeRgb24Png(surface.get()));
+  ASSERT_TRUE(decoded.ok());
+  ASSERT_EQ(decoded.width(), kWidth);
+  ASSERT_EQ(decoded.height(), kHeight);
+  for (int y = 0; y < kHeight; ++y) {
+    for (int x = 0; x < kWidth; ++x) {
+      std::uint32_t pixel;
+      std::memcpy(&pixel, data + y * stride + 4 * x, sizeof pixel);
+      const std::array<int, 3> want = {static_cast<int>((pixel >> 16) & 255),
+                                       static_cast<int>((pixel >> 8) & 255),
+                                       static_cast<int>(pixel & 255)};
+      ASSERT_EQ(decoded.At(x, y), want) << "pixel (" << x << ", " << y << ")";
+    }
+  }
+}
+
+TEST(PngEncoderTest, RefusesSurfacesThatAreNotRgb24Images) {
+  Surface argb(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 10, 10));
+  EXPECT_THROW(internal::EncodeRgb24Png(argb.get()), std::invalid_argument);
 }
 
 }  // namespace

@@ -549,6 +549,15 @@ TEST(Demo, OutputsHoldTheDataAndThePictures) {
     EXPECT_NE(folder.contents(svg).find("<svg"), std::string::npos) << svg;
   }
   EXPECT_NE(DemoTable(result).find("2-local over greedy"), std::string::npos);
+
+  // Drawn side by side, the PNGs are the same files. (An SVG holds the
+  // number cairo gave each of its surfaces, counted over the process, so a
+  // second drawing in one process is numbered on.)
+  const OutputFolder threaded = DemoOutputs(result, /*num_threads=*/4);
+  ASSERT_EQ(threaded.names(), folder.names());
+  for (const char* name : {"steps.csv", "summary.json", "scene.png", "valid_tracks.png"}) {
+    EXPECT_TRUE(threaded.contents(name) == folder.contents(name)) << name;
+  }
 }
 
 // Recording the replay reads each step's plan and posteriors; the run's

@@ -17,6 +17,7 @@
 #include "foa/check.h"
 #include "foa/geometry.h"
 #include "foa/simulation/chart_style.h"
+#include "internal/png_encoder.h"
 
 namespace foa::simulation {
 
@@ -183,10 +184,7 @@ std::string Canvas::Finish() {
   if (cairo_status(cr_.get()) != CAIRO_STATUS_SUCCESS) ThrowCairoError(cairo_status(cr_.get()));
   cr_.reset();
   if (format_ == ImageFormat::kPng) {
-    const cairo_status_t status =
-        cairo_surface_write_to_png_stream(surface_.get(), AppendBytes, &bytes_);
-    if (status != CAIRO_STATUS_SUCCESS) ThrowCairoError(status);
-    return std::move(bytes_);
+    return internal::EncodeRgb24Png(surface_.get());
   }
   cairo_surface_finish(surface_.get());
   if (cairo_surface_status(surface_.get()) != CAIRO_STATUS_SUCCESS) {

@@ -1,14 +1,17 @@
 // What a demo run reports: summary.json, steps.csv, the terminal table and
 // the pictures (foa/simulation/demo.h).
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "foa/check.h"
+#include "foa/parallel.h"
 #include "foa/simulation/charts.h"
 #include "foa/simulation/csv_field.h"
 #include "foa/simulation/demo.h"
@@ -158,7 +161,7 @@ std::string DemoTable(const DemoResult& result) {
   return table;
 }
 
-OutputFolder DemoOutputs(const DemoResult& result) {
+OutputFolder DemoOutputs(const DemoResult& result, int num_threads) {
   OutputFolder out;
   out.Add("steps.csv", DemoStepsCsv(result));
   out.Add("summary.json", DemoSummaryJson(result));
@@ -189,11 +192,19 @@ OutputFolder DemoOutputs(const DemoResult& result) {
     chart.series.push_back(std::move(series));
   }
 
-  for (ImageFormat format : {ImageFormat::kPng, ImageFormat::kSvg}) {
-    const std::string extension = ImageFormatExtension(format);
-    out.Add("scene." + extension, RenderSceneSnapshot(snapshot, format));
-    out.Add("valid_tracks." + extension, RenderLineChart(chart, format));
-  }
+  // Each PNG is a surface of its own, so the two are drawn side by side.
+  // The SVGs follow on this thread, in order: cairo numbers every surface
+  // it makes from one counter and writes the numbers into the SVG, so
+  // drawn in order they are the same file for any thread count.
+  std::array<std::string, 2> pngs;
+  ParallelFor(2, num_threads, [&](int i) {
+    pngs[i] = i == 0 ? RenderSceneSnapshot(snapshot, ImageFormat::kPng)
+                     : RenderLineChart(chart, ImageFormat::kPng);
+  });
+  out.Add("scene.png", std::move(pngs[0]));
+  out.Add("valid_tracks.png", std::move(pngs[1]));
+  out.Add("scene.svg", RenderSceneSnapshot(snapshot, ImageFormat::kSvg));
+  out.Add("valid_tracks.svg", RenderLineChart(chart, ImageFormat::kSvg));
   if (!result.replay.empty()) out.Add("replay.html", ReplayHtml(result.replay));
   return out;
 }
