@@ -22,7 +22,7 @@ foa_set_warnings(foa_bench_runs)
 if(FOA_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_executable(foa_bench main.cc assigners_bench.cc builder_bench.cc metrics_bench.cc
-                           naive_two_local.cc)
+                           naive_two_local.cc resampling_bench.cc)
   target_link_libraries(foa_bench PRIVATE foa_bench_runs benchmark::benchmark)
   foa_set_warnings(foa_bench)
 

@@ -1,6 +1,7 @@
 #include "foa/filters/resampling.h"
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -11,6 +12,14 @@ namespace foa::filters {
 namespace {
 
 using internal::UnitUniform;
+
+// The merge is the faster systematic draw while the effective sample size
+// is at least this fraction of N: its inner loop then passes about one
+// particle a point, a branch the processor predicts. Measured at 10^5
+// particles (foa_bench --benchmark_filter=Resample, docs/PERFORMANCE.md):
+// the merge takes 1.5 ns a particle at ESS = N, 3.8 at 0.96 N, 5.1 at
+// 0.92 N and 11.6 at 0.6 N, the count 4.0-4.1 ns at any.
+constexpr double kMergeSampleSizeFraction = 0.95;
 
 // The sum of the weights, checking that they are finite, >= 0 and sum to
 // more than 0.
@@ -44,6 +53,39 @@ void InverseCdfMerge(std::span<const double> weights, const Point& point,
     while (cumulative <= u && i < last_positive) cumulative += weights[++i];
     ancestors[j] = i;
   }
+}
+
+// The merge's answer for the systematic points p_j = (offset + j) stratum,
+// by counting rather than merging: from the same cumulative sums C_i in the
+// same order, so the same ancestors. Particle i below the last positive
+// weight counts in ancestor j (the number of such i with C_i <= p_j) from
+// the first point p_j >= C_i on, J_i = floor(C_i / stratum - offset) + 1 up
+// to rounding, which the two loops correct by comparing with p_j itself
+// (they almost never iterate). J_i grows with i, so ancestor j is one more
+// than the last i with J_i <= j: each particle stores i + 1 at J_i (the last
+// store at a point wins), and a running maximum fills the points between.
+// No branch depends on the weights, where the merge's inner loop takes a
+// branch a point on how many particles it passes.
+void SystematicCount(std::span<const double> weights, double offset, double stratum,
+                     std::span<int> ancestors) {
+  const int m = static_cast<int>(ancestors.size());
+  auto point = [&](int j) { return (offset + static_cast<double>(j)) * stratum; };
+  const double per_stratum = 1.0 / stratum;
+  int last_positive = static_cast<int>(weights.size()) - 1;
+  while (last_positive > 0 && weights[last_positive] == 0) --last_positive;
+  std::fill(ancestors.begin(), ancestors.end(), 0);
+  int past_the_points = 0;  // where J_i = m stores: no point is at or past C_i
+  double cumulative = 0.0;
+  for (int i = 0; i < last_positive; ++i) {
+    cumulative = i == 0 ? weights[0] : cumulative + weights[i];
+    const double x = cumulative * per_stratum - offset;
+    int j = x < 0 ? 0 : x >= m - 1 ? m : static_cast<int>(x) + 1;
+    while (j > 0 && point(j - 1) >= cumulative) --j;
+    while (j < m && point(j) < cumulative) ++j;
+    *(j < m ? &ancestors[j] : &past_the_points) = i + 1;
+  }
+  int running = 0;
+  for (int& ancestor : ancestors) ancestor = running = std::max(running, ancestor);
 }
 
 // M sorted uniforms in [0, 1) from M + 1 exponential spacings:
@@ -129,9 +171,16 @@ void Resample(ResamplingScheme scheme, std::span<const double> weights, std::mt1
   switch (scheme) {
     case ResamplingScheme::kSystematic: {
       const double offset = UnitUniform(rng);
-      InverseCdfMerge(
-          weights, [&](std::size_t j) { return (offset + static_cast<double>(j)) * stratum; },
-          ancestors);
+      const Eigen::Map<const Eigen::ArrayXd> w(weights.data(),
+                                               static_cast<Eigen::Index>(weights.size()));
+      // ESS >= f N, with ESS = total^2 / sum w^2.
+      if (total * total >= kMergeSampleSizeFraction * weights.size() * w.square().sum()) {
+        InverseCdfMerge(
+            weights, [&](std::size_t j) { return (offset + static_cast<double>(j)) * stratum; },
+            ancestors);
+      } else {
+        SystematicCount(weights, offset, stratum, ancestors);
+      }
       return;
     }
     case ResamplingScheme::kStratified:

@@ -2,8 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <random>
 #include <vector>
@@ -108,6 +110,101 @@ TEST(SystematicResamplingTest, CopiesAreTheFloorOrTheCeilingOfTheExpectation) {
       const long count = std::count(ancestors.begin(), ancestors.end(), static_cast<int>(i));
       ASSERT_GE(count, std::floor(kWeights[i])) << i;
       ASSERT_LE(count, std::ceil(kWeights[i])) << i;
+    }
+  }
+}
+
+// The systematic draw's definition, by binary search: with C_i the
+// cumulative weights summed in order and the points p_j = (U + j) sum / M,
+// ancestor j is the first i whose C_i exceeds p_j, among the particles up to
+// the last positive weight. U is the draw Resample takes from a copy of the
+// generator: 53 bits, as internal/random.h's UnitUniform.
+std::vector<int> SystematicByDefinition(const std::vector<double>& weights, std::mt19937_64 rng,
+                                        int m) {
+  const double offset = static_cast<double>(rng() >> 11) * 0x1p-53;
+  // The total as Resample takes it (Eigen's sum), so the points are its.
+  const double total =
+      Eigen::Map<const Eigen::ArrayXd>(weights.data(), static_cast<Eigen::Index>(weights.size()))
+          .sum();
+  const double stratum = total / m;
+  int last_positive = static_cast<int>(weights.size()) - 1;
+  while (last_positive > 0 && weights[last_positive] == 0) --last_positive;
+  std::vector<double> cumulative(weights.size());
+  double sum = 0.0;
+  for (std::size_t i = 0; i < weights.size(); ++i)
+    cumulative[i] = sum = i == 0 ? weights[0] : sum + weights[i];
+  std::vector<int> ancestors(m);
+  for (int j = 0; j < m; ++j) {
+    const double point = (offset + j) * stratum;
+    ancestors[j] = static_cast<int>(
+        std::upper_bound(cumulative.begin(), cumulative.begin() + last_positive, point) -
+        cumulative.begin());
+  }
+  return ancestors;
+}
+
+TEST(SystematicResamplingTest, EvenAndUnevenWeightsGiveTheDefinitionsAncestors) {
+  // Resample merges while the effective sample size is high and counts
+  // otherwise (resampling.cc); both must be the definition, for any M. The
+  // weights run from nearly equal (ESS near N) to a few dominant ones, with
+  // zeros inside and at the end.
+  std::mt19937_64 rng(31);
+  std::normal_distribution<double> normal;
+  std::uniform_real_distribution<double> unit;
+  for (int trial = 0; trial < 400; ++trial) {
+    const int n = 1 + trial % 97 * 11;
+    const double spread = 0.05 * (trial % 40);  // ESS from N down to a few
+    std::vector<double> weights(n);
+    for (double& w : weights) {
+      const double z = spread * normal(rng);
+      w = unit(rng) < 0.1 ? 0.0 : std::exp(-0.5 * z * z);
+    }
+    if (trial % 3 == 0) weights.back() = 0.0;
+    if (*std::max_element(weights.begin(), weights.end()) == 0) weights[0] = 1.0;
+    for (const int m : {1, n, 2 * n + 3, std::max(1, n / 3)}) {
+      const std::vector<int> want = SystematicByDefinition(weights, rng, m);
+      std::vector<int> got(m);
+      Resample(ResamplingScheme::kSystematic, weights, rng, got);
+      ASSERT_EQ(got, want) << "trial " << trial << ", N = " << n << ", M = " << m
+                           << ", ESS = " << EffectiveSampleSize(weights);
+    }
+  }
+}
+
+TEST(SystematicResamplingTest, CumulativeWeightsOnThePointsGiveTheDefinitionsAncestors) {
+  // Weights built from the draw U that Resample will take, so that the
+  // cumulative weights fall on the points (U + j) s for a stratum s of the
+  // test's choosing (each weight the exact difference of two neighbouring
+  // points), and a heavy last particle brings the total to about m s and
+  // makes the effective sample size small (the counting draw). The total
+  // as summed, moved by a few units in the last place either way, sets the
+  // stratum Resample uses; so each C_i lands on its point, just below or
+  // just above it, and the estimate of the first point at or past C_i is
+  // corrected down and, more rarely, up.
+  std::mt19937_64 scales(3);
+  std::uniform_real_distribution<double> scale(0.3, 3.0);
+  for (std::uint64_t seed = 1; seed <= 200; ++seed) {
+    std::mt19937_64 rng(seed);
+    std::mt19937_64 copy = rng;
+    const double u = static_cast<double>(copy() >> 11) * 0x1p-53;
+    const double s = scale(scales);
+    const int k = 200, m = 4 * k;
+    std::vector<double> weights;
+    double previous = 0.0;
+    for (int i = 0; i < k; ++i) {
+      const double point = (u + (i + 1)) * s;
+      weights.push_back(point - previous);
+      previous = point;
+    }
+    weights.push_back(m * s - previous);
+    for (int ulps = -4; ulps <= 4; ++ulps) {
+      std::vector<double> shifted = weights;
+      shifted.back() += ulps * 0x1p-52 * m * s;
+      std::mt19937_64 draw = rng;  // every shift with the same U
+      const std::vector<int> want = SystematicByDefinition(shifted, draw, m);
+      std::vector<int> got(m);
+      Resample(ResamplingScheme::kSystematic, shifted, draw, got);
+      ASSERT_EQ(got, want) << "seed " << seed << ", total moved by " << ulps << " ulps";
     }
   }
 }
