@@ -172,8 +172,9 @@ double ParticleFilter<Motion>::Weigh(std::span<const Measurement> measurements,
     const int begin = block * kBlockSize;
     const int count = std::min(options_.num_particles, begin + kBlockSize) - begin;
     const internal::BlockSums sums = internal::WeighBlock(
-        terms, state_[0].data() + begin, state_[1].data() + begin, log_weights_.data() + begin,
-        count, workspace.posterior.data() + begin, workspace.weights.data() + begin);
+        terms, state_[0].data() + begin, state_[1].data() + begin,
+        equal_weights_ ? nullptr : log_weights_.data() + begin, count,
+        workspace.posterior.data() + begin, workspace.weights.data() + begin);
     block_max[block] = sums.max;
     block_sum[block] = sums.sum;
     block_sum_of_squares[block] = sums.sum_of_squares;
@@ -294,7 +295,6 @@ void ParticleFilter<Motion>::Respread() {
   Moments(w, &m, &c);
   Transform(StateMatrix::Zero(), m,
             options_.recovery_inflation * internal::SquareRoot(internal::Symmetrized(c)));
-  std::fill(log_weights_.begin(), log_weights_.end(), 0.0);
   equal_weights_ = true;
 }
 
@@ -338,7 +338,6 @@ UpdateReport ParticleFilter<Motion>::Update(std::span<const Measurement> measure
       }
     });
     std::swap(state_, workspace.moved);
-    std::fill(log_weights_.begin(), log_weights_.end(), 0.0);
     equal_weights_ = true;
     report.resampled = true;
   } else {

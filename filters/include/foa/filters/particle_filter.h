@@ -161,7 +161,7 @@ class ParticleFilter final : public Filter {
   // The calling thread's scratch arrays (warning 4), sized for this filter.
   struct Workspace;
   Workspace& ThreadWorkspace() const;
-  // log_weights_ plus the measurements' log-likelihoods into
+  // The log-weights plus the measurements' log-likelihoods into
   // workspace.posterior (NaN made -inf) and the matching weights, up to a
   // common factor, into workspace.weights; returns the maximum posterior
   // log-weight, -inf when the weights collapsed, and otherwise the
@@ -185,8 +185,10 @@ class ParticleFilter final : public Filter {
   Motion motion_;
   ParticleFilterOptions options_;
   std::array<std::vector<double>, kStateSize> state_;
-  std::vector<double> log_weights_;                      // unnormalised, maximum exactly 0
-  bool equal_weights_ = true;                            // every log_weights_ is 0
+  // Unnormalised, maximum exactly 0; unread (and not kept at 0) while
+  // equal_weights_: then every log-weight is 0.
+  std::vector<double> log_weights_;
+  bool equal_weights_ = true;
   std::vector<internal::MersenneTwister64> block_rngs_;  // one stream per block
   std::mt19937_64 resampling_rng_;
   int num_collapses_ = 0;
