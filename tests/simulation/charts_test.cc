@@ -208,6 +208,17 @@ TEST(LineChartTest, SvgCarriesTheTitle) {
   EXPECT_NE(svg.find("<title>Tracks &amp; &lt;errors&gt;</title>"), std::string::npos);
 }
 
+TEST(LineChartTest, TheSameDrawingIsTheSameSvg) {
+  // cairo numbers its surfaces over the process and names the SVG's page
+  // group after the number; the canvas names it surface1, so surfaces made
+  // in between change nothing.
+  const std::string first = RenderLineChart(GappyChart(), ImageFormat::kSvg);
+  for (int i = 0; i < 3; ++i) RenderLineChart(GappyChart(), ImageFormat::kPng);
+  const std::string second = RenderLineChart(GappyChart(), ImageFormat::kSvg);
+  EXPECT_TRUE(first == second);
+  EXPECT_NE(first.find("<g id=\"surface1\""), std::string::npos);
+}
+
 TEST(LineChartTest, CairoFailuresThrowRuntimeErrors) {
   // cairo image surfaces stop at 32767 pixels a side.
   try {

@@ -550,12 +550,10 @@ TEST(Demo, OutputsHoldTheDataAndThePictures) {
   }
   EXPECT_NE(DemoTable(result).find("2-local over greedy"), std::string::npos);
 
-  // Drawn side by side, the PNGs are the same files. (An SVG holds the
-  // number cairo gave each of its surfaces, counted over the process, so a
-  // second drawing in one process is numbered on.)
+  // Drawn again, side by side, every file is the same.
   const OutputFolder threaded = DemoOutputs(result, /*num_threads=*/4);
   ASSERT_EQ(threaded.names(), folder.names());
-  for (const char* name : {"steps.csv", "summary.json", "scene.png", "valid_tracks.png"}) {
+  for (const std::string& name : folder.names()) {
     EXPECT_TRUE(threaded.contents(name) == folder.contents(name)) << name;
   }
 }

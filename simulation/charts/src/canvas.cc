@@ -190,6 +190,14 @@ std::string Canvas::Finish() {
   if (cairo_surface_status(surface_.get()) != CAIRO_STATUS_SUCCESS) {
     ThrowCairoError(cairo_surface_status(surface_.get()));
   }
+  // cairo's page group is named after the surface's number, counted over
+  // the process ("surface163"); nothing refers to it.
+  const std::string group = "<g id=\"surface";
+  if (const size_t at = bytes_.find(group); at != std::string::npos) {
+    const size_t digits = at + group.size();
+    const size_t end = bytes_.find('"', digits);
+    if (end != std::string::npos) bytes_.replace(digits, end - digits, "1");
+  }
   const size_t svg_open = bytes_.find("<svg");
   const size_t svg_end = svg_open == std::string::npos ? svg_open : bytes_.find('>', svg_open);
   if (!title_.empty() && svg_end != std::string::npos) {

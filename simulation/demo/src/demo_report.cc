@@ -192,19 +192,19 @@ OutputFolder DemoOutputs(const DemoResult& result, int num_threads) {
     chart.series.push_back(std::move(series));
   }
 
-  // Each PNG is a surface of its own, so the two are drawn side by side.
-  // The SVGs follow on this thread, in order: cairo numbers every surface
-  // it makes from one counter and writes the numbers into the SVG, so
-  // drawn in order they are the same file for any thread count.
-  std::array<std::string, 2> pngs;
-  ParallelFor(2, num_threads, [&](int i) {
-    pngs[i] = i == 0 ? RenderSceneSnapshot(snapshot, ImageFormat::kPng)
-                     : RenderLineChart(chart, ImageFormat::kPng);
+  // Each picture is a surface of its own, so they are drawn side by side,
+  // the scene's PNG, the longest, first.
+  constexpr ImageFormat kFormats[] = {ImageFormat::kPng, ImageFormat::kSvg};
+  std::array<std::string, 4> pictures;
+  ParallelFor(static_cast<int>(pictures.size()), num_threads, [&](int i) {
+    const ImageFormat format = kFormats[i / 2];
+    pictures[i] =
+        i % 2 == 0 ? RenderSceneSnapshot(snapshot, format) : RenderLineChart(chart, format);
   });
-  out.Add("scene.png", std::move(pngs[0]));
-  out.Add("valid_tracks.png", std::move(pngs[1]));
-  out.Add("scene.svg", RenderSceneSnapshot(snapshot, ImageFormat::kSvg));
-  out.Add("valid_tracks.svg", RenderLineChart(chart, ImageFormat::kSvg));
+  for (int i = 0; i < static_cast<int>(pictures.size()); ++i) {
+    const std::string extension = ImageFormatExtension(kFormats[i / 2]);
+    out.Add((i % 2 == 0 ? "scene." : "valid_tracks.") + extension, std::move(pictures[i]));
+  }
   if (!result.replay.empty()) out.Add("replay.html", ReplayHtml(result.replay));
   return out;
 }

@@ -21,7 +21,10 @@
 // corner; a Frame turns data (y up) into them. Text uses the "sans-serif"
 // face of the cairo toy font API; a machine without fonts gets cairo's
 // built-in fallback glyphs. An SVG carries the title as its <title> element
-// (cairo writes glyphs as paths).
+// (cairo writes glyphs as paths). The same drawing gives the same bytes,
+// whatever was drawn before or beside it: cairo names an SVG's page group
+// after a surface number counted over the process, and Finish() names it
+// surface1.
 //
 // Warnings:
 //  1. A size below 100 is a programming error (FOA_CHECK throws

@@ -248,7 +248,7 @@ std::string DemoTable(const DemoResult& result);
 // steps.csv, summary.json, scene.png/.svg (the snapshot, like Fig. 14 left),
 // valid_tracks.png/.svg (valid tracks per step per strategy, Fig. 14
 // centre and right) and, when the run recorded one, replay.html
-// (replay_page.h). The two PNGs are drawn side by side on up to
+// (replay_page.h). The four pictures are drawn side by side on up to
 // `num_threads` threads of the shared pool (foa/parallel.h); the files are
 // the same for any count.
 OutputFolder DemoOutputs(const DemoResult& result, int num_threads = 1);
