@@ -88,7 +88,7 @@ std::function<std::string(std::optional<std::int64_t>)> AddDemoCommand(
           ->add_option("--threads", flags->threads,
                        "Threads, 1 to " + std::to_string(foa::kMaxThreads) +
                            " (default 1): the strategies side by side, then the candidate "
-                           "builder; the results do not depend on it")
+                           "builder, then the pictures; the results do not depend on it")
           ->type_name("N")
           ->check(IntegerIn(1, foa::kMaxThreads));
   flags->metric_option = (*demo)
