@@ -45,12 +45,29 @@ bool Inside(const Polygon& polygon, const Vec2& point) {
   return inside;
 }
 
+// Do the closed boxes [lo, hi] and that of the segment [p, q] share a
+// point? A sight whose box misses an occluder's cannot meet it: the quick
+// rejection before the tests above, which divide and, for nearly parallel
+// segments far apart, could even find a meeting by rounding. Minima and
+// maxima are exact, so no meeting is ever rejected.
+bool BoxesMeet(const Vec2& lo, const Vec2& hi, const Vec2& p, const Vec2& q) {
+  return (lo.array() <= p.cwiseMax(q).array()).all() && (hi.array() >= p.cwiseMin(q).array()).all();
+}
+
 bool Blocks(const Segment& wall, const Vec2& eye, const Vec2& target) {
-  return OpenMeetsClosed(eye, target, wall.from, wall.to);
+  return BoxesMeet(wall.from.cwiseMin(wall.to), wall.from.cwiseMax(wall.to), eye, target) &&
+         OpenMeetsClosed(eye, target, wall.from, wall.to);
 }
 
 bool Blocks(const Polygon& polygon, const Vec2& eye, const Vec2& target) {
   const auto& v = polygon.vertices;
+  if (v.empty()) return false;  // not a valid polygon (IsValid), and no obstacle
+  Vec2 lo = v[0], hi = v[0];
+  for (const Vec2& vertex : v) {
+    lo = lo.cwiseMin(vertex);
+    hi = hi.cwiseMax(vertex);
+  }
+  if (!BoxesMeet(lo, hi, eye, target)) return false;
   for (std::size_t i = 0, j = v.size() - 1; i < v.size(); j = i++) {
     if (OpenMeetsClosed(eye, target, v[j], v[i])) return true;
   }
