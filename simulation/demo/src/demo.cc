@@ -156,23 +156,25 @@ class World {
 
     // 5. The bank updates every filter with its measurements (none: it
     //    keeps predicting). The error needs the mean only; the whole belief
-    //    is kept for the snapshot alone.
+    //    is kept for the snapshot alone: the posteriors are written over
+    //    this step's beliefs, whose storage the bank refills in place (on a
+    //    city's worth of particles fresh memory costs more than the
+    //    writing), and moved out.
     const std::vector<filters::UpdateReport> reports = bank_.Update(measurements_);
     double squared_error = 0.0;
-    if (keep_snapshot) snapshot_ = {};
+    if (keep_snapshot) {
+      snapshot_ = {};
+      bank_.WriteBeliefs(beliefs_);
+    }
     for (int k = 0; k < num_targets(); ++k) {
       if (reports[k].num_fused > 0) ++record.tracked_targets;
       if (reports[k].weight_collapse) ++record.weight_collapses;
       const Vec2& truth = truth_.position(step, k);
-      if (keep_snapshot) {
-        TargetBelief posterior = bank_.filter(k).belief();
-        squared_error += (posterior.mean - truth).squaredNorm();
-        snapshot_.true_positions.push_back(truth);
-        snapshot_.beliefs.push_back(std::move(posterior));
-      } else {
-        squared_error += (bank_.filter(k).PositionMean() - truth).squaredNorm();
-      }
+      const Vec2 estimate = keep_snapshot ? beliefs_[k].mean : bank_.filter(k).PositionMean();
+      squared_error += (estimate - truth).squaredNorm();
+      if (keep_snapshot) snapshot_.true_positions.push_back(truth);
     }
+    if (keep_snapshot) snapshot_.beliefs = std::move(beliefs_);
     record.seconds.filter += SecondsSince(start);
     FOA_CHECK(std::isfinite(squared_error))
         << "step " << step << ": an estimate is not finite (squared error " << squared_error << ")";
