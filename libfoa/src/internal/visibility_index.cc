@@ -200,15 +200,21 @@ void VisibilityIndex::SensorsSeeing(const Vec2& point, std::vector<int>* sensors
   }
   Box reach{point - Vec2::Constant(range_), point + Vec2::Constant(range_)};
   Widen(&reach.lo, &reach.hi);  // a sensor at exactly R is in reach whatever the rounding
+  // The sight is tested from the cone's copy of the sensor's position: the
+  // cones lie in cell order, so a target's neighbours are near in memory,
+  // where the scene's sensors are in the caller's order (a cache miss each
+  // at 10^5 cameras).
   ForEachInBox(sensors_, reach, [&](int k) {
-    if (InView(k, point)) sensors->push_back(sensors_.items[k]);
+    if (InView(k, point) && !Blocked(cones_[k].position, point, scratch)) {
+      sensors->push_back(sensors_.items[k]);
+    }
   });
   for (int s : unlimited_) {
-    if (scene_.InView(s, point)) sensors->push_back(s);
+    if (scene_.InView(s, point) && !Blocked(scene_.sensors[s].position, point, scratch)) {
+      sensors->push_back(s);
+    }
   }
   std::sort(sensors->begin(), sensors->end());
-  std::erase_if(*sensors,
-                [&](int s) { return Blocked(scene_.sensors[s].position, point, scratch); });
 }
 
 bool VisibilityIndex::InView(int k, const Vec2& point) const {
