@@ -47,9 +47,8 @@ bool Inside(const Polygon& polygon, const Vec2& point) {
 
 // Do the closed boxes [lo, hi] and that of the segment [p, q] share a
 // point? A sight whose box misses an occluder's cannot meet it: the quick
-// rejection before the tests above, which divide and, for nearly parallel
-// segments far apart, could even find a meeting by rounding. Minima and
-// maxima are exact, so no meeting is ever rejected.
+// rejection before the tests above, which divide. Minima and maxima are
+// exact, so no meeting is ever rejected.
 bool BoxesMeet(const Vec2& lo, const Vec2& hi, const Vec2& p, const Vec2& q) {
   return (lo.array() <= p.cwiseMax(q).array()).all() && (hi.array() >= p.cwiseMin(q).array()).all();
 }
