@@ -544,6 +544,13 @@ std::vector<int> ExactAssigner::Assign(const AssignmentProblem& problem,
     if (IsBetter(candidates, lagrangian.track_ids, seed)) seed = std::move(lagrangian.track_ids);
     certificate = std::move(lagrangian.certificate);
   }
+  // Its prices prove bounds on every packing, so they are the answer's
+  // certificate too (the error's under kMinError only, as the objective's
+  // bounds are): a stopped search proves at least what the seed did.
+  result->certificate.count_prices = certificate.count_prices;
+  if (problem.objective == Objective::kMinError) {
+    result->certificate.error_prices = certificate.error_prices;
+  }
 
   // Both objectives share the optimum (most tracks, then least total error),
   // so problem.objective does not change the programs.

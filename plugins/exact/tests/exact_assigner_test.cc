@@ -385,6 +385,28 @@ TEST(ExactAssignerTest, AStoppedSearchClaimsNoProofItDidNotMake) {
   }
 }
 
+TEST(ExactAssignerTest, TheAnswerProvesAtLeastWhatItsSeedProved) {
+  // 100 targets of the nearest family. Whether the search ends or the limit
+  // stops it, the answer's certificate is the Lagrangian seed's prices, so
+  // its bounds are at least as tight as the Lagrangian assigner's own. The
+  // generic certificate that --bound would make otherwise (PriceAscent's
+  // steps from y = 0, with whatever time is left) proves less here.
+  const CandidateSet candidates = testing::NearestSensorCandidates(100, 20, /*seed=*/1);
+  const AssignmentResult lagrangian = LagrangianAssigner().Solve(
+      {.candidates = candidates, .objective = Objective::kMinError, .bound = true});
+  const AssignmentResult result = ExactAssigner().Solve({.candidates = candidates,
+                                                         .objective = Objective::kMinError,
+                                                         .time_limit_seconds = 3.0,
+                                                         .bound = true});
+  ExpectPacking(candidates, result);
+  ASSERT_EQ(result.num_tracks, lagrangian.num_tracks);  // every target
+  ASSERT_TRUE(result.stats.lower_bound && lagrangian.stats.lower_bound);
+  ASSERT_TRUE(result.stats.gap && lagrangian.stats.gap);
+  EXPECT_GE(*result.stats.lower_bound, *lagrangian.stats.lower_bound * (1 - 1e-12));
+  EXPECT_LE(*result.stats.gap, *lagrangian.stats.gap + 1e-12);
+  EXPECT_LT(*result.stats.gap, 0.01);
+}
+
 TEST(ExactAssignerTest, AStoppedSearchKeepsAGoodWarmStart) {
   // A warm start better than anything cheap (here the optimum of a small
   // instance, as an earlier run would give) survives a stop at once.

@@ -19,7 +19,10 @@
 //      relaxation's optimal duals whenever its LP solved
 //      (lagrangian_assigner.h); when the seed reaches the trivial bound (no
 //      more tracks than the targets, nor than half the sensors, that have a
-//      candidate) or the prices' count bound, phase 1 is skipped;
+//      candidate) or the prices' count bound, phase 1 is skipped. Those
+//      prices are also the answer's certificate (result.certificate and
+//      stats.upper_bound, lower_bound, gap), so an answer stopped by the
+//      time limit is proven at least as close as the seed;
 //   1. maximise sum x_t, cut off at the seed's count (only packings with a
 //      track more are searched for): a pure integer objective, so CBC
 //      prunes by whole tracks; its optimum is the largest count, count*;
